@@ -1,0 +1,35 @@
+# STP arena: a deterministic RoboCup Small-Size (2004) simulation and tournament harness.
+# Three parts and one wall (DESIGN.md section 1): stp links sim_wire, never sim.
+cmake_minimum_required(VERSION 3.25)
+project(stp_arena VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STP_ARENA_TESTS "Build the GoogleTest suites" ON)
+option(STP_ARENA_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Determinism (DESIGN.md section 4): no -ffast-math, no contraction of a*b+c into FMAs that
+# would make results depend on the instruction selection.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+find_package(box2d REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+add_subdirectory(sim)
+add_subdirectory(stp)
+add_subdirectory(arena)
+
+if(STP_ARENA_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,145 @@
+// The tick of the world, phase by phase; see world.h and DESIGN.md section 3.
+#include "sim/world.h"
+
+#include <algorithm>
+
+namespace sim {
+
+namespace {
+
+bool robot_order(const Robot& a, const Robot& b) {
+  return std::pair(wire::index(a.team()), a.id()) < std::pair(wire::index(b.team()), b.id());
+}
+
+}  // namespace
+
+World::World(const WorldConfig& config, std::uint64_t match_seed)
+    : config_(config),
+      physics_(config.physics, config.field),
+      ball_(physics_, config.ball),
+      radios_{Radio(config.radio, physics_.rate(),
+                    wire::RandomStream(match_seed, "yellow/radio")),
+              Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "blue/radio"))},
+      referee_(config.referee, config.field, physics_.rate()),
+      referee_latency_ticks_(physics_.rate().ticks(config.referee.latency_s)) {}
+
+std::int64_t World::camera_period_ticks() const {
+  return std::max<std::int64_t>(1, config_.physics.physics_hz / config_.camera.frame_hz);
+}
+
+Robot* World::find_robot(wire::TeamColour team, int id) {
+  for (Robot& r : robots_) {
+    if (r.team() == team && r.id() == id) return &r;
+  }
+  return nullptr;
+}
+
+const Robot* World::robot(wire::TeamColour team, int id) const {
+  return const_cast<World*>(this)->find_robot(team, id);
+}
+
+void World::place_robot(wire::TeamColour team, int id, wire::Vec2 pos_m, double theta_rad) {
+  if (Robot* r = find_robot(team, id)) {
+    r->place(pos_m, theta_rad);
+    return;
+  }
+  robots_.emplace_back(physics_, config_.robot, team, id, pos_m, theta_rad);
+  std::sort(robots_.begin(), robots_.end(), robot_order);
+}
+
+void World::place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps) { ball_.place(pos_m, vel_mps); }
+
+void World::send_radio(wire::TeamColour team, const std::vector<wire::RadioPacket>& packets) {
+  radios_[wire::index(team)].send(packets, now_);
+}
+
+void World::inject_referee(wire::RefereeCommand command) {
+  apply(referee_.inject(command, now_));
+}
+
+void World::start_match() { apply(referee_.start_match(now_)); }
+
+void World::start_running() { referee_.start_running(now_); }
+
+TickEvents World::step() {
+  deliver_radio();                 // packets whose latency has passed reach their robots
+  drive_robots();                  // on-board servos set force and torque (watchdog)
+  const bool held = handle_ball(); // kickers and dribblers act on the ball
+  ball_.before_step();
+  physics_.step();                 // Box2D: contacts, bounces, integration
+  ball_.after_step(physics_.dt_s(), held);  // two-phase carpet friction
+  now_ = now_ + 1;
+  collect_touches();               // who touched the ball during this tick
+  run_referee();                   // goals, fouls, restarts, time; may place the ball
+  return deliver_referee();        // RefBox characters whose latency has passed
+}
+
+void World::deliver_radio() {
+  for (wire::TeamColour team : wire::kBothTeams) {
+    for (const wire::RadioPacket& p : radios_[wire::index(team)].deliver(now_)) {
+      if (Robot* r = find_robot(team, p.robot_id)) r->receive(p, now_);
+    }
+  }
+}
+
+void World::drive_robots() {
+  for (Robot& r : robots_) r.drive(now_, physics_.dt_s());
+}
+
+bool World::handle_ball() {
+  handling_touches_.clear();
+  bool held = false;
+  for (Robot& r : robots_) {
+    const BallHandling h = r.handle_ball(ball_, now_, physics_.dt_s());
+    if (h.kicked || h.dribbling) handling_touches_.push_back({r.team(), r.id()});
+    held = held || h.dribbling;
+  }
+  return held;
+}
+
+// Box2D contacts of the ball with robots, plus the kicks and dribbles of this tick, each
+// robot once, in robot order.
+void World::collect_touches() {
+  touches_ = handling_touches_;
+  for (b2ContactEdge* e = ball_.body().GetContactList(); e != nullptr; e = e->next) {
+    if (!e->contact->IsTouching()) continue;
+    const b2Body* other = e->other;
+    for (const Robot& r : robots_) {
+      if (r.body() == other) touches_.push_back({r.team(), r.id()});
+    }
+  }
+  std::sort(touches_.begin(), touches_.end(), [](const BallTouch& a, const BallTouch& b) {
+    return std::pair(wire::index(a.team), a.id) < std::pair(wire::index(b.team), b.id);
+  });
+  touches_.erase(std::unique(touches_.begin(), touches_.end()), touches_.end());
+}
+
+void World::run_referee() { apply(referee_.update(truth())); }
+
+void World::apply(const RefereeOutput& out) {
+  for (wire::RefereeCommand c : out.commands) {
+    referee_queue_.push_back({now_ + referee_latency_ticks_, c});
+  }
+  if (out.place_ball_m) ball_.place(*out.place_ball_m, {});
+}
+
+TickEvents World::deliver_referee() {
+  TickEvents events;
+  while (!referee_queue_.empty() && referee_queue_.front().arrival <= now_) {
+    events.referee.push_back(referee_queue_.front().command);
+    referee_queue_.pop_front();
+  }
+  return events;
+}
+
+WorldTruth World::truth() const {
+  WorldTruth t;
+  t.now = now_;
+  t.ball = ball_.truth();
+  t.robots.reserve(robots_.size());
+  for (const Robot& r : robots_) t.robots.push_back(r.truth());
+  t.touches = touches_;
+  return t;
+}
+
+}  // namespace sim

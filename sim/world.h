@@ -1,0 +1,106 @@
+// The world of one match: Box2D field, robots, ball, each team's radio and the automatic
+// referee, advanced one physics tick at a time in a fixed order of phases (DESIGN.md
+// section 3). The arena owns the World and is the only one to see its ground truth.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "sim/ball.h"
+#include "sim/camera_config.h"
+#include "sim/physics.h"
+#include "sim/radio.h"
+#include "sim/referee.h"
+#include "sim/robot.h"
+#include "sim/truth.h"
+#include "sim/wire/field_geometry.h"
+#include "sim/wire/radio_packet.h"
+#include "sim/wire/referee_command.h"
+#include "sim/wire/team_colour.h"
+#include "sim/wire/time.h"
+
+namespace sim {
+
+struct WorldConfig {
+  wire::FieldGeometry field;
+  PhysicsConfig physics;
+  CameraConfig camera;
+  RobotConfig robot;
+  BallConfig ball;
+  RadioConfig radio;
+  RefereeConfig referee;
+  int robots_per_team = 5;  // the paper's five: a goalie and four roles (section 5.2.3)
+  bool operator==(const WorldConfig&) const = default;
+};
+
+// What reached the teams during a tick.
+struct TickEvents {
+  std::vector<wire::RefereeCommand> referee;  // RefBox characters delivered now, to both teams
+};
+
+class World {
+ public:
+  World(const WorldConfig& config, std::uint64_t match_seed);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const WorldConfig& config() const { return config_; }
+  wire::TickRate rate() const { return physics_.rate(); }
+  wire::Time now() const { return now_; }
+  // Ticks between two camera frames (and two log frame lines).
+  std::int64_t camera_period_ticks() const;
+
+  // Puts a robot on the field (or moves it if it is there already), at rest.
+  void place_robot(wire::TeamColour team, int id, wire::Vec2 pos_m, double theta_rad);
+  // Puts the ball on the field; with a velocity it starts sliding, as if just kicked.
+  void place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps);
+  // A team's radio packets sent now; they reach the robots after the radio latency.
+  void send_radio(wire::TeamColour team, const std::vector<wire::RadioPacket>& packets);
+  // A scripted RefBox command, issued now and delivered after the referee latency.
+  void inject_referee(wire::RefereeCommand command);
+  // The first-half kickoff procedure of a match.
+  void start_match();
+  // The game running as after a force start, with no command sent (the scenario default).
+  void start_running();
+
+  // One physics tick: now() advances by one.
+  TickEvents step();
+
+  WorldTruth truth() const;
+  const Referee& referee() const { return referee_; }
+  const Radio& radio(wire::TeamColour team) const { return radios_[wire::index(team)]; }
+  const Ball& ball() const { return ball_; }
+  const Robot* robot(wire::TeamColour team, int id) const;
+
+ private:
+  Robot* find_robot(wire::TeamColour team, int id);
+  void deliver_radio();
+  void drive_robots();
+  bool handle_ball();
+  void collect_touches();
+  void run_referee();
+  void apply(const RefereeOutput& out);
+  TickEvents deliver_referee();
+
+  struct PendingCommand {
+    wire::Time arrival;
+    wire::RefereeCommand command;
+  };
+
+  WorldConfig config_;
+  Physics physics_;
+  Ball ball_;
+  std::vector<Robot> robots_;  // yellow first, then blue, each by id
+  std::array<Radio, 2> radios_;
+  Referee referee_;
+  std::int64_t referee_latency_ticks_;
+  std::deque<PendingCommand> referee_queue_;
+  std::vector<BallTouch> touches_;
+  std::vector<BallTouch> handling_touches_;
+  wire::Time now_{0};
+};
+
+}  // namespace sim

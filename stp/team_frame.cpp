@@ -1,0 +1,23 @@
+// The team's own frame; see team_frame.h.
+#include "stp/team_frame.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace stp {
+
+double wrap_angle(double rad) {
+  double a = std::remainder(rad, 2 * std::numbers::pi);
+  if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
+  return a;
+}
+
+double TeamFrame::angle_to_team(double world_rad) const {
+  return wrap_angle(flipped_ ? world_rad + std::numbers::pi : world_rad);
+}
+
+void TeamFrame::on_referee(sim::wire::RefereeCommand command) {
+  if (command == sim::wire::RefereeCommand::kSecondHalf) flipped_ = !flipped_;
+}
+
+}  // namespace stp

@@ -1,0 +1,31 @@
+# One GoogleTest executable per part; test files are found by name so that adding a suite
+# (tests/<part>/<concept>_test.cpp) needs no edit here.
+include(GoogleTest)
+
+function(stp_arena_test_suite part)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${part}_tests ${sources})
+  target_link_libraries(${part}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${part}_tests PRIVATE
+    STP_ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STP_ARENA_BINARY="$<TARGET_FILE:arena_cli>")
+  gtest_discover_tests(${part}_tests DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+stp_arena_test_suite(sim sim)
+stp_arena_test_suite(stp stp)
+stp_arena_test_suite(arena arena)
+
+if(STP_ARENA_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE sim arena benchmark::benchmark)
+  endforeach()
+endif()
