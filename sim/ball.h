@@ -21,7 +21,10 @@ struct BallConfig {
   double roll_ratio = 5.0 / 7.0;    // slide -> roll at this fraction of the slide start speed
   double restitution = 0.6;         // against robots and walls (ER-Force measurements)
   double restitution_threshold_mps = 0.05;  // slower bounces are inelastic (Box2D default 1 m/s)
-  double friction = 0.3;            // Coulomb friction of the ball's contacts
+  // Coulomb friction of the ball's contacts. The 2-D body cannot spin, so any friction would
+  // take a glancing ball's tangential speed at once; a real rolling ball keeps it through its
+  // spin, which zero friction models best.
+  double friction = 0.0;
   bool operator==(const BallConfig&) const = default;
 };
 

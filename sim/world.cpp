@@ -114,7 +114,10 @@ void World::collect_touches() {
   touches_.erase(std::unique(touches_.begin(), touches_.end()), touches_.end());
 }
 
-void World::run_referee() { apply(referee_.update(truth())); }
+void World::run_referee() {
+  fill_truth(referee_view_);
+  apply(referee_.update(referee_view_));
+}
 
 void World::apply(const RefereeOutput& out) {
   for (wire::RefereeCommand c : out.commands) {
@@ -134,12 +137,16 @@ TickEvents World::deliver_referee() {
 
 WorldTruth World::truth() const {
   WorldTruth t;
-  t.now = now_;
-  t.ball = ball_.truth();
-  t.robots.reserve(robots_.size());
-  for (const Robot& r : robots_) t.robots.push_back(r.truth());
-  t.touches = touches_;
+  fill_truth(t);
   return t;
+}
+
+void World::fill_truth(WorldTruth& out) const {
+  out.now = now_;
+  out.ball = ball_.truth();
+  out.robots.clear();
+  for (const Robot& r : robots_) out.robots.push_back(r.truth());
+  out.touches = touches_;
 }
 
 }  // namespace sim

@@ -70,6 +70,8 @@ class World {
   TickEvents step();
 
   WorldTruth truth() const;
+  // Fills `out` in place, reusing its storage (the per-tick path of the referee).
+  void fill_truth(WorldTruth& out) const;
   const Referee& referee() const { return referee_; }
   const Radio& radio(wire::TeamColour team) const { return radios_[wire::index(team)]; }
   const Ball& ball() const { return ball_; }
@@ -100,6 +102,7 @@ class World {
   std::deque<PendingCommand> referee_queue_;
   std::vector<BallTouch> touches_;
   std::vector<BallTouch> handling_touches_;
+  WorldTruth referee_view_;  // reused every tick to avoid an allocation
   wire::Time now_{0};
 };
 
