@@ -1,6 +1,6 @@
 # stp: one team's brain (paper, Fig. 2 and Table 1). Links sim_wire only: the wall of
-# DESIGN.md section 1 is enforced here.
-add_library(stp STATIC
-  team_frame.cpp
-)
+# DESIGN.md section 1 is enforced here. Sources are found by folder (one concept per file,
+# DESIGN.md section 2), so a new tactic or filter needs no edit here.
+file(GLOB_RECURSE stp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(stp STATIC ${stp_sources})
 target_link_libraries(stp PUBLIC sim_wire Eigen3::Eigen)
