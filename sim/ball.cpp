@@ -16,7 +16,7 @@ constexpr double kContactDeltaMps = 1e-4;
 Ball::Ball(Physics& physics, const BallConfig& config) : config_(config) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
-  def.bullet = true;  // continuous collision: a 4 m/s ball must not tunnel through a robot
+  def.bullet = true;         // continuous collision: a 4 m/s ball must not tunnel through a robot
   def.fixedRotation = true;  // spin is part of the two-phase model, not of the 2-D body
   def.linearDamping = 0.0f;
   body_ = physics.world().CreateBody(&def);
@@ -34,11 +34,17 @@ Ball::Ball(Physics& physics, const BallConfig& config) : config_(config) {
   body_->CreateFixture(&fixture);
 }
 
-BallTruth Ball::truth() const { return {from_b2(body_->GetPosition()), velocity()}; }
+BallTruth Ball::truth() const {
+  return {from_b2(body_->GetPosition()), velocity()};
+}
 
-wire::Vec2 Ball::velocity() const { return from_b2(body_->GetLinearVelocity()); }
+wire::Vec2 Ball::velocity() const {
+  return from_b2(body_->GetLinearVelocity());
+}
 
-void Ball::set_velocity(wire::Vec2 vel_mps) { body_->SetLinearVelocity(to_b2(vel_mps)); }
+void Ball::set_velocity(wire::Vec2 vel_mps) {
+  body_->SetLinearVelocity(to_b2(vel_mps));
+}
 
 void Ball::place(wire::Vec2 pos_m, wire::Vec2 vel_mps) {
   body_->SetTransform(to_b2(pos_m), 0.0f);
@@ -51,7 +57,9 @@ void Ball::restart_sliding() {
   phase_ = slide_start_speed_ > 0.0 ? BallPhase::kSliding : BallPhase::kStopped;
 }
 
-void Ball::before_step() { velocity_before_step_ = velocity(); }
+void Ball::before_step() {
+  velocity_before_step_ = velocity();
+}
 
 void Ball::after_step(double dt_s, bool held) {
   const wire::Vec2 v = velocity();

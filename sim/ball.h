@@ -14,12 +14,12 @@
 namespace sim {
 
 struct BallConfig {
-  double mass_kg = 0.046;           // SSL rules: a standard golf ball
+  double mass_kg = 0.046;  // SSL rules: a standard golf ball
   double radius_m = 0.0215;
-  double slide_decel_mps2 = 3.6;    // two-phase model, sliding phase
-  double roll_decel_mps2 = 0.35;    // two-phase model, rolling phase
-  double roll_ratio = 5.0 / 7.0;    // slide -> roll at this fraction of the slide start speed
-  double restitution = 0.6;         // against robots and walls (ER-Force measurements)
+  double slide_decel_mps2 = 3.6;  // two-phase model, sliding phase
+  double roll_decel_mps2 = 0.35;  // two-phase model, rolling phase
+  double roll_ratio = 5.0 / 7.0;  // slide -> roll at this fraction of the slide start speed
+  double restitution = 0.6;       // against robots and walls (ER-Force measurements)
   double restitution_threshold_mps = 0.05;  // slower bounces are inelastic (Box2D default 1 m/s)
   // Coulomb friction of the ball's contacts. The 2-D body cannot spin, so any friction would
   // take a glancing ball's tangential speed at once; a real rolling ball keeps it through its

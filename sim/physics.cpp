@@ -17,8 +17,7 @@ void Physics::step() {
 
 void Physics::add_wall_box(wire::Vec2 centre_m, wire::Vec2 half_extent_m) {
   b2PolygonShape box;
-  box.SetAsBox(to_b2_length(half_extent_m.x), to_b2_length(half_extent_m.y), to_b2(centre_m),
-               0.0f);
+  box.SetAsBox(to_b2_length(half_extent_m.x), to_b2_length(half_extent_m.y), to_b2(centre_m), 0.0f);
   b2FixtureDef def;
   def.shape = &box;
   def.friction = static_cast<float>(config_.wall_friction);

@@ -19,10 +19,10 @@
 namespace sim {
 
 struct PhysicsConfig {
-  int physics_hz = 240;  // ticks per second (DESIGN.md section 4)
-  int velocity_iterations = 8;   // Box2D's recommended values
+  int physics_hz = 240;         // ticks per second (DESIGN.md section 4)
+  int velocity_iterations = 8;  // Box2D's recommended values
   int position_iterations = 3;
-  double wall_friction = 0.2;    // Coulomb friction of wall contacts (walls are painted wood)
+  double wall_friction = 0.2;  // Coulomb friction of wall contacts (walls are painted wood)
   bool operator==(const PhysicsConfig&) const = default;
 };
 
@@ -35,7 +35,9 @@ inline b2Vec2 to_b2(wire::Vec2 v) {
 inline wire::Vec2 from_b2(b2Vec2 v) {
   return {static_cast<double>(v.x) / kUnitsPerMetre, static_cast<double>(v.y) / kUnitsPerMetre};
 }
-inline float to_b2_length(double metres) { return static_cast<float>(metres * kUnitsPerMetre); }
+inline float to_b2_length(double metres) {
+  return static_cast<float>(metres * kUnitsPerMetre);
+}
 
 // What a fixture belongs to, stored in its user data so contacts can be classified.
 enum class BodyKind : std::uintptr_t { kWall = 1, kBall = 2, kRobot = 3 };

@@ -6,17 +6,43 @@
 //
 // What it judges:
 // - goals: the ball wholly past the goal line between the posts ('g'/'G' for the scorer,
-//   then the kickoff procedure for the team that conceded);
+//   then the kickoff procedure for the team that conceded); an own goal counts for the
+//   other team. Goals count only in normal play and while a restart is being taken;
 // - time: two halves (default 10 min, paper section 2.1), half time ('h'), side switch and
-//   the second half ('2'), the end of the match ('H');
-// - the kickoff procedure: 'S', ball to the centre, 'k'/'K', then ' ' (ready) once the robots
-//   are placed or after a timeout, then normal play once the ball is kicked ('s' if nobody
-//   kicks within the restart timeout);
-// - a stuck ball: nobody moves it for a while near a wall or between robots: 'S', the ball
-//   placed clear of the wall, a direct free kick ('f'/'F') to the team that did not touch
-//   the ball last;
-// - a defense-area foul: a defender other than the goalie touches the ball inside its own
-//   defense area: 'S', the ball on the penalty mark, 'p'/'P' for the attackers, ' ' ready.
+//   the second half ('2', kicked off by the team that did not kick off the first), the end of
+//   the match ('H'). The clock of a half runs except when halted, at half time, in a timeout,
+//   before the match and after its end;
+// - the kickoff procedure: 'S', ball to the centre, 'k'/'K' after restart_delay_s, then ' '
+//   (ready) once the robots are placed (every robot centre in its own half, the defenders'
+//   centres outside the centre circle, all robots slower than placed_speed_mps) or after
+//   ready_timeout_s, then normal play once the ball is kicked ('s' if nobody kicks within
+//   the restart timeout);
+// - a stuck ball: it stays within stuck_distance_m of one point for stuck_time_s while it is
+//   near a wall (its edge within stuck_wall_margin_m of a wall, or in a goal mouth) or between
+//   robots (two robot centres within stuck_robot_distance_m), without a break in that
+//   condition. A ball resting in the open with nobody near is not stuck. Then 'S', the ball
+//   placed placement_wall_margin_m clear of every wall (edge to wall) and outside both defense
+//   areas, and a direct free kick ('f'/'F') to the team that did not touch the ball last;
+//   when nobody has touched it yet, to the team defending the half the ball is in (a goal
+//   kick, the safe choice);
+// - a defense-area foul: a robot other than its team's goalie touches the ball while the ball
+//   centre is inside the defense area of the goal that robot defends: 'S', the ball on the
+//   penalty mark, 'p'/'P' for the attackers, ' ' once placed (the defending goalie in its
+//   defense area, every robot but the goalie and the attacker nearest the mark at least
+//   penalty_clearance_m behind the mark, all slow) or after ready_timeout_s, then as a kickoff.
+// The last touch is the team of the last robot touching the ball in a tick; a tick in which
+// both teams touch it is a contest and leaves the last touch as it was.
+// Before a restart command and before ' ', a ball moved off its spot during the stop is put
+// back on it.
+//
+// Operator commands (inject) change the state as the RefBox operator's did: 'H' halts, 'S'
+// stops (an automatic restart that was waiting resumes restart_delay_s later; with none
+// waiting the game stays stopped until the operator's next command), 's' runs,
+// 'k'/'K'/'p'/'P' start a kickoff or penalty preparation (ball placed), ' ' makes it ready,
+// 'f'/'F'/'i'/'I' wait for the ball to be kicked from where it lies, 't'/'T' time out until
+// 'z', 'g'/'G' count a goal, '1' and '2' start a half with its kickoff procedure, 'h' starts
+// half time (the second half follows by itself only after the first), 'c' and cards are
+// recorded. After the end of the match commands are still delivered but change nothing.
 #pragma once
 
 #include <cstdint>
@@ -34,23 +60,24 @@
 namespace sim {
 
 struct RefereeConfig {
-  double half_duration_s = 600.0;    // two 10-minute halves (paper, section 2.1)
-  double half_time_break_s = 10.0;   // simulated teams need no rest; long enough to see in a log
-  double latency_s = 0.1;            // from the referee's decision to the teams' serial ports
+  double half_duration_s = 600.0;   // two 10-minute halves (paper, section 2.1)
+  double half_time_break_s = 10.0;  // simulated teams need no rest; long enough to see in a log
+  double latency_s = 0.1;           // from the referee's decision to the teams' serial ports
   wire::TeamColour first_kickoff = wire::TeamColour::kYellow;  // the coin toss
-  int goalie_id_yellow = 0;          // declared before the match (2004 rules)
+  int goalie_id_yellow = 0;  // declared before the match (2004 rules)
   int goalie_id_blue = 0;
-  double restart_delay_s = 1.0;      // from 'S' to the restart command (kickoff, free kick, penalty)
-  double ready_timeout_s = 3.0;      // ' ' after this even when robots are not yet placed
-  double restart_timeout_s = 10.0;   // 's' when a restart is not taken in this time
-  double stuck_time_s = 3.0;         // a ball nobody moves for this long is stuck...
-  double stuck_distance_m = 0.03;    // ... "not moving" means within this distance
-  double stuck_wall_margin_m = 0.1;  // ... near a wall: its centre this close to a wall
-  double stuck_robot_distance_m = 0.2;  // ... between robots: two robots this close to it
+  double restart_delay_s = 1.0;     // from 'S' to the restart command (kickoff, free kick, penalty)
+  double ready_timeout_s = 3.0;     // ' ' after this even when robots are not yet placed
+  double restart_timeout_s = 10.0;  // 's' when a restart is not taken in this time
+  double stuck_time_s = 3.0;        // a ball nobody moves for this long is stuck...
+  double stuck_distance_m = 0.03;   // ... "not moving" means within this distance
+  double stuck_wall_margin_m = 0.1;       // ... near a wall: its edge this close to a wall
+  double stuck_robot_distance_m = 0.2;    // ... between robots: two robots this close to it
   double ball_in_play_distance_m = 0.05;  // a restart is taken once the ball moves this far
-  double placement_wall_margin_m = 0.1;   // a free kick ball is placed this far from walls
-  double stop_distance_m = 0.5;      // robots keep this far from the ball while stopped
-  double placed_speed_mps = 0.1;     // robots slower than this count as placed
+  double placement_wall_margin_m = 0.1;   // a free kick ball's edge is this far from walls
+  double stop_distance_m = 0.5;           // robots keep this far from the ball while stopped
+  double placed_speed_mps = 0.1;          // robots slower than this count as placed
+  double penalty_clearance_m = 0.4;       // 2004 rules: other robots 0.4 m behind the penalty mark
   bool operator==(const RefereeConfig&) const = default;
 };
 
@@ -81,17 +108,22 @@ struct RefereeOutput {
   std::optional<wire::Vec2> place_ball_m;
 };
 
-// A judged event, for the match log and summary.
+// A judged event, for the match log and summary. Kinds: goal, kickoff, free_kick,
+// indirect_free_kick, penalty, ready, force_start, first_half, half_time, second_half, end,
+// timeout, and operator (any other injected command).
 struct RefereeEvent {
   wire::Time time;
-  std::string kind;    // "goal", "free_kick", "penalty", "half_time", "end", ...
+  std::string kind;                      // "goal", "free_kick", "penalty", "half_time", "end", ...
   std::optional<wire::TeamColour> team;  // the team the decision favours
-  std::string detail;  // e.g. "blue/2 touched the ball in its defense area"
+  std::string detail;                    // e.g. "blue/2 touched the ball in its defense area"
 };
 
 class Referee {
  public:
-  Referee(const RefereeConfig& config, const wire::FieldGeometry& field, wire::TickRate rate);
+  // `ball_radius_m` is the simulated ball's (BallConfig): a goal needs the whole ball over the
+  // line.
+  Referee(const RefereeConfig& config, const wire::FieldGeometry& field, wire::TickRate rate,
+          double ball_radius_m);
 
   // '1' and the first-half kickoff procedure.
   RefereeOutput start_match(wire::Time now);
@@ -118,10 +150,69 @@ class Referee {
   const std::vector<RefereeEvent>& events() const { return events_; }
 
  private:
-  // The implementation's own state and helpers live here (referee.cpp).
+  // What the referee restarts the game with once the stop after a decision is over.
+  enum class RestartKind { kKickoff, kDirectFreeKick, kPenalty };
+  struct PendingRestart {
+    RestartKind kind = RestartKind::kKickoff;
+    wire::TeamColour team = wire::TeamColour::kYellow;  // the team that takes it
+    wire::Vec2 spot_m;                                  // where the ball waits
+    wire::Time at;                                      // when the command is issued
+    std::string reason;                                 // for the event detail
+  };
+  struct WallSegment {
+    wire::Vec2 a, b;
+  };
+
+  // Output and log.
+  void issue(wire::RefereeCommand command, RefereeOutput& out);
+  void record(wire::Time time, std::string kind, std::optional<wire::TeamColour> team,
+              std::string detail);
+  void place_on_spot(wire::Vec2 spot_m, RefereeOutput& out);
+
+  // Per-tick bookkeeping.
+  bool clock_runs() const;
+  void advance_clock(wire::Time now);
+  void track_touches(const std::vector<BallTouch>& touches);
+
+  // Judgements, each returns true when it changed the phase.
+  bool judge_time(wire::Time now, RefereeOutput& out);
+  bool judge_goal(const WorldTruth& truth, RefereeOutput& out);
+  bool judge_defense_foul(const WorldTruth& truth, RefereeOutput& out);
+  bool judge_stuck(const WorldTruth& truth, RefereeOutput& out);
+  void judge_restart_taken(const WorldTruth& truth, RefereeOutput& out);
+  void judge_placement(const WorldTruth& truth, RefereeOutput& out);
+  void judge_break(wire::Time now, RefereeOutput& out);
+  void issue_due_restart(wire::Time now, RefereeOutput& out);
+
+  // Phase changes.
+  void stop_for(PendingRestart restart, RefereeOutput& out);
+  void start_kickoff_procedure(wire::TeamColour team, std::string reason, wire::Time now,
+                               RefereeOutput& out);
+  void start_first_half(wire::Time now, RefereeOutput& out);
+  void start_half_time(wire::Time now, RefereeOutput& out);
+  void start_second_half(wire::Time now, RefereeOutput& out);
+  void end_match(wire::Time now, RefereeOutput& out);
+  void prepare(GamePhase phase, wire::TeamColour team, wire::Vec2 spot_m, wire::Time now);
+  void enter_restart_ready(std::optional<wire::Vec2> spot_m, wire::Time now);
+  void enter_running();
+  void apply_operator(wire::RefereeCommand command, wire::Time now, RefereeOutput& out);
+
+  // Geometry and placement checks.
+  int goalie_id(wire::TeamColour t) const;
+  wire::TeamColour defender_of(int goal_sign) const;
+  double wall_distance(wire::Vec2 p) const;
+  bool near_wall(wire::Vec2 p) const;
+  int robots_near(const WorldTruth& truth, wire::Vec2 p) const;
+  wire::Vec2 free_kick_spot(wire::Vec2 p) const;
+  wire::Vec2 outside_defense_area(wire::Vec2 p, int sign) const;
+  wire::TeamColour free_kick_team(wire::Vec2 ball_m) const;
+  bool robots_placed_for_kickoff(const WorldTruth& truth) const;
+  bool robots_placed_for_penalty(const WorldTruth& truth) const;
+
   RefereeConfig config_;
   wire::FieldGeometry field_;
   wire::TickRate rate_;
+  double ball_radius_m_;
   GamePhase phase_ = GamePhase::kPreMatch;
   Score score_;
   int half_ = 1;
@@ -130,6 +221,17 @@ class Referee {
   std::optional<wire::TeamColour> last_touch_;
   std::int64_t half_ticks_ = 0;
   std::vector<RefereeEvent> events_;
+
+  std::vector<WallSegment> walls_;  // inner faces of the walls and goal boxes
+  std::optional<PendingRestart> pending_;
+  wire::TeamColour restart_team_ = wire::TeamColour::kYellow;  // of the restart in progress
+  std::optional<wire::Vec2> restart_spot_m_;  // where the ball waits; unknown until seen
+  wire::Time phase_since_;                    // start of a preparation, ready wait or break
+  wire::Time last_update_;
+  std::optional<wire::Vec2> ball_m_;  // the ball at the last update, or where it was put
+  std::optional<BallTouch> last_toucher_;
+  std::optional<wire::Vec2> stuck_ref_m_;
+  wire::Time stuck_since_;
 };
 
 }  // namespace sim

@@ -17,7 +17,9 @@ wire::Vec2 clamp_norm(wire::Vec2 v, double max_norm) {
   return n > max_norm ? v * (max_norm / n) : v;
 }
 
-double clamp_abs(double v, double max_abs) { return std::clamp(v, -max_abs, max_abs); }
+double clamp_abs(double v, double max_abs) {
+  return std::clamp(v, -max_abs, max_abs);
+}
 
 }  // namespace
 
@@ -164,7 +166,8 @@ bool Robot::dribble(Ball& ball, double dt_s) {
   const wire::Vec2 local = to_robot_frame(ball_pos);
   const wire::Vec2 rest_local{config_.front_distance_m + bc.radius_m, local.y};
   const wire::Vec2 rest = from_b2(body_->GetWorldPoint(to_b2(rest_local)));
-  const wire::Vec2 target_vel = point_velocity(rest) + (rest - ball_pos) / config_.dribbler_hold_time_s;
+  const wire::Vec2 target_vel =
+      point_velocity(rest) + (rest - ball_pos) / config_.dribbler_hold_time_s;
   const wire::Vec2 ball_vel = from_b2(ball.body().GetLinearVelocity());
   const wire::Vec2 accel =
       clamp_norm((target_vel - ball_vel) / dt_s, config_.dribbler_max_force_n / bc.mass_kg);

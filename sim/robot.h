@@ -22,22 +22,22 @@
 namespace sim {
 
 struct RobotConfig {
-  double radius_m = 0.09;          // 180 mm diameter (paper, Fig. 3)
-  double height_m = 0.15;          // 150 mm tall (paper, Fig. 3)
+  double radius_m = 0.09;           // 180 mm diameter (paper, Fig. 3)
+  double height_m = 0.15;           // 150 mm tall (paper, Fig. 3)
   double front_distance_m = 0.075;  // centre to the flat front (kicker plate, dribbler bar)
-  double mass_kg = 2.5;            // a 2004 omni robot with batteries (CMDragons: 2-3 kg)
-  double max_speed_mps = 2.0;      // paper, section 2.1
-  double max_accel_mps2 = 3.0;     // DESIGN.md section 7
+  double mass_kg = 2.5;             // a 2004 omni robot with batteries (CMDragons: 2-3 kg)
+  double max_speed_mps = 2.0;       // paper, section 2.1
+  double max_accel_mps2 = 3.0;      // DESIGN.md section 7
   double max_omega_radps = 10.0;
-  double max_alpha_radps2 = 40.0;  // angular acceleration of the servo
-  double kick_speed_max_mps = 4.0;  // kicks are 3.5-4 m/s (paper, section 2.2.4)
-  double kick_recharge_s = 0.5;     // capacitor recharge between kicks
-  double kick_reach_m = 0.006;      // gap between ball and plate within which a kick connects
+  double max_alpha_radps2 = 40.0;      // angular acceleration of the servo
+  double kick_speed_max_mps = 4.0;     // kicks are 3.5-4 m/s (paper, section 2.2.4)
+  double kick_recharge_s = 0.5;        // capacitor recharge between kicks
+  double kick_reach_m = 0.006;         // gap between ball and plate within which a kick connects
   double dribbler_max_force_n = 0.25;  // bounded hold: about 5.4 m/s^2 on the 46 g ball
-  double dribbler_reach_m = 0.012;  // gap within which the spinning bar grips the ball
+  double dribbler_reach_m = 0.012;     // gap within which the spinning bar grips the ball
   double dribbler_hold_time_s = 0.05;  // time constant that pulls the ball onto the bar
-  double watchdog_s = 0.1;          // stop when the last command is older than this
-  double friction = 0.3;            // Coulomb friction of the robot's contacts
+  double watchdog_s = 0.1;             // stop when the last command is older than this
+  double friction = 0.3;               // Coulomb friction of the robot's contacts
   bool operator==(const RobotConfig&) const = default;
 
   // Half the width of the flat front (the chord of the body circle).

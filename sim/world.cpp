@@ -17,10 +17,9 @@ World::World(const WorldConfig& config, std::uint64_t match_seed)
     : config_(config),
       physics_(config.physics, config.field),
       ball_(physics_, config.ball),
-      radios_{Radio(config.radio, physics_.rate(),
-                    wire::RandomStream(match_seed, "yellow/radio")),
+      radios_{Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "yellow/radio")),
               Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "blue/radio"))},
-      referee_(config.referee, config.field, physics_.rate()),
+      referee_(config.referee, config.field, physics_.rate(), config.ball.radius_m),
       referee_latency_ticks_(physics_.rate().ticks(config.referee.latency_s)) {}
 
 std::int64_t World::camera_period_ticks() const {
@@ -47,7 +46,9 @@ void World::place_robot(wire::TeamColour team, int id, wire::Vec2 pos_m, double 
   std::sort(robots_.begin(), robots_.end(), robot_order);
 }
 
-void World::place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps) { ball_.place(pos_m, vel_mps); }
+void World::place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps) {
+  ball_.place(pos_m, vel_mps);
+}
 
 void World::send_radio(wire::TeamColour team, const std::vector<wire::RadioPacket>& packets) {
   radios_[wire::index(team)].send(packets, now_);
@@ -57,21 +58,25 @@ void World::inject_referee(wire::RefereeCommand command) {
   apply(referee_.inject(command, now_));
 }
 
-void World::start_match() { apply(referee_.start_match(now_)); }
+void World::start_match() {
+  apply(referee_.start_match(now_));
+}
 
-void World::start_running() { referee_.start_running(now_); }
+void World::start_running() {
+  referee_.start_running(now_);
+}
 
 TickEvents World::step() {
-  deliver_radio();                 // packets whose latency has passed reach their robots
-  drive_robots();                  // on-board servos set force and torque (watchdog)
-  const bool held = handle_ball(); // kickers and dribblers act on the ball
+  deliver_radio();                  // packets whose latency has passed reach their robots
+  drive_robots();                   // on-board servos set force and torque (watchdog)
+  const bool held = handle_ball();  // kickers and dribblers act on the ball
   ball_.before_step();
-  physics_.step();                 // Box2D: contacts, bounces, integration
+  physics_.step();                          // Box2D: contacts, bounces, integration
   ball_.after_step(physics_.dt_s(), held);  // two-phase carpet friction
   now_ = now_ + 1;
-  collect_touches();               // who touched the ball during this tick
-  run_referee();                   // goals, fouls, restarts, time; may place the ball
-  return deliver_referee();        // RefBox characters whose latency has passed
+  collect_touches();         // who touched the ball during this tick
+  run_referee();             // goals, fouls, restarts, time; may place the ball
+  return deliver_referee();  // RefBox characters whose latency has passed
 }
 
 void World::deliver_radio() {

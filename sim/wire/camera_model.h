@@ -64,7 +64,7 @@ struct CameraModel {
   double focal_px = 580.0;
   double cx_px = 320.0;  // principal point
   double cy_px = 240.0;
-  double k1 = -0.06;     // barrel distortion of a wide lens
+  double k1 = -0.06;  // barrel distortion of a wide lens
 
   bool operator==(const CameraModel&) const = default;
 
@@ -79,8 +79,10 @@ struct CameraModel {
   Vec3 to_camera(Vec3 world) const { return rotation() * (world - position_m); }
 
   // The pixel where a world point appears, or nothing when it is behind the camera.
-  std::optional<PixelPoint> project(Vec3 world) const {
-    const Vec3 c = to_camera(world);
+  std::optional<PixelPoint> project(Vec3 world) const { return project(world, rotation()); }
+  // The same with the rotation computed once by the caller (for per-pixel loops).
+  std::optional<PixelPoint> project(Vec3 world, const Mat3& rot) const {
+    const Vec3 c = rot * (world - position_m);
     if (c.z <= 1e-9) return std::nullopt;
     const double x = c.x / c.z, y = c.y / c.z;
     const double s = 1.0 + k1 * (x * x + y * y);
@@ -89,9 +91,13 @@ struct CameraModel {
 
   // The world point at height `z_m` seen at a pixel, or nothing when the ray misses that plane.
   std::optional<Vec2> unproject(PixelPoint p, double z_m) const {
+    return unproject(p, z_m, rotation().transposed());
+  }
+  // The same with the camera-to-world rotation computed once by the caller.
+  std::optional<Vec2> unproject(PixelPoint p, double z_m, const Mat3& rot_to_world) const {
     const auto n = undistort((p.u - cx_px) / focal_px, (p.v - cy_px) / focal_px);
     if (!n) return std::nullopt;
-    const Vec3 ray = rotation().transposed() * Vec3{n->x, n->y, 1.0};
+    const Vec3 ray = rot_to_world * Vec3{n->x, n->y, 1.0};
     if (std::abs(ray.z) < 1e-12) return std::nullopt;
     const double t = (z_m - position_m.z) / ray.z;
     if (t <= 0) return std::nullopt;

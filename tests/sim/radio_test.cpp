@@ -9,7 +9,9 @@
 namespace sim {
 namespace {
 
-wire::RadioPacket packet(int id) { return {.robot_id = id, .vx_mps = 0.1 * id}; }
+wire::RadioPacket packet(int id) {
+  return {.robot_id = id, .vx_mps = 0.1 * id};
+}
 
 TEST(RadioTest, DeliversEachPacketExactlyLatencyTicksAfterSending) {
   RadioConfig config{.latency_s = 0.015, .loss_rate = 0.0};

@@ -145,13 +145,15 @@ TEST_F(RobotTest, DribblerKeepsTheBallWhileDrivingAtOneMetrePerSecond) {
   wire::RadioPacket carry = velocity(1.0, 0.0, 0.0);
   carry.dribble = true;
   double worst_gap = 0.0;
-  testing::drive_for(world, kYellow, carry, 1.5,
-                     [&](const World& w) { worst_gap = std::max(worst_gap, ball_gap_to_front(w)); });
+  testing::drive_for(world, kYellow, carry, 1.5, [&](const World& w) {
+    worst_gap = std::max(worst_gap, ball_gap_to_front(w));
+  });
   // Then brake to a stop with the dribbler still on.
   wire::RadioPacket brake = velocity(0.0, 0.0, 0.0);
   brake.dribble = true;
-  testing::drive_for(world, kYellow, brake, 0.8,
-                     [&](const World& w) { worst_gap = std::max(worst_gap, ball_gap_to_front(w)); });
+  testing::drive_for(world, kYellow, brake, 0.8, [&](const World& w) {
+    worst_gap = std::max(worst_gap, ball_gap_to_front(w));
+  });
   EXPECT_LT(worst_gap, config.robot.dribbler_reach_m);
   EXPECT_TRUE(world.robot(kYellow, 0)->ball_on_front(world.ball(), config.robot.dribbler_reach_m));
   EXPECT_GT(world.truth().ball.pos_m.x, 0.2);  // it travelled with the robot

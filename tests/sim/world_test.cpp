@@ -16,8 +16,8 @@ using wire::Vec2;
 
 bool inside_walls_or_goal(const wire::FieldGeometry& f, Vec2 p) {
   const bool in_field = std::abs(p.x) <= f.half_length() && std::abs(p.y) <= f.half_width();
-  const bool in_goal = std::abs(p.x) <= f.half_length() + f.goal_depth_m &&
-                       std::abs(p.y) <= f.goal_width_m / 2;
+  const bool in_goal =
+      std::abs(p.x) <= f.half_length() + f.goal_depth_m && std::abs(p.y) <= f.goal_width_m / 2;
   return in_field || in_goal;
 }
 
@@ -44,6 +44,7 @@ TEST(WorldTest, BallInTheGoalStopsAgainstTheBackWall) {
   World world(config, 3);
   world.place_ball({1.0, 0.1}, {3.0, 0.0});
   world.start_running();
+  world.inject_referee(wire::RefereeCommand::kStop);  // no goal: the referee would take the ball
   double max_x = 0.0;
   for (int i = 0; i < world.rate().ticks(1.0); ++i) {
     world.step();
@@ -88,8 +89,11 @@ std::vector<WorldTruth> play(std::uint64_t seed, double loss) {
         std::vector<wire::RadioPacket> packets;
         for (int id = 0; id < 5; ++id) {
           const bool yellow = team == TeamColour::kYellow;
-          packets.push_back({.robot_id = id, .vx_mps = 1.5, .omega_radps = yellow ? 1.0 : -1.0,
-                             .kick_speed_mps = 3.5, .dribble = id % 2 == 0});
+          packets.push_back({.robot_id = id,
+                             .vx_mps = 1.5,
+                             .omega_radps = yellow ? 1.0 : -1.0,
+                             .kick_speed_mps = 3.5,
+                             .dribble = id % 2 == 0});
         }
         world.send_radio(team, packets);
       }
