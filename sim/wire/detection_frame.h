@@ -20,20 +20,20 @@ struct BallDetection {
 };
 
 struct RobotDetection {
-  std::optional<int> id;              // own robots only
+  std::optional<int> id;  // own robots only
   Vec2 pos_m;
-  std::optional<double> theta_rad;    // own robots only
-  double confidence = 1.0;            // 0..1
-  double fit_error = 0.0;             // pattern fit residual (metres), own robots only
+  std::optional<double> theta_rad;  // own robots only
+  double confidence = 1.0;          // 0..1
+  double fit_error = 0.0;           // pattern fit residual (metres), own robots only
   bool operator==(const RobotDetection&) const = default;
 };
 
 struct DetectionFrame {
   Time capture_time;
   std::int64_t sequence = 0;
-  std::vector<BallDetection> balls;        // best first
-  std::vector<RobotDetection> own;         // identified robots of the team, by id
-  std::vector<RobotDetection> opponents;   // centre markers of the other colour
+  std::vector<BallDetection> balls;       // best first
+  std::vector<RobotDetection> own;        // identified robots of the team, by id
+  std::vector<RobotDetection> opponents;  // centre markers of the other colour
   bool operator==(const DetectionFrame&) const = default;
 };
 

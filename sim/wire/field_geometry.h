@@ -12,18 +12,18 @@
 namespace sim::wire {
 
 struct FieldGeometry {
-  double length_m = 2.8;              // goal line to goal line, inside the walls
-  double width_m = 2.3;               // side wall to side wall
-  double goal_width_m = 0.7;          // between the posts
-  double goal_depth_m = 0.18;         // goal line to the goal's back wall
+  double length_m = 2.8;       // goal line to goal line, inside the walls
+  double width_m = 2.3;        // side wall to side wall
+  double goal_width_m = 0.7;   // between the posts
+  double goal_depth_m = 0.18;  // goal line to the goal's back wall
   double goal_wall_thickness_m = 0.02;
   double wall_thickness_m = 0.05;
-  double wall_height_m = 0.1;         // for the camera renderer
+  double wall_height_m = 0.1;  // for the camera renderer
   double goal_height_m = 0.16;
   double line_width_m = 0.01;
   double centre_circle_radius_m = 0.25;
-  double defense_area_depth_m = 0.25;  // from the goal line into the field
-  double defense_area_width_m = 1.0;   // along y, centred on the goal
+  double defense_area_depth_m = 0.25;     // from the goal line into the field
+  double defense_area_width_m = 1.0;      // along y, centred on the goal
   double penalty_mark_distance_m = 0.45;  // from the goal line
 
   bool operator==(const FieldGeometry&) const = default;
@@ -41,8 +41,7 @@ struct FieldGeometry {
   // Inside the defense area in front of the goal at x = sign * length/2.
   bool in_defense_area(Vec2 p, int sign) const {
     const double depth = half_length() - sign * p.x;  // distance in front of the goal line
-    return depth >= 0 && depth <= defense_area_depth_m &&
-           std::abs(p.y) <= defense_area_width_m / 2;
+    return depth >= 0 && depth <= defense_area_depth_m && std::abs(p.y) <= defense_area_width_m / 2;
   }
 };
 

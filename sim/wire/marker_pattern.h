@@ -13,7 +13,7 @@
 namespace sim::wire {
 
 struct MarkerSlot {
-  Vec2 offset_m;          // in the robot frame: x forward through the kicker, y to the left
+  Vec2 offset_m;  // in the robot frame: x forward through the kicker, y to the left
   double radius_m = 0.01;
   bool operator==(const MarkerSlot&) const = default;
 };

@@ -11,16 +11,16 @@
 namespace sim::wire {
 
 enum class Paint : unsigned char {
-  kCarpet,      // green field carpet
-  kWhite,       // lines and walls
-  kOrange,      // the ball
-  kBlack,       // robot tops and sides
-  kYellow,      // a team's centre marker
-  kBlue,        // the other team's centre marker
-  kPink,        // identification markers
+  kCarpet,  // green field carpet
+  kWhite,   // lines and walls
+  kOrange,  // the ball
+  kBlack,   // robot tops and sides
+  kYellow,  // a team's centre marker
+  kBlue,    // the other team's centre marker
+  kPink,    // identification markers
   kLightGreen,
   kCyan,
-  kFloor,       // grey floor outside the walls
+  kFloor,  // grey floor outside the walls
 };
 
 inline constexpr int kPaintCount = 10;
@@ -28,7 +28,9 @@ inline constexpr int kPaintCount = 10;
 inline constexpr std::array<std::string_view, kPaintCount> kPaintNames = {
     "carpet", "white", "orange", "black", "yellow", "blue", "pink", "light_green", "cyan", "floor"};
 
-constexpr std::string_view to_string(Paint p) { return kPaintNames[static_cast<int>(p)]; }
+constexpr std::string_view to_string(Paint p) {
+  return kPaintNames[static_cast<int>(p)];
+}
 
 constexpr std::optional<Paint> paint_from_string(std::string_view s) {
   for (int i = 0; i < kPaintCount; ++i) {

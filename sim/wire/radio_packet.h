@@ -7,9 +7,9 @@ namespace sim::wire {
 
 struct RadioPacket {
   int robot_id = 0;
-  double vx_mps = 0.0;        // forward, robot frame
-  double vy_mps = 0.0;        // to the robot's left
-  double omega_radps = 0.0;   // counter-clockwise
+  double vx_mps = 0.0;          // forward, robot frame
+  double vy_mps = 0.0;          // to the robot's left
+  double omega_radps = 0.0;     // counter-clockwise
   double kick_speed_mps = 0.0;  // 0: no kick; otherwise kick when the ball is on the plate
   bool dribble = false;
 

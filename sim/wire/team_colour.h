@@ -15,6 +15,8 @@ constexpr TeamColour opponent(TeamColour c) {
 constexpr std::string_view to_string(TeamColour c) {
   return c == TeamColour::kYellow ? "yellow" : "blue";
 }
-constexpr int index(TeamColour c) { return c == TeamColour::kYellow ? 0 : 1; }
+constexpr int index(TeamColour c) {
+  return c == TeamColour::kYellow ? 0 : 1;
+}
 
 }  // namespace sim::wire

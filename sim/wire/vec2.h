@@ -16,11 +16,20 @@ struct Vec2 {
   Vec2 operator*(double s) const { return {x * s, y * s}; }
   Vec2 operator/(double s) const { return {x / s, y / s}; }
   Vec2 operator-() const { return {-x, -y}; }
-  Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-  Vec2& operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
+  Vec2& operator+=(Vec2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  Vec2& operator-=(Vec2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
   double dot(Vec2 o) const { return x * o.x + y * o.y; }
   double cross(Vec2 o) const { return x * o.y - y * o.x; }
-  double norm() const { return std::hypot(x, y); }
+  // sqrt rather than std::hypot: no overflow is possible at field scale, and hypot is slow.
+  double norm() const { return std::sqrt(x * x + y * y); }
   double squared_norm() const { return x * x + y * y; }
   // Rotated counter-clockwise by `angle_rad`.
   Vec2 rotated(double angle_rad) const {
@@ -29,6 +38,8 @@ struct Vec2 {
   }
 };
 
-inline Vec2 operator*(double s, Vec2 v) { return v * s; }
+inline Vec2 operator*(double s, Vec2 v) {
+  return v * s;
+}
 
 }  // namespace sim::wire
