@@ -1,0 +1,97 @@
+// One team's overhead camera (paper, section 2.2.1): renders a 640 x 480 UYVY frame of the
+// ground truth as the camera would see it, through the team's pinhole-with-distortion model.
+//
+// What is drawn: the green carpet with its white lines, the walls (tops and inner faces) and
+// goal boxes, the grey floor beyond; the orange ball, shaded and smeared over the exposure
+// when it moves; each robot as a black cylinder (top at its true height, sides visible off
+// axis) with its team's centre marker and identification markers, and its dribbler housing.
+// Robots are drawn over the ball, so a ball under a robot's edge or on a dribbler is hidden,
+// as it was from a real overhead camera.
+//
+// Realism, all from the team's own camera random stream: per-pixel sensor noise, a fixed
+// illumination fall-off toward the corners, a per-frame brightness jitter, and dropped frames.
+// Speed: the static scene is rendered once (4x4 supersampled) into a cached background; each
+// frame adds noise from a precomputed Gaussian tile at a random offset (no per-pixel draw) and
+// draws only the moving objects, with analytic anti-aliasing at their edges.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "sim/ball.h"
+#include "sim/camera_config.h"
+#include "sim/robot.h"
+#include "sim/truth.h"
+#include "sim/wire/camera_frame.h"
+#include "sim/wire/field_geometry.h"
+#include "sim/wire/random_stream.h"
+
+namespace sim {
+
+struct CameraStats {
+  std::int64_t captured = 0;
+  std::int64_t dropped = 0;
+};
+
+class Camera {
+ public:
+  Camera(const CameraConfig& config, const wire::FieldGeometry& field, const RobotConfig& robot,
+         const BallConfig& ball, wire::TeamColour team, wire::RandomStream stream);
+
+  const wire::CameraModel& model() const { return model_; }
+  const CameraStats& stats() const { return stats_; }
+
+  // A frame captured now, or nothing when this frame is dropped. `frame` is reused.
+  bool capture(const WorldTruth& truth, std::int64_t sequence, wire::CameraFrame& frame);
+  // Renders without the drop decision (for tools that must show a given instant).
+  void render(const WorldTruth& truth, wire::CameraFrame& frame);
+  // The clean static scene (no noise), e.g. for calibration tests.
+  const std::vector<std::uint8_t>& background() const { return background_; }
+
+ private:
+  // A robot's top as seen from straight above, in its own frame, pre-filtered to the pixel
+  // footprint so that sampling it at a pixel centre gives that pixel's coverage.
+  struct Sprite {
+    int size = 0;            // texels per side
+    double texel_m = 0.003;  // half a pixel footprint: the sprite is already filtered
+    double half_extent_m = 0;
+    std::vector<std::uint8_t> texels;  // premultiplied (alpha Y, alpha U, alpha V, 255 alpha)
+  };
+  const Sprite& sprite(wire::TeamColour team, int id);
+  Sprite build_sprite(wire::TeamColour team, int id) const;
+  void build_background();
+  void build_gain();
+  void build_noise();
+  wire::Paint static_paint(double u, double v, const wire::Mat3& to_world) const;
+  Yuv supersampled(int u, int v, const wire::Mat3& to_world) const;
+  void add_noise(wire::CameraFrame& frame);
+  int noise_at(size_t byte) const;  // the signed noise of a byte of this frame
+  void draw_ball(const WorldTruth& truth, wire::CameraFrame& frame);
+  void draw_robot(const RobotTruth& robot, wire::CameraFrame& frame);
+  // A pixel's colour over the scene and its coverage (0: leaves the pixel as it is).
+  struct Cover {
+    double y = 0, u = 128, v = 128, alpha = 0;
+  };
+  // Blends the two pixels of one UYVY pair (u0 even) over the frame, with sensor noise.
+  void blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0, const Cover& c1);
+
+  CameraConfig config_;
+  wire::FieldGeometry field_;
+  RobotConfig robot_;
+  BallConfig ball_;
+  wire::TeamColour team_;
+  wire::CameraModel model_;
+  wire::RandomStream stream_;
+  std::vector<std::uint8_t> background_;  // clean UYVY of the static scene
+  std::vector<float> gain_;               // illumination gain per pixel
+  std::vector<std::uint8_t> noise_pos_;   // Gaussian tile, longer than a frame, split into
+  std::vector<std::uint8_t> noise_neg_;   // its positive and negative parts for saturating adds
+  std::vector<std::optional<Sprite>> sprites_;  // by team and id, built on first use
+  double nominal_metres_per_px_ = 0.006;
+  int noise_offset_ = 0;
+  int jitter_ = 0;
+  CameraStats stats_;
+};
+
+}  // namespace sim
