@@ -116,10 +116,10 @@ void Camera::build_gain() {
 }
 
 // What the camera sees along the ray through image point (u, v) when nothing moves.
-wire::Paint Camera::static_paint(double u, double v, const wire::Mat3& to_world) const {
+Camera::Surface Camera::static_paint(double u, double v, const wire::Mat3& to_world) const {
   const auto top = model_.unproject({u, v}, field_.wall_height_m, to_world);
   const auto ground = model_.unproject({u, v}, 0.0, to_world);
-  if (!top || !ground) return wire::Paint::kFloor;
+  if (!top || !ground) return Surface::kFloor;
   const double hl = field_.half_length(), hw = field_.half_width();
   const double gw = field_.goal_width_m / 2, gd = field_.goal_depth_m;
   auto in_play_area = [&](wire::Vec2 p) {
@@ -137,9 +137,9 @@ wire::Paint Camera::static_paint(double u, double v, const wire::Mat3& to_world)
     const bool goal_back = ax >= hl + gd && ax <= hl + gd + gt && ay <= gw + gt;
     return side || end || goal_side || goal_back;
   };
-  if (in_walls(*top)) return wire::Paint::kWhite;                                // a wall's top
-  if (in_play_area(*top) && !in_play_area(*ground)) return wire::Paint::kWhite;  // inner face
-  if (!in_play_area(*ground)) return wire::Paint::kFloor;
+  if (in_walls(*top)) return Surface::kWallTop;
+  if (in_play_area(*top) && !in_play_area(*ground)) return Surface::kWallFace;  // inner face
+  if (!in_play_area(*ground)) return Surface::kFloor;
   const wire::Vec2 p = *ground;
   const double lw = field_.line_width_m / 2;
   const double ax = std::abs(p.x), ay = std::abs(p.y);
@@ -150,8 +150,28 @@ wire::Paint Camera::static_paint(double u, double v, const wire::Mat3& to_world)
   const double dd = field_.defense_area_depth_m, dw = field_.defense_area_width_m / 2;
   const bool defense = (std::abs(ax - (hl - dd)) <= lw && ay <= dw + lw) ||
                        (std::abs(ay - dw) <= lw && ax >= hl - dd - lw && ax <= hl);
-  if (ax <= hl && (boundary || centre_line || circle || defense)) return wire::Paint::kWhite;
-  return wire::Paint::kCarpet;
+  if (ax <= hl && (boundary || centre_line || circle || defense)) return Surface::kLine;
+  return Surface::kCarpet;
+}
+
+// Vertical wall faces are lit from above at a grazing angle and look darker than the tops.
+Yuv Camera::surface_colour(Surface s) const {
+  auto paint = [&](wire::Paint p) { return config_.paints[static_cast<int>(p)]; };
+  switch (s) {
+    case Surface::kCarpet:
+      return paint(wire::Paint::kCarpet);
+    case Surface::kLine:
+    case Surface::kWallTop:
+      return paint(wire::Paint::kWhite);
+    case Surface::kWallFace: {
+      Yuv c = paint(wire::Paint::kWhite);
+      c.y = static_cast<int>(c.y * kWallFaceShade + 0.5);
+      return c;
+    }
+    case Surface::kFloor:
+      return paint(wire::Paint::kFloor);
+  }
+  return paint(wire::Paint::kFloor);
 }
 
 // The mean colour of a pixel over kSupersample^2 rays (Y without the illumination gain).
@@ -159,8 +179,8 @@ Yuv Camera::supersampled(int u, int v, const wire::Mat3& to_world) const {
   double y = 0, cu = 0, cv = 0;
   for (int sy = 0; sy < kSupersample; ++sy) {
     for (int sx = 0; sx < kSupersample; ++sx) {
-      const Yuv c = config_.paints[static_cast<int>(
-          static_paint(u + (sx + 0.5) / kSupersample, v + (sy + 0.5) / kSupersample, to_world))];
+      const Yuv c = surface_colour(
+          static_paint(u + (sx + 0.5) / kSupersample, v + (sy + 0.5) / kSupersample, to_world));
       y += c.y, cu += c.u, cv += c.v;
     }
   }
@@ -176,7 +196,7 @@ Yuv Camera::supersampled(int u, int v, const wire::Mat3& to_world) const {
 void Camera::build_background() {
   const int w = model_.width_px, h = model_.height_px;
   const wire::Mat3 to_world = model_.rotation().transposed();
-  std::vector<wire::Paint> centre(static_cast<size_t>(w) * h);
+  std::vector<Surface> centre(static_cast<size_t>(w) * h);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u)
       centre[static_cast<size_t>(v) * w + u] = static_paint(u + 0.5, v + 0.5, to_world);
@@ -187,12 +207,12 @@ void Camera::build_background() {
   std::vector<Yuv> colour(centre.size());
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      const wire::Paint p = at(u, v);
+      const Surface p = at(u, v);
       bool edge = false;
       for (int dv = -1; dv <= 1 && !edge; ++dv)
         for (int du = -1; du <= 1 && !edge; ++du) edge = at(u + du, v + dv) != p;
       colour[static_cast<size_t>(v) * w + u] =
-          edge ? supersampled(u, v, to_world) : config_.paints[static_cast<int>(p)];
+          edge ? supersampled(u, v, to_world) : surface_colour(p);
     }
   }
   background_.assign(static_cast<size_t>(w) * h * 2, 0);

@@ -63,7 +63,9 @@ class Camera {
   void build_background();
   void build_gain();
   void build_noise();
-  wire::Paint static_paint(double u, double v, const wire::Mat3& to_world) const;
+  enum class Surface { kCarpet, kLine, kWallTop, kWallFace, kFloor };
+  Surface static_paint(double u, double v, const wire::Mat3& to_world) const;
+  Yuv surface_colour(Surface s) const;
   Yuv supersampled(int u, int v, const wire::Mat3& to_world) const;
   void add_noise(wire::CameraFrame& frame);
   int noise_at(size_t byte) const;  // the signed noise of a byte of this frame
