@@ -13,6 +13,7 @@ namespace sim {
 namespace {
 
 constexpr int kSupersample = 4;          // background samples per pixel side
+constexpr double kWallFaceShade = 0.75;  // luminance of a vertical wall face relative to a top
 constexpr int kNoisePadBytes = 1 << 16;  // room for the random offset of the noise tile
 
 // The local affine map between a horizontal plane near `centre` and the image: pixel offsets
