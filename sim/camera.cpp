@@ -127,12 +127,12 @@ Camera::Surface Camera::static_paint(double u, double v, const wire::Mat3& to_wo
     return (std::abs(p.x) <= hl && std::abs(p.y) <= hw) ||
            (std::abs(p.x) <= hl + gd && std::abs(p.y) <= gw);
   };
-  // The wall footprints, as in sim/physics.cpp: side walls along the whole length, end walls
+  // The wall footprints, as in sim/physics.cpp: side walls between the corners, end walls
   // beside the goal mouths, and each goal's side and back walls.
   auto in_walls = [&](wire::Vec2 p) {
     const double t = field_.wall_thickness_m, gt = field_.goal_wall_thickness_m;
     const double ax = std::abs(p.x), ay = std::abs(p.y);
-    const bool side = ay >= hw && ay <= hw + t && ax <= hl + gd + gt + t;
+    const bool side = ay >= hw && ay <= hw + t && ax <= hl + t;
     const bool end = ax >= hl && ax <= hl + t && ay >= gw && ay <= hw;
     const bool goal_side = ax >= hl && ax <= hl + gd + gt && ay >= gw && ay <= gw + gt;
     const bool goal_back = ax >= hl + gd && ax <= hl + gd + gt && ay <= gw + gt;

@@ -27,8 +27,8 @@ void Physics::add_wall_box(wire::Vec2 centre_m, wire::Vec2 half_extent_m) {
   walls_->CreateFixture(&def);
 }
 
-// Side walls run the full length; end walls leave the goal mouth open, and each goal is a box
-// of a back wall and two side walls behind the goal line.
+// Side walls run between the corners; end walls leave the goal mouth open, and each goal is a
+// box of a back wall and two side walls behind the goal line.
 void Physics::build_walls(const wire::FieldGeometry& f) {
   b2BodyDef def;
   def.type = b2_staticBody;
@@ -36,9 +36,8 @@ void Physics::build_walls(const wire::FieldGeometry& f) {
 
   const double hl = f.half_length(), hw = f.half_width(), t = f.wall_thickness_m;
   const double gw = f.goal_width_m / 2, gd = f.goal_depth_m, gt = f.goal_wall_thickness_m;
-  const double outer_length = hl + gd + gt;
   for (int sign : {-1, 1}) {
-    add_wall_box({0.0, sign * (hw + t / 2)}, {outer_length + t, t / 2});  // side wall
+    add_wall_box({0.0, sign * (hw + t / 2)}, {hl + t, t / 2});  // side wall, corner to corner
     const double end_half = (hw - gw) / 2;  // each end wall segment beside the goal mouth
     for (int side : {-1, 1}) {
       add_wall_box({sign * (hl + t / 2), side * (gw + end_half)}, {t / 2, end_half});
