@@ -17,7 +17,7 @@ function(stp_arena_test_suite part)
 endfunction()
 
 stp_arena_test_suite(sim sim)
-stp_arena_test_suite(stp stp)
+stp_arena_test_suite(stp stp sim)  # sim renders frames and ground truth for the tests
 stp_arena_test_suite(arena arena)
 
 if(STP_ARENA_BENCHMARKS)

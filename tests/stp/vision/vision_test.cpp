@@ -1,0 +1,113 @@
+// The whole vision of a team (stp/vision/vision.cpp) on frames rendered by the simulator's
+// camera: every visible object is found where it is, own robots with the right ids and
+// headings, opponents without, and a ball hidden on a dribbler is not reported.
+#include "stp/vision/vision.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/camera.h"
+#include "sim/world.h"
+#include "stp/team_frame.h"
+
+namespace stp::vision {
+namespace {
+
+using sim::wire::TeamColour;
+using sim::wire::Vec2;
+
+class VisionTest : public ::testing::TestWithParam<TeamColour> {
+ protected:
+  TeamColour team() const { return GetParam(); }
+  sim::Camera camera(std::uint64_t seed = 3) const {
+    return sim::Camera(config.camera, config.field, config.robot, config.ball, team(),
+                       sim::wire::RandomStream(seed, "camera"));
+  }
+  // Five robots a side spread over the field, headings all around the circle.
+  sim::WorldTruth scene(Vec2 ball) const {
+    sim::WorldTruth t;
+    for (TeamColour c : sim::wire::kBothTeams) {
+      const double side = c == TeamColour::kYellow ? -1.0 : 1.0;
+      for (int id = 0; id < 5; ++id) {
+        t.robots.push_back({c,
+                            id,
+                            {side * (0.25 + 0.27 * id), -0.95 + 0.45 * id},
+                            -3.0 + 1.3 * id + (c == TeamColour::kBlue ? 0.4 : 0.0),
+                            {},
+                            0.0});
+      }
+    }
+    t.ball.pos_m = ball;
+    return t;
+  }
+  sim::WorldConfig config;
+};
+
+TEST_P(VisionTest, FindsEveryRobotAndTheBallWhereTheyAre) {
+  sim::Camera cam = camera();
+  Vision vision(VisionConfig{}, team(), cam.model());
+  const sim::WorldTruth truth = scene({0.1, 0.35});
+  sim::wire::CameraFrame frame;
+  cam.render(truth, frame);
+  const sim::wire::DetectionFrame d = vision.process(frame);
+
+  ASSERT_EQ(d.balls.size(), 1u);
+  EXPECT_LT((d.balls[0].pos_m - truth.ball.pos_m).norm(), 0.004);
+  ASSERT_EQ(d.own.size(), 5u);
+  ASSERT_EQ(d.opponents.size(), 5u);
+  for (const sim::RobotTruth& r : truth.robots) {
+    if (r.team == team()) {
+      const auto& seen = d.own[r.id];
+      ASSERT_EQ(seen.id, r.id);
+      EXPECT_LT((seen.pos_m - r.pos_m).norm(), 0.004) << r.id;
+      EXPECT_LT(std::abs(wrap_angle(*seen.theta_rad - r.theta_rad)), 2.0 * std::numbers::pi / 180)
+          << r.id;
+    } else {
+      const bool found = std::any_of(d.opponents.begin(), d.opponents.end(), [&](const auto& o) {
+        return (o.pos_m - r.pos_m).norm() < 0.005 && !o.id && !o.theta_rad;
+      });
+      EXPECT_TRUE(found) << "opponent " << r.id;
+    }
+  }
+}
+
+TEST_P(VisionTest, OwnIdsAreRightInNoisyFramesAtManyHeadings) {
+  sim::Camera cam = camera(11);
+  Vision vision(VisionConfig{}, team(), cam.model());
+  sim::wire::CameraFrame frame;
+  int correct = 0, total = 0;
+  for (int k = 0; k < 40; ++k) {
+    sim::WorldTruth truth = scene({-1.0, 1.0});
+    for (auto& r : truth.robots) r.theta_rad += 0.157 * k;
+    cam.render(truth, frame);
+    const auto d = vision.process(frame);
+    for (const auto& seen : d.own) {
+      ++total;
+      for (const auto& r : truth.robots) {
+        if (r.team == team() && (r.pos_m - seen.pos_m).norm() < 0.01 && r.id == seen.id) ++correct;
+      }
+    }
+  }
+  EXPECT_EQ(total, 200);
+  EXPECT_EQ(correct, total);
+}
+
+TEST_P(VisionTest, BallOnADribblerIsNotReported) {
+  sim::Camera cam = camera();
+  Vision vision(VisionConfig{}, team(), cam.model());
+  sim::WorldTruth truth = scene({0, 0});
+  const sim::RobotTruth& holder = truth.robots[2];
+  const double reach = config.robot.front_distance_m + config.ball.radius_m + 0.001;
+  truth.ball.pos_m = holder.pos_m + Vec2{reach, 0.0}.rotated(holder.theta_rad);
+  sim::wire::CameraFrame frame;
+  cam.render(truth, frame);
+  EXPECT_TRUE(vision.process(frame).balls.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(BothTeams, VisionTest,
+                         ::testing::Values(TeamColour::kYellow, TeamColour::kBlue));
+
+}  // namespace
+}  // namespace stp::vision
