@@ -12,5 +12,6 @@ add_library(sim STATIC
   referee.cpp
   world.cpp
   camera.cpp
+  detection_camera.cpp
 )
 target_link_libraries(sim PUBLIC sim_wire box2d::box2d)

@@ -303,7 +303,10 @@ void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
   jitter_ = static_cast<int>(std::lround(stream_.normal() * config_.brightness_jitter_sigma));
   add_noise(frame);
   draw_ball(truth, frame);
-  for (const RobotTruth& r : truth.robots) draw_robot(r, frame);
+  for (const RobotTruth& r : truth.robots) {
+    draw_housing(r, frame);
+    draw_robot(r, frame);
+  }
 }
 
 void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0,
@@ -369,19 +372,18 @@ const Camera::Sprite& Camera::sprite(wire::TeamColour team, int id) {
   return *sprites_[slot];
 }
 
-// The top: a disc cut by the flat front, the dribbler housing ahead of the front, the centre
-// marker and the id markers; every edge anti-aliased over the nominal pixel footprint, which
-// is what a box filter of one pixel applied to the sharp top would give.
+// The top: a disc cut by the flat front, the centre marker and the id markers; every edge
+// anti-aliased over the nominal pixel footprint, which is what a box filter of one pixel applied to
+// the sharp top would give.
 Camera::Sprite Camera::build_sprite(wire::TeamColour team, int id) const {
   const wire::PatternSet& pattern = config_.patterns[wire::index(team)];
   const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
   const Yuv team_paint = config_.paints[static_cast<int>(
       team == wire::TeamColour::kYellow ? wire::Paint::kYellow : wire::Paint::kBlue)];
   const double R = robot_.radius_m, f = robot_.front_distance_m;
-  const double half_front = robot_.front_half_width_m(), cover = config_.dribbler_cover_m;
   const double footprint = nominal_metres_per_px_;
   Sprite sp;
-  sp.half_extent_m = std::max(R, f + cover) + footprint;
+  sp.half_extent_m = R + footprint;
   sp.size = static_cast<int>(std::ceil(2 * sp.half_extent_m / sp.texel_m)) + 1;
   sp.texels.assign(static_cast<size_t>(sp.size) * sp.size * 4, 0);
   const std::vector<wire::Paint> no_paints;
@@ -392,9 +394,7 @@ Camera::Sprite Camera::build_sprite(wire::TeamColour team, int id) const {
   for (int j = 0; j < sp.size; ++j) {
     for (int i = 0; i < sp.size; ++i) {
       const wire::Vec2 t{-sp.half_extent_m + i * sp.texel_m, -sp.half_extent_m + j * sp.texel_m};
-      const double body_sd = std::max(t.norm() - R, t.x - f);
-      const double housing_sd = std::max({f - t.x, t.x - (f + cover), std::abs(t.y) - half_front});
-      const double alpha = coverage(std::min(body_sd, housing_sd), footprint);
+      const double alpha = coverage(std::max(t.norm() - R, t.x - f), footprint);
       if (alpha <= 0) continue;
       double y = black.y, u = black.u, v = black.v;
       auto paint_over = [&](const Yuv& p, double a) {
@@ -442,6 +442,58 @@ void sample(const std::vector<std::uint8_t>& texels, int size, double texel_m, d
 }
 
 }  // namespace
+
+// The dribbler housing, a black box over the front, seen at its bottom, middle and top planes:
+// their union is the box's silhouette to within a fraction of a pixel (it is only 35 mm tall).
+void Camera::draw_housing(const RobotTruth& robot, wire::CameraFrame& frame) {
+  const double f = robot_.front_distance_m, len = robot_.housing_length_m;
+  const double half = robot_.front_half_width_m();
+  const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
+  const wire::Vec2 centre = robot.pos_m + wire::Vec2{f + len / 2, 0.0}.rotated(robot.theta_rad);
+  struct Level {
+    LocalMap map;
+    double m[2][2];  // pixel offsets to the housing's frame
+  };
+  std::vector<Level> levels;
+  const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
+  double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+  for (int k = 0; k < 3; ++k) {
+    const double z =
+        robot_.housing_bottom_m + (robot_.housing_top_m - robot_.housing_bottom_m) * k / 2;
+    const auto map = local_map(model_, centre, z);
+    if (!map) return;
+    Level l{*map,
+            {{c * map->inv[0][0] + s * map->inv[1][0], c * map->inv[0][1] + s * map->inv[1][1]},
+             {-s * map->inv[0][0] + c * map->inv[1][0], -s * map->inv[0][1] + c * map->inv[1][1]}}};
+    levels.push_back(l);
+    const double reach = std::hypot(len / 2, half) / map->metres_per_px + 2;
+    u_min = std::min(u_min, map->centre_px.u - reach),
+    u_max = std::max(u_max, map->centre_px.u + reach);
+    v_min = std::min(v_min, map->centre_px.v - reach),
+    v_max = std::max(v_max, map->centre_px.v + reach);
+  }
+  const int u_lo = std::max(0, static_cast<int>(u_min) & ~1);
+  const int u_hi = std::min(model_.width_px - 1, static_cast<int>(u_max));
+  const int v_lo = std::max(0, static_cast<int>(v_min));
+  const int v_hi = std::min(model_.height_px - 1, static_cast<int>(v_max));
+  for (int v = v_lo; v <= v_hi; ++v) {
+    for (int u = u_lo; u <= u_hi; u += 2) {
+      Cover px[2];
+      for (int k = 0; k < 2; ++k) {
+        double alpha = 0.0;
+        for (const Level& l : levels) {
+          const double du = u + k + 0.5 - l.map.centre_px.u, dv = v + 0.5 - l.map.centre_px.v;
+          const double x = l.m[0][0] * du + l.m[0][1] * dv, y = l.m[1][0] * du + l.m[1][1] * dv;
+          const double sd = std::max(std::abs(x) - len / 2, std::abs(y) - half);
+          alpha = std::max(alpha, coverage(sd, l.map.metres_per_px));
+        }
+        px[k] = {static_cast<double>(black.y), static_cast<double>(black.u),
+                 static_cast<double>(black.v), alpha};
+      }
+      blend_pair(frame, u, v, px[0], px[1]);
+    }
+  }
+}
 
 // A robot: its top sprite at its true height, and the black side of the cylinder wherever the
 // camera ray passes through the body below the top (visible off the camera's axis).

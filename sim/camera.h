@@ -71,6 +71,7 @@ class Camera {
   int noise_at(size_t byte) const;  // the signed noise of a byte of this frame
   void draw_ball(const WorldTruth& truth, wire::CameraFrame& frame);
   void draw_robot(const RobotTruth& robot, wire::CameraFrame& frame);
+  void draw_housing(const RobotTruth& robot, wire::CameraFrame& frame);
   // A pixel's colour over the scene and its coverage (0: leaves the pixel as it is).
   struct Cover {
     double y = 0, u = 128, v = 128, alpha = 0;

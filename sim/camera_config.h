@@ -58,7 +58,6 @@ struct CameraConfig {
   double illumination_gradient = 0.12;   // Y gain falls by this much toward the image corners
   double brightness_jitter_sigma = 2.0;  // per-frame Y offset, grey levels
   double exposure_s = 0.01;              // shutter time: a moving ball smears over this time
-  double dribbler_cover_m = 0.046;       // dribbler housing ahead of the front: hides a held ball
   std::array<Yuv, wire::kPaintCount> paints = default_paints();
   std::array<wire::PatternSet, 2> patterns = {wire::default_pattern_set(),
                                               wire::default_pattern_set()};

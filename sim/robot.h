@@ -36,6 +36,11 @@ struct RobotConfig {
   double dribbler_max_force_n = 0.25;  // bounded hold: about 5.4 m/s^2 on the 46 g ball
   double dribbler_reach_m = 0.012;     // gap within which the spinning bar grips the ball
   double dribbler_hold_time_s = 0.05;  // time constant that pulls the ball onto the bar
+  // The dribbler housing: a box ahead of the front, above the ball, as wide as the front. It
+  // takes no part in collisions (the ball passes under it) but hides a held ball from above.
+  double housing_length_m = 0.046;
+  double housing_bottom_m = 0.045;
+  double housing_top_m = 0.08;
   double watchdog_s = 0.1;             // stop when the last command is older than this
   double friction = 0.3;               // Coulomb friction of the robot's contacts
   bool operator==(const RobotConfig&) const = default;
