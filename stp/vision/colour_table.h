@@ -9,17 +9,28 @@
 // Layout: the index is U:6 | V:6 | Y:4 (Y lowest), not ssl-vision's Y-major order. The two
 // pixels of a UYVY pair share U and V, so both of their lookups fall in the same 16-byte row
 // of the table, i.e. one cache line; and a second, 4K-entry table answers "can any Y give a
-// colour with this U and V?" so that the run encoder skips background pairs (most of a green
-// field) with one lookup per two pixels.
+// colour with this U and V?" so that the run encoder skips such pairs with one lookup.
 //
 // A cell of the table covers 16 Y levels and 4 U and V levels; it takes the class of the first
 // threshold that contains the cell's centre (Y 16i + 7.5, U and V 4j + 1.5). Thresholds whose
 // bounds sit on cell edges (as the defaults do) are reproduced exactly.
+//
+// Uniform boxes: for each class the table also grows boxes of YUV space in which every cell
+// has that class: for the background, up to four, seeded at the thresholds' background hints;
+// for a colour, one, seeded at the centre of its first threshold. A box is grown greedily, one
+// layer of cells per side in turn (round robin) while the layer is uniform. The run encoder
+// tests eight pixels at a time against the boxes of the class it is in (background or an open
+// run) with SIMD compares, and passes over the green field, the black robot tops and the
+// inside of long white runs without a lookup. The boxes only decide what may be passed over;
+// the class of every pixel is still the table's.
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "sim/wire/paint.h"
 #include "stp/vision/colour_thresholds.h"
@@ -44,6 +55,7 @@ class ColourTable {
   static constexpr int kYBits = 4, kUBits = 6, kVBits = 6;
   static constexpr int kSize = 1 << (kYBits + kUBits + kVBits);
   static constexpr int kChromaSize = 1 << (kUBits + kVBits);
+  static constexpr std::size_t kMaxUniformBoxes = 4;
 
   // Every value maps to kNoColour.
   ColourTable();
@@ -65,14 +77,33 @@ class ColourTable {
   ColourClass at(int index) const { return table_[index]; }
   // False when no Y gives a colour with this chroma: the pair is background whatever its Y.
   bool chroma_has_colour(int chroma) const { return chroma_any_[chroma] != 0; }
+  // Boxes (8-bit levels, inclusive) inside which every value has class `c`.
+  std::span<const YuvBox> uniform_boxes(ColourClass c) const {
+    return {uniform_[c].boxes.data(), uniform_[c].count};
+  }
 
   bool operator==(const ColourTable&) const = default;
 
  private:
+  struct CellBox {
+    std::array<int, 3> lo, hi;  // cell indices per axis: 0 Y, 1 U, 2 V
+  };
+  struct UniformBoxes {
+    std::array<YuvBox, kMaxUniformBoxes> boxes{};
+    std::size_t count = 0;
+    bool operator==(const UniformBoxes&) const = default;
+  };
+
   void set_cell(int index, ColourClass c);
+  bool all_cells_are(ColourClass c, const CellBox& b) const;
+  CellBox grow(ColourClass c, CellBox b) const;
+  void add_uniform_box(ColourClass c, const CellBox& b);
+  void build_background_boxes(const std::vector<YuvValue>& hints);
+  void build_colour_boxes(const ColourThresholds& thresholds);
 
   std::array<ColourClass, kSize> table_{};
   std::array<std::uint8_t, kChromaSize> chroma_any_{};
+  std::array<UniformBoxes, kColourClassCount> uniform_{};
 };
 
 }  // namespace stp::vision

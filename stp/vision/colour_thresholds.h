@@ -47,6 +47,12 @@ struct YuvEllipsoid {
   bool operator==(const YuvEllipsoid&) const = default;
 };
 
+// One YUV value, 8-bit levels.
+struct YuvValue {
+  std::uint8_t y = 0, u = 128, v = 128;
+  bool operator==(const YuvValue&) const = default;
+};
+
 enum class ThresholdShape : unsigned char { kBox, kEllipsoid };
 
 // One region of YUV space and the colour class it stands for. Several thresholds may name the
@@ -66,6 +72,10 @@ struct ColourThreshold {
 
 struct ColourThresholds {
   std::vector<ColourThreshold> classes;
+  // Values known to be background (carpet, floor, robot tops). They change no classification:
+  // the table grows boxes of pure background around them, and the run encoder passes over
+  // pixels inside those boxes eight at a time. A missing or wrong hint only costs speed.
+  std::vector<YuvValue> background_hints;
 
   // Names the first bad entry ("classes[2] (pink): box y_min 200 > y_max 100"), or nullopt.
   std::optional<std::string> validate() const;
@@ -73,7 +83,8 @@ struct ColourThresholds {
 };
 
 // Boxes for orange, yellow, blue, pink, light green, cyan and white, pairwise disjoint and
-// aligned to the colour table's cells (Y in steps of 16, U and V in steps of 4).
+// aligned to the colour table's cells (Y in steps of 16, U and V in steps of 4); the renderer's
+// carpet, floor and black as background hints.
 ColourThresholds default_colour_thresholds();
 
 }  // namespace stp::vision

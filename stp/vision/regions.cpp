@@ -78,8 +78,8 @@ void RegionExtractor::accumulate(std::span<const Run> runs) {
     const auto p = static_cast<std::size_t>(parent_[i]);
     if (p == i) {
       label_[i] = static_cast<std::int32_t>(accumulators_.size());
-      accumulators_.push_back({r.colour, 0, 0, 0, 0, r.x_begin_px, r.x_end_px - 1, r.y_px,
-                               r.y_px, r.x_begin_px});
+      accumulators_.push_back(
+          {r.colour, 0, 0, 0, 0, r.x_begin_px, r.x_end_px - 1, r.y_px, r.y_px, r.x_begin_px});
     } else {
       const std::int32_t root = parent_[p];
       parent_[i] = root;

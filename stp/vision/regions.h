@@ -4,7 +4,7 @@
 // are gathered in one pass over the runs, and the regions are listed per colour sorted by
 // area. The high level (ball, robot markers) reads these lists.
 //
-// Choices, each as CMVision makes them:
+// Choices (the first three as CMVision makes them):
 // - 4-connectivity: runs join when their pixel intervals share at least one column, so two
 //   blobs that touch only at a corner stay apart. Markers are printed discs several pixels
 //   wide, so nothing real is split; diagonal noise pixels are not glued onto a marker.
@@ -86,9 +86,7 @@ class Segmenter {
 
   const RunEncoder& runs() const { return runs_; }
   const RegionExtractor& regions() const { return regions_; }
-  std::span<const Region> regions(sim::wire::Paint paint) const {
-    return regions_.regions(paint);
-  }
+  std::span<const Region> regions(sim::wire::Paint paint) const { return regions_.regions(paint); }
 
  private:
   RunEncoder runs_;

@@ -4,10 +4,12 @@
 // class; background (kNoColour) stretches are not stored, so a mostly green field gives few
 // runs and the region stage (regions.h) has little to merge.
 //
-// Speed: pixels are read as UYVY pairs, whose chroma index is computed once for both pixels;
-// while no run is open, a pair whose chroma cannot give a colour at any Y is skipped after one
-// lookup in the table's 4K chroma summary (colour_table.h). The encoder keeps its run buffer
-// between frames: once it has grown to the busiest frame seen, encoding allocates nothing.
+// Speed: most of a frame is background (carpet, floor, robot tops) or the inside of a long run
+// (a white wall). Such stretches are passed over eight pixels at a time, with SIMD compares
+// against the table's uniform boxes for the current class (colour_table.h). The other pixels
+// are read as UYVY pairs whose chroma part of the table index is computed once for both. The
+// encoder keeps its run buffer between frames: once it has grown to the busiest frame seen,
+// encoding allocates nothing.
 #pragma once
 
 #include <cstddef>

@@ -23,21 +23,25 @@ struct PaintValue {
   double y, u, v;
 };
 
-// The renderer's paint values (sim/camera.cpp), as the vision brief states them.
+// The renderer's paint values (sim/camera_config.h, default_paints()).
 const std::vector<PaintValue> kPaints = {
-    {Paint::kCarpet, 87, 102, 95},   {Paint::kWhite, 230, 128, 128},
-    {Paint::kOrange, 135, 52, 214},  {Paint::kBlack, 30, 128, 128},
-    {Paint::kYellow, 204, 30, 153},  {Paint::kBlue, 69, 213, 100},
-    {Paint::kPink, 144, 148, 207},   {Paint::kLightGreen, 186, 68, 81},
-    {Paint::kCyan, 156, 170, 46},    {Paint::kFloor, 90, 128, 128},
+    {Paint::kCarpet, 87, 102, 95},  {Paint::kWhite, 230, 128, 128},
+    {Paint::kOrange, 135, 52, 214}, {Paint::kBlack, 30, 128, 128},
+    {Paint::kYellow, 204, 30, 153}, {Paint::kBlue, 69, 213, 100},
+    {Paint::kPink, 144, 148, 207},  {Paint::kLightGreen, 186, 68, 81},
+    {Paint::kCyan, 156, 170, 46},   {Paint::kFloor, 90, 128, 128},
 };
 
 bool is_background(Paint p) {
   return p == Paint::kCarpet || p == Paint::kBlack || p == Paint::kFloor;
 }
-ColourClass expected_class(Paint p) { return is_background(p) ? kNoColour : colour_class(p); }
+ColourClass expected_class(Paint p) {
+  return is_background(p) ? kNoColour : colour_class(p);
+}
 
-std::uint8_t level(double x) { return static_cast<std::uint8_t>(std::clamp(std::round(x), 0.0, 255.0)); }
+std::uint8_t level(double x) {
+  return static_cast<std::uint8_t>(std::clamp(std::round(x), 0.0, 255.0));
+}
 
 ColourClass classify(const ColourTable& t, double y, double u, double v) {
   return t.classify(level(y), level(u), level(v));
@@ -82,6 +86,22 @@ TEST(ColourTableTest, NoisyUnevenlyLitPaintsClassifyCorrectlyInAtLeast999Of1000)
   }
 }
 
+// The renderer shades the ball: its Y falls to 0.72 of the paint at the rim.
+TEST(ColourTableTest, TheShadedBallIsOrangeToItsRim) {
+  const ColourTable t(default_colour_thresholds());
+  sim::wire::RandomStream rng(2004, "colour_table_test/ball");
+  constexpr int kSamples = 200000;
+  int correct = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double shade = rng.uniform(0.72, 1.0);
+    const double gain = rng.uniform(0.88, 1.12);
+    const double y = 135 * shade * gain + rng.uniform(-5.0, 5.0) + rng.normal(0.0, 4.0);
+    correct += classify(t, y, 52 + rng.normal(0.0, 3.0), 214 + rng.normal(0.0, 3.0)) ==
+               colour_class(Paint::kOrange);
+  }
+  EXPECT_GE(correct, kSamples * 0.999);
+}
+
 TEST(ColourTableTest, PaintsAtTheExtremesOfLightingStayInTheirClass) {
   const ColourTable t(default_colour_thresholds());
   for (const PaintValue& p : kPaints) {
@@ -112,21 +132,20 @@ TEST(ColourTableTest, EdgeBlendsNeverClassifyAsAThirdColour) {
                          [p](const PaintValue& v) { return v.paint == p; });
   };
   const std::vector<std::pair<Paint, Paint>> neighbours = {
-      {Paint::kYellow, Paint::kBlack},     {Paint::kBlue, Paint::kBlack},
-      {Paint::kPink, Paint::kBlack},       {Paint::kLightGreen, Paint::kBlack},
-      {Paint::kCyan, Paint::kBlack},       {Paint::kOrange, Paint::kCarpet},
-      {Paint::kOrange, Paint::kWhite},     {Paint::kOrange, Paint::kBlack},
-      {Paint::kWhite, Paint::kCarpet},     {Paint::kBlack, Paint::kCarpet},
-      {Paint::kBlack, Paint::kWhite},      {Paint::kWhite, Paint::kFloor},
+      {Paint::kYellow, Paint::kBlack}, {Paint::kBlue, Paint::kBlack},
+      {Paint::kPink, Paint::kBlack},   {Paint::kLightGreen, Paint::kBlack},
+      {Paint::kCyan, Paint::kBlack},   {Paint::kOrange, Paint::kCarpet},
+      {Paint::kOrange, Paint::kWhite}, {Paint::kOrange, Paint::kBlack},
+      {Paint::kWhite, Paint::kCarpet}, {Paint::kBlack, Paint::kCarpet},
+      {Paint::kBlack, Paint::kWhite},  {Paint::kWhite, Paint::kFloor},
   };
   for (const auto& [a, b] : neighbours) {
     const PaintValue pa = value(a), pb = value(b);
     for (int k = 0; k <= 100; ++k) {
       const double w = k / 100.0;
       for (double gain : {0.88, 1.0, 1.12}) {
-        const ColourClass c =
-            classify(t, gain * (w * pa.y + (1 - w) * pb.y), w * pa.u + (1 - w) * pb.u,
-                     w * pa.v + (1 - w) * pb.v);
+        const ColourClass c = classify(t, gain * (w * pa.y + (1 - w) * pb.y),
+                                       w * pa.u + (1 - w) * pb.u, w * pa.v + (1 - w) * pb.v);
         EXPECT_TRUE(c == kNoColour || c == expected_class(a) || c == expected_class(b))
             << to_string(a) << "/" << to_string(b) << " at " << w << " gives class " << int(c);
       }
@@ -150,8 +169,8 @@ TEST(ColourTableTest, TheQuantisedTableIsExactlyTheDefaultBoxes) {
         const auto got = t.classify(static_cast<std::uint8_t>(y), static_cast<std::uint8_t>(u),
                                     static_cast<std::uint8_t>(v));
         if (got != want) {
-          FAIL() << "y " << y << " u " << u << " v " << v << ": " << int(got) << " != "
-                 << int(want);
+          FAIL() << "y " << y << " u " << u << " v " << v << ": " << int(got)
+                 << " != " << int(want);
         }
       }
     }
@@ -165,13 +184,56 @@ TEST(ColourTableTest, TheChromaSummarySaysWhetherAnyYGivesAColour) {
   EXPECT_TRUE(t.chroma_has_colour(ColourTable::chroma_index(52, 214)));   // orange
 }
 
+// Every value inside a uniform box of a class has that class, for every class.
+TEST(ColourTableTest, UniformBoxesHoldOnlyTheirClass) {
+  const ColourTable t(default_colour_thresholds());
+  for (int c = 0; c < kColourClassCount; ++c) {
+    for (const YuvBox& b : t.uniform_boxes(static_cast<ColourClass>(c))) {
+      for (int y = b.y_min; y <= b.y_max; ++y) {
+        for (int u = b.u_min; u <= b.u_max; ++u) {
+          for (int v = b.v_min; v <= b.v_max; ++v) {
+            ASSERT_EQ(t.classify(static_cast<std::uint8_t>(y), static_cast<std::uint8_t>(u),
+                                 static_cast<std::uint8_t>(v)),
+                      c);
+          }
+        }
+      }
+    }
+  }
+}
+
+// What makes the run encoder fast on a real field: one background box holds the carpet, the
+// floor and the robot tops with room for noise, and white's box holds the walls and lines.
+TEST(ColourTableTest, DefaultUniformBoxesCoverTheBackgroundAndEveryColour) {
+  const ColourTable t(default_colour_thresholds());
+  const auto background = t.uniform_boxes(kNoColour);
+  ASSERT_EQ(background.size(), 1u);
+  for (const PaintValue& p : kPaints) {
+    if (!is_background(p.paint)) continue;
+    for (double gain : {0.88, 1.12}) {
+      EXPECT_TRUE(background[0].contains(p.y * gain, p.u - 9, p.v - 9)) << to_string(p.paint);
+      EXPECT_TRUE(background[0].contains(p.y * gain, p.u + 9, p.v + 9)) << to_string(p.paint);
+    }
+  }
+  for (const PaintValue& p : kPaints) {
+    if (is_background(p.paint)) continue;
+    const auto boxes = t.uniform_boxes(colour_class(p.paint));
+    ASSERT_EQ(boxes.size(), 1u) << to_string(p.paint);
+    EXPECT_TRUE(boxes[0].contains(p.y, p.u, p.v)) << to_string(p.paint);
+  }
+  // An empty table is one background box over all of YUV.
+  const ColourTable empty;
+  ASSERT_EQ(empty.uniform_boxes(kNoColour).size(), 1u);
+  EXPECT_EQ(empty.uniform_boxes(kNoColour)[0], YuvBox{});
+}
+
 TEST(ColourTableTest, AnEllipsoidClassifiesNearItsCentreOnly) {
   ColourThresholds th;
-  th.classes = {{.paint = Paint::kOrange,
-                 .shape = ThresholdShape::kEllipsoid,
-                 .box = {},
-                 .ellipsoid = {.y = 135, .u = 52, .v = 214, .y_radius = 48, .u_radius = 20,
-                               .v_radius = 20}}};
+  th.classes = {
+      {.paint = Paint::kOrange,
+       .shape = ThresholdShape::kEllipsoid,
+       .box = {},
+       .ellipsoid = {.y = 135, .u = 52, .v = 214, .y_radius = 48, .u_radius = 20, .v_radius = 20}}};
   const ColourTable t(th);
   EXPECT_EQ(t.classify(135, 52, 214), colour_class(Paint::kOrange));
   EXPECT_EQ(t.classify(135, 62, 204), colour_class(Paint::kOrange));
@@ -181,10 +243,11 @@ TEST(ColourTableTest, AnEllipsoidClassifiesNearItsCentreOnly) {
 
 TEST(ColourTableTest, WhereThresholdsOverlapTheFirstWins) {
   ColourThresholds th;
-  th.classes = {{.paint = Paint::kPink, .shape = ThresholdShape::kBox,
-                 .box = {.y_min = 0, .y_max = 127}, .ellipsoid = {}},
-                {.paint = Paint::kCyan, .shape = ThresholdShape::kBox, .box = {},
-                 .ellipsoid = {}}};
+  th.classes = {{.paint = Paint::kPink,
+                 .shape = ThresholdShape::kBox,
+                 .box = {.y_min = 0, .y_max = 127},
+                 .ellipsoid = {}},
+                {.paint = Paint::kCyan, .shape = ThresholdShape::kBox, .box = {}, .ellipsoid = {}}};
   const ColourTable t(th);
   EXPECT_EQ(t.classify(100, 10, 10), colour_class(Paint::kPink));
   EXPECT_EQ(t.classify(200, 10, 10), colour_class(Paint::kCyan));

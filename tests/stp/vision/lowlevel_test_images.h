@@ -33,10 +33,14 @@ inline ColourTable luma_table() {
 
 inline std::uint8_t luma_of(char c) {
   switch (c) {
-    case 'o': return 96;
-    case 'y': return 160;
-    case 'b': return 224;
-    default: return 16;
+    case 'o':
+      return 96;
+    case 'y':
+      return 160;
+    case 'b':
+      return 224;
+    default:
+      return 16;
   }
 }
 

@@ -158,6 +158,23 @@ TEST(SegmenterTest, ABadFrameLeavesNoRegionsAndTheNextFrameIsFine) {
   EXPECT_TRUE(s.regions(Paint::kOrange).empty());
 }
 
+// Steady state: the same frame again reuses every buffer (nothing is reallocated).
+TEST(SegmenterTest, KeepsItsBuffersBetweenFrames) {
+  Segmenter s;
+  const ColourTable table = luma_table();
+  const auto big = luma_frame({"o.y.b.o.", "oo..yy..", "b.b.b.b."});
+  const auto small = luma_frame({"oo..", "...."});
+  ASSERT_EQ(s.segment(table, big), SegmentStatus::kOk);
+  const auto* runs = s.runs().runs().data();
+  const Region* regions = s.regions().all().data();
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(s.segment(table, small), SegmentStatus::kOk);
+    ASSERT_EQ(s.segment(table, big), SegmentStatus::kOk);
+    EXPECT_EQ(s.runs().runs().data(), runs);
+    EXPECT_EQ(s.regions().all().data(), regions);
+  }
+}
+
 // A reference: 4-connected flood fill of the same picture, one region per component.
 struct Component {
   char colour;
@@ -223,8 +240,8 @@ TEST(RegionExtractorTest, RandomPicturesAgreeWithAFloodFill) {
                                                : Paint::kBlue;
       const auto list = s.regions(paint);
       const auto match = std::find_if(list.begin(), list.end(), [&](const Region& r) {
-        return r.y_min_px == comp.y_min && r.x_min_px == comp.x_min &&
-               r.x_max_px == comp.x_max && r.y_max_px == comp.y_max && r.area_px == comp.area;
+        return r.y_min_px == comp.y_min && r.x_min_px == comp.x_min && r.x_max_px == comp.x_max &&
+               r.y_max_px == comp.y_max && r.area_px == comp.area;
       });
       ASSERT_NE(match, list.end()) << "trial " << trial;
       EXPECT_DOUBLE_EQ(match->centroid_x_px, comp.sum_2x / (2.0 * comp.area));
