@@ -14,8 +14,8 @@
 namespace stp::tracking {
 
 struct TimedCommand {
-  sim::wire::Time acts_at;    // the tick from which the robot follows it
-  sim::wire::Vec2 vel_mps;    // robot frame: x forward through the kicker, y to the left
+  sim::wire::Time acts_at;  // the tick from which the robot follows it
+  sim::wire::Vec2 vel_mps;  // robot frame: x forward through the kicker, y to the left
   double omega_radps = 0.0;
   bool operator==(const TimedCommand&) const = default;
 };

@@ -68,15 +68,15 @@ struct OpponentBelief {
 
 // Bad input is data, not a crash (STYLE.md, MuJoCo): everything ignored is counted here.
 struct TrackingDiagnostics {
-  std::int64_t frames = 0;            // frames incorporated
-  std::int64_t stale_frames = 0;      // not newer than the last incorporated frame: ignored
-  std::int64_t nan_detections = 0;    // a non-finite position or angle: ignored
-  std::int64_t unknown_ids = 0;       // own detection without a usable id
-  std::int64_t duplicate_ids = 0;     // a second detection of an own id in one frame
+  std::int64_t frames = 0;               // frames incorporated
+  std::int64_t stale_frames = 0;         // not newer than the last incorporated frame: ignored
+  std::int64_t nan_detections = 0;       // a non-finite position or angle: ignored
+  std::int64_t unknown_ids = 0;          // own detection without a usable id or orientation
+  std::int64_t duplicate_ids = 0;        // a second detection of an own id in one frame
   std::int64_t overflow_detections = 0;  // more detections than the fixed capacities
-  std::int64_t rejected_commands = 0;  // bad id, non-finite or older than the last one
-  std::int64_t ball_outliers = 0;     // ball detections outside the gate
-  std::int64_t ball_resets = 0;       // kicks, bounces and reappearances
+  std::int64_t rejected_commands = 0;    // bad id, non-finite or older than the last one
+  std::int64_t ball_outliers = 0;        // ball detections outside the gate
+  std::int64_t ball_resets = 0;          // kicks, bounces and reappearances
   std::int64_t robot_outliers = 0;
   std::int64_t robot_resets = 0;
   std::int64_t opponent_tracks_created = 0;  // confirmed tracks
@@ -85,10 +85,10 @@ struct TrackingDiagnostics {
 };
 
 struct TrackedWorld {
-  sim::wire::Time time;  // the instant the belief is predicted to
+  sim::wire::Time time;                         // the instant the belief is predicted to
   std::optional<sim::wire::Time> last_capture;  // capture time of the last incorporated frame
   BallBelief ball;
-  std::vector<OwnRobotBelief> own;         // by id
+  std::vector<OwnRobotBelief> own;        // by id
   std::vector<OpponentBelief> opponents;  // confirmed tracks, by track id
   TrackingDiagnostics diagnostics;
   bool operator==(const TrackedWorld&) const = default;

@@ -32,10 +32,15 @@ struct BallFilterConfig {
   // larger one would make the stop point jitter (its error is speed * velocity error / decel).
   // Anything bigger (a bounce, a wrong phase) is caught by the gate and a reset.
   double rolling_noise_m2ps3 = 2e-5;
-  // While sliding the moment of the switch to rolling is uncertain.
-  double sliding_noise_m2ps3 = 0.1;
-  // Near a robot the ball is pushed, dribbled, deflected and kicked.
-  double near_robot_noise_m2ps3 = 5.0;
+  // While sliding, the moment of the switch to rolling depends on the estimated speed at the
+  // kick; refined from the first updates (BallFilter), it is good to a few milliseconds, and a
+  // small noise lets the sliding frames inform the rolling speed (5/7 of the start speed).
+  double sliding_noise_m2ps3 = 0.005;
+  // Speed uncertainty added along the motion when the estimate switches to rolling.
+  double switch_speed_std_mps = 0.05;
+  // Near a robot the ball is pushed and dribbled (up to the robots' 3 m/s^2); kicks and hard
+  // deflections, too fast for any noise level, are caught by the gate and reset.
+  double near_robot_noise_m2ps3 = 2.0;
   // Centre to centre: robot radius + ball radius + 50 mm of margin.
   double near_robot_distance_m = 0.16;
   // Squared Mahalanobis distance of an acceptable measurement (2 dof: p = 0.9997).
@@ -49,9 +54,11 @@ struct BallFilterConfig {
   double reset_velocity_std_mps = 1.0;
   // A newly seen ball starts at rest with this uncertainty (wide enough to gate a 4 m/s ball).
   double initial_velocity_std_mps = 2.0;
-  // The speed at the start of sliding is re-estimated from updates during this time after a
-  // kick or contact (the kick itself falls between two frames).
-  double slide_refine_s = 0.15;
+  // The speed at the start of sliding is re-estimated from the updates during this time after
+  // a kick or contact (the kick itself falls between two frames); a 4 m/s kick slides 0.32 s.
+  double slide_refine_s = 0.35;
+  // A ball slower than this before a kick is taken to have left from where it was last seen.
+  double kick_from_rest_speed_mps = 0.5;
   // A near-robot update that changes the speed by more than this is a contact: sliding restarts.
   double contact_speed_change_mps = 0.5;
   // Unseen for longer, the next sighting anywhere resets the filter at once.
@@ -75,9 +82,9 @@ struct OwnRobotFilterConfig {
   double free_alpha_noise_rad2ps3 = 2.0;
   // With its command known, the servo model predicts the robot well; pushes and lost packets
   // remain.
-  double commanded_accel_noise_m2ps3 = 0.05;
+  double commanded_accel_noise_m2ps3 = 0.02;
   double commanded_alpha_noise_rad2ps3 = 0.2;
-  double gate_chi2 = 25.0;   // 3 dof (x, y, theta)
+  double gate_chi2 = 25.0;    // 3 dof (x, y, theta)
   int outliers_to_reset = 2;  // one wrong identification is ignored; a placed robot resets
   double lost_s = 1.0;        // unseen for longer: dropped from the belief
   double initial_velocity_std_mps = 1.0;
@@ -88,8 +95,8 @@ struct OwnRobotFilterConfig {
   double max_accel_mps2 = 3.0;
   double max_omega_radps = 10.0;
   double max_alpha_radps2 = 40.0;
-  double radio_latency_s = 0.015;   // a command sent at t acts from t + latency (DESIGN.md 7)
-  double command_timeout_s = 0.1;   // the robot's watchdog: an older command stops the robot
+  double radio_latency_s = 0.015;  // a command sent at t acts from t + latency (DESIGN.md 7)
+  double command_timeout_s = 0.1;  // the robot's watchdog: an older command stops the robot
   bool operator==(const OwnRobotFilterConfig&) const = default;
 };
 
@@ -102,7 +109,7 @@ struct OpponentTrackerConfig {
   double gate_base_m = 0.15;
   double gate_growth_mps = 1.0;
   double gate_max_m = 0.5;
-  int confirm_frames = 2;     // a track is reported once seen in this many consecutive frames
+  int confirm_frames = 2;       // a track is reported once seen in this many consecutive frames
   double delete_after_s = 0.5;  // a confirmed track unseen for longer is deleted
   bool operator==(const OpponentTrackerConfig&) const = default;
 };

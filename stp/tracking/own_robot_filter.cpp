@@ -1,0 +1,172 @@
+// The own-robot filter with the servo model; see own_robot_filter.h.
+#include "stp/tracking/own_robot_filter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stp/team_frame.h"
+
+namespace stp::tracking {
+
+namespace {
+
+using sim::wire::Time;
+using sim::wire::Vec2;
+
+// Squared velocity difference (m^2/s^2) below which the servo has reached its command.
+constexpr double kSettledSpeed2 = 1e-24;
+
+// The world-frame velocity the servo aims at: the command turned by the heading, limited to
+// the robot's top speed (as the robot's firmware does).
+Vec2 wanted_velocity(const TimedCommand* command, double theta_rad, double max_speed_mps) {
+  if (command == nullptr) return {};
+  const Vec2 v = command->vel_mps.rotated(theta_rad);
+  const double n = v.norm();
+  return n > max_speed_mps ? v * (max_speed_mps / n) : v;
+}
+
+}  // namespace
+
+OwnRobotFilter::OwnRobotFilter(const OwnRobotFilterConfig& config, sim::wire::TickRate rate)
+    : config_(config),
+      rate_(rate),
+      latency_ticks_(rate.ticks(config.radio_latency_s)),
+      timeout_ticks_(rate.ticks(config.command_timeout_s)) {}
+
+bool OwnRobotFilter::record_command(const sim::wire::RadioPacket& packet, Time sent) {
+  return history_.record(
+      {sent + latency_ticks_, {packet.vx_mps, packet.vy_mps}, packet.omega_radps});
+}
+
+void OwnRobotFilter::initialise(Time t, const PoseMeasurement& z) {
+  state_.x << z.pos_m.x, z.pos_m.y, wrap_angle(z.theta_rad), 0.0, 0.0, 0.0;
+  const double p = config_.position_std_m * config_.position_std_m;
+  const double v = config_.initial_velocity_std_mps * config_.initial_velocity_std_mps;
+  const double w = config_.initial_omega_std_radps * config_.initial_omega_std_radps;
+  state_.P = Vec<6>(p, p, config_.theta_std_rad * config_.theta_std_rad, v, v, w).asDiagonal();
+  state_.time = t;
+  valid_ = true;
+  seen_ = true;
+  last_seen_ = t;
+  outliers_ = 0;
+}
+
+void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
+                            TrackingDiagnostics& diagnostics) {
+  if (!valid_) {
+    if (z) initialise(t, *z);
+    return;
+  }
+  state_ = propagate(state_, t);
+  seen_ = false;
+  if (!z) {
+    // Unseen for too long: the robot has left the field (or vision lost it); forget it.
+    if (rate_.seconds(t - last_seen_) > config_.lost_s) valid_ = false;
+    return;
+  }
+  const Vec<3> y(z->pos_m.x - state_.x(0), z->pos_m.y - state_.x(1),
+                 wrap_angle(z->theta_rad - state_.x(2)));
+  const Vec<3> r(config_.position_std_m, config_.position_std_m, config_.theta_std_rad);
+  const Innovation<3> inn = innovation<6, 3>(state_.P, y, Mat<3>(r.cwiseAbs2().asDiagonal()));
+  if (inn.mahalanobis2 > config_.gate_chi2) {
+    // A wrong identification is ignored once; a robot that was moved by hand resets.
+    ++diagnostics.robot_outliers;
+    if (++outliers_ >= config_.outliers_to_reset) {
+      ++diagnostics.robot_resets;
+      initialise(t, *z);
+    }
+    return;
+  }
+  correct<6, 3>(state_.x, state_.P, inn);
+  state_.x(2) = wrap_angle(state_.x(2));
+  seen_ = true;
+  last_seen_ = t;
+  outliers_ = 0;
+}
+
+OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to) const {
+  if (to <= s.time) return s;
+  const double dt = rate_.seconds(to - s.time);
+  const bool commanded = history_.active_at(s.time).has_value();
+  advance_mean(s.x, s.time, to);
+  propagate_constant_velocity<6>(s.P, dt);
+  const double q_lin =
+      commanded ? config_.commanded_accel_noise_m2ps3 : config_.free_accel_noise_m2ps3;
+  const double q_ang =
+      commanded ? config_.commanded_alpha_noise_rad2ps3 : config_.free_alpha_noise_rad2ps3;
+  add_white_accel_noise<6>(s.P, 0, 3, q_lin, dt);
+  add_white_accel_noise<6>(s.P, 1, 4, q_lin, dt);
+  add_white_accel_noise<6>(s.P, 2, 5, q_ang, dt);
+  s.x(2) = wrap_angle(s.x(2));
+  s.time = to;
+  return s;
+}
+
+// Splits [from, to) where the command in force changes (a newer command starts, or the last
+// one times out and the watchdog stops the robot) and runs each piece.
+void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
+  Time t = from;
+  while (t < to) {
+    const std::optional<TimedCommand> command = history_.active_at(t);
+    Time end = std::min(to, history_.next_change_after(t).value_or(to));
+    if (!command) {
+      // No command known: constant velocity.
+      const double dt = rate_.seconds(end - t);
+      x.head<3>() += dt * x.tail<3>();
+      t = end;
+      continue;
+    }
+    const Time expiry = command->acts_at + (timeout_ticks_ + 1);
+    if (t < expiry) {
+      end = std::min(end, expiry);
+      servo_ticks(x, &*command, end - t);
+    } else {
+      servo_ticks(x, nullptr, end - t);
+    }
+    t = end;
+  }
+}
+
+// The robot's servo, one physics tick at a time, in the order of the simulator's tick: the
+// velocity moves toward the wanted one by at most max_accel * dt, then the pose integrates the
+// new velocity (semi-implicit Euler, as Box2D). `command` null: the watchdog stopped the robot.
+void OwnRobotFilter::servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks) const {
+  const double dt = rate_.dt_s();
+  const double max_dv = config_.max_accel_mps2 * dt;
+  const double max_dw = config_.max_alpha_radps2 * dt;
+  const double wanted_w =
+      command ? std::clamp(command->omega_radps, -config_.max_omega_radps, config_.max_omega_radps)
+              : 0.0;
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    const Vec2 wanted = wanted_velocity(command, x(2), config_.max_speed_mps);
+    Vec2 dv = wanted - Vec2{x(3), x(4)};
+    // Settled on a command without turning: the rest of the piece is a straight line.
+    if (dv.squared_norm() < kSettledSpeed2 && x(5) == 0.0 && wanted_w == 0.0) {
+      x.head<2>() += static_cast<double>(ticks - k) * dt * x.segment<2>(3);
+      return;
+    }
+    const double n = dv.norm();
+    if (n > max_dv) dv = dv * (max_dv / n);
+    x(3) += dv.x;
+    x(4) += dv.y;
+    x(5) += std::clamp(wanted_w - x(5), -max_dw, max_dw);
+    x.head<3>() += dt * x.tail<3>();
+  }
+}
+
+OwnRobotBelief OwnRobotFilter::belief(int id, Time now) const {
+  const State s = propagate(state_, now);
+  OwnRobotBelief b;
+  b.id = id;
+  b.pos_m = {s.x(0), s.x(1)};
+  b.theta_rad = s.x(2);
+  b.vel_mps = {s.x(3), s.x(4)};
+  b.omega_radps = s.x(5);
+  b.pos_std_m = std::sqrt(0.5 * (s.P(0, 0) + s.P(1, 1)));
+  b.theta_std_rad = std::sqrt(s.P(2, 2));
+  b.seen = seen_;
+  b.age_s = rate_.seconds(std::max<std::int64_t>(0, now - last_seen_));
+  return b;
+}
+
+}  // namespace stp::tracking
