@@ -26,7 +26,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_subdirectory(sim)
 add_subdirectory(stp)
-add_subdirectory(arena)
+add_subdirectory(arena arena_lib)  # build/arena is the executable
 
 if(STP_ARENA_TESTS)
   enable_testing()

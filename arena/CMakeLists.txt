@@ -1,0 +1,19 @@
+# arena: the harness around the world (DESIGN.md section 1): strict JSON input, scenarios,
+# the match log with its SHA-256 digest, and the `arena` command line program.
+add_library(arena STATIC
+  json_reader.cpp
+  config_json.cpp
+  scenario.cpp
+  sha256.cpp
+  log.cpp
+  png_writer.cpp
+)
+target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+
+# The `arena` executable, at the top of the build directory (build/arena).
+add_executable(arena_cli cli/main.cpp)
+target_link_libraries(arena_cli PRIVATE arena CLI11::CLI11)
+set_target_properties(arena_cli PROPERTIES
+  OUTPUT_NAME arena
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

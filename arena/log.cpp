@@ -1,0 +1,192 @@
+// Match log lines and the summary as JSON; see log.h and docs/log-format.md.
+#include "arena/log.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "arena/config_json.h"
+
+namespace arena {
+
+namespace {
+
+using sim::wire::TeamColour;
+
+// Box2D keeps turning angles without bound; the log gives headings in (-pi, pi].
+double wrap_angle(double a) {
+  const double two_pi = 2 * std::numbers::pi;
+  double w = std::remainder(a, two_pi);
+  if (w <= -std::numbers::pi) w += two_pi;
+  return w;
+}
+
+void put_vec(Json& into, const char* x_key, const char* y_key, sim::wire::Vec2 v) {
+  into[x_key] = round_for_log(v.x);
+  into[y_key] = round_for_log(v.y);
+}
+
+Json ball_json(const sim::BallTruth& ball) {
+  Json j = Json::object();
+  put_vec(j, "x", "y", ball.pos_m);
+  put_vec(j, "vx", "vy", ball.vel_mps);
+  return j;
+}
+
+Json robot_json(const sim::RobotTruth& robot) {
+  Json j = Json::object();
+  j["team"] = std::string(sim::wire::to_string(robot.team));
+  j["id"] = robot.id;
+  put_vec(j, "x", "y", robot.pos_m);
+  j["theta"] = round_for_log(wrap_angle(robot.theta_rad));
+  put_vec(j, "vx", "vy", robot.vel_mps);
+  j["omega"] = round_for_log(robot.omega_radps);
+  return j;
+}
+
+Json score_json(const sim::Score& score) {
+  return Json{{"yellow", score.yellow}, {"blue", score.blue}};
+}
+
+Json command_json(std::optional<sim::wire::RefereeCommand> command) {
+  if (!command) return nullptr;
+  return std::string(1, sim::wire::to_char(*command));
+}
+
+Json radio_json(const sim::RadioStats& stats) {
+  return Json{{"sent", stats.sent}, {"lost", stats.lost}, {"delivered", stats.delivered}};
+}
+
+}  // namespace
+
+FileLogSink::FileLogSink(const std::filesystem::path& path)
+    : out_(path, std::ios::binary | std::ios::trunc) {}
+
+void FileLogSink::write(std::string_view bytes) {
+  if (out_) out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+bool FileLogSink::close() {
+  if (!out_.is_open()) return false;
+  out_.flush();
+  const bool good = static_cast<bool>(out_);
+  out_.close();
+  return good && !out_.fail();
+}
+
+double round_for_log(double v) {
+  const double r = std::round(v * 1e6) / 1e6;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0" in the log
+}
+
+std::string_view phase_name(sim::GamePhase phase) {
+  switch (phase) {
+    case sim::GamePhase::kPreMatch:
+      return "pre_match";
+    case sim::GamePhase::kHalted:
+      return "halted";
+    case sim::GamePhase::kStopped:
+      return "stopped";
+    case sim::GamePhase::kKickoff:
+      return "kickoff";
+    case sim::GamePhase::kPenalty:
+      return "penalty";
+    case sim::GamePhase::kRestartReady:
+      return "restart_ready";
+    case sim::GamePhase::kRunning:
+      return "running";
+    case sim::GamePhase::kHalfTime:
+      return "half_time";
+    case sim::GamePhase::kTimeout:
+      return "timeout";
+    case sim::GamePhase::kEnded:
+      return "ended";
+  }
+  return "unknown";
+}
+
+Json to_json(const sim::RefereeEvent& event, sim::wire::TickRate rate) {
+  Json j = Json::object();
+  j["tick"] = event.time.tick;
+  j["t"] = round_for_log(rate.seconds(event.time));
+  j["kind"] = event.kind;
+  j["team"] = event.team ? Json(std::string(sim::wire::to_string(*event.team))) : Json(nullptr);
+  j["detail"] = event.detail;
+  return j;
+}
+
+MatchLog::MatchLog(LogSink& sink) : sink_(sink) {}
+
+void MatchLog::write_line(const Json& line) {
+  const std::string text = line.dump() + "\n";
+  hash_.update(text);
+  sink_.write(text);
+}
+
+void MatchLog::write_header(std::uint64_t seed, std::string_view scenario,
+                            const sim::WorldConfig& config) {
+  Json header = Json::object();
+  header["type"] = "header";
+  header["format"] = kLogFormat;
+  header["version"] = kLogVersion;
+  header["seed"] = seed;
+  header["scenario"] = scenario;
+  header["config"] = to_json(config);
+  write_line(header);
+}
+
+void MatchLog::add_tick(const sim::TickEvents& events) {
+  delivered_.insert(delivered_.end(), events.referee.begin(), events.referee.end());
+}
+
+void MatchLog::write_frame(const sim::World& world) {
+  const sim::WorldTruth truth = world.truth();
+  const sim::Referee& referee = world.referee();
+  Json frame = Json::object();
+  frame["type"] = "frame";
+  frame["tick"] = truth.now.tick;
+  frame["t"] = round_for_log(world.rate().seconds(truth.now));
+  frame["ball"] = ball_json(truth.ball);
+  frame["robots"] = Json::array();
+  for (const sim::RobotTruth& r : truth.robots) frame["robots"].push_back(robot_json(r));
+  frame["referee"] = command_json(referee.last_command());
+  frame["phase"] = phase_name(referee.phase());
+  frame["score"] = score_json(referee.score());
+  if (!delivered_.empty()) {
+    frame["delivered"] = Json::array();
+    for (sim::wire::RefereeCommand c : delivered_) frame["delivered"].push_back(command_json(c));
+    delivered_.clear();
+  }
+  const auto& events = referee.events();
+  if (events_logged_ < events.size()) {
+    frame["events"] = Json::array();
+    for (; events_logged_ < events.size(); ++events_logged_) {
+      frame["events"].push_back(to_json(events[events_logged_], world.rate()));
+    }
+  }
+  write_line(frame);
+  ++frames_;
+}
+
+Json to_json(const MatchSummary& s) {
+  Json j = Json::object();
+  j["format"] = kSummaryFormat;
+  j["version"] = kSummaryVersion;
+  j["scenario"] = s.scenario;
+  j["description"] = s.description;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["ticks"] = s.ticks;
+  j["frames"] = s.frames;
+  j["score"] = score_json(s.score);
+  j["referee_events"] = Json::array();
+  for (const sim::RefereeEvent& e : s.referee_events)
+    j["referee_events"].push_back(to_json(e, s.rate));
+  j["radio"] = Json{{"yellow", radio_json(s.radio[sim::wire::index(TeamColour::kYellow)])},
+                    {"blue", radio_json(s.radio[sim::wire::index(TeamColour::kBlue)])}};
+  j["log"] = "log.jsonl";
+  j["log_digest"] = s.log_digest;
+  j["wall_time_s"] = round_for_log(s.wall_time_s);
+  return j;
+}
+
+}  // namespace arena

@@ -1,0 +1,112 @@
+// The match log (DIR/log.jsonl) and the match summary (DIR/summary.json); the format is
+// documented, with its version, in docs/log-format.md.
+//
+// The log is JSON Lines: a header line, then one frame line per camera period with the true
+// ball and robots, the referee's last command, phase and score, and what happened since the
+// previous frame (RefBox characters delivered to the teams, judged referee events). Floats are
+// rounded to 1e-6 so the lines stay readable. Lines go to a LogSink that the caller passes in
+// (a file, or a string in tests) and through a streaming SHA-256 at the same time: the digest
+// is that of the exact bytes written. The log holds nothing that depends on the machine or the
+// wall clock, so the same binary, config and seed give the same bytes (DESIGN.md section 4);
+// the wall time of a run lives only in the summary.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arena/json_reader.h"
+#include "arena/sha256.h"
+#include "sim/world.h"
+
+namespace arena {
+
+inline constexpr std::string_view kLogFormat = "stp-arena-log";
+inline constexpr int kLogVersion = 1;
+inline constexpr std::string_view kSummaryFormat = "stp-arena-summary";
+inline constexpr int kSummaryVersion = 1;
+
+// Where the lines of a log go.
+class LogSink {
+ public:
+  virtual ~LogSink() = default;
+  virtual void write(std::string_view bytes) = 0;
+};
+
+// Keeps the log in memory (tests, digests without files).
+class StringLogSink : public LogSink {
+ public:
+  void write(std::string_view bytes) override { text_ += bytes; }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+// Writes the log to a file; ok() tells whether every write so far succeeded.
+class FileLogSink : public LogSink {
+ public:
+  explicit FileLogSink(const std::filesystem::path& path);
+  void write(std::string_view bytes) override;
+  bool ok() const { return static_cast<bool>(out_); }
+  // Flushes and closes; false when anything failed.
+  bool close();
+
+ private:
+  std::ofstream out_;
+};
+
+// `v` rounded to 1e-6, with -0 written as 0: the precision of every float in the log.
+double round_for_log(double v);
+
+class MatchLog {
+ public:
+  explicit MatchLog(LogSink& sink);
+
+  // The first line: format, version, seed, scenario name and the full resolved config.
+  void write_header(std::uint64_t seed, std::string_view scenario, const sim::WorldConfig& config);
+  // Remembers what a tick delivered, for the next frame line.
+  void add_tick(const sim::TickEvents& events);
+  // One frame line: the world now, and what happened since the previous frame line.
+  void write_frame(const sim::World& world);
+
+  std::int64_t frames() const { return frames_; }
+  // SHA-256 of every byte written; call once the log is complete.
+  std::string digest() { return hash_.hex_digest(); }
+
+ private:
+  void write_line(const Json& line);
+
+  LogSink& sink_;
+  Sha256 hash_;
+  std::vector<sim::wire::RefereeCommand> delivered_;  // since the previous frame line
+  std::size_t events_logged_ = 0;                     // referee events already in a frame line
+  std::int64_t frames_ = 0;
+};
+
+// What summary.json says about one run.
+struct MatchSummary {
+  std::string scenario;
+  std::string description;
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;
+  sim::wire::TickRate rate;  // of the physics, to give event times in seconds
+  std::int64_t ticks = 0;
+  std::int64_t frames = 0;
+  sim::Score score;
+  std::vector<sim::RefereeEvent> referee_events;
+  std::array<sim::RadioStats, 2> radio;  // by wire::index(team)
+  std::string log_digest;
+  double wall_time_s = 0.0;  // measured by the caller; never part of the log
+};
+
+Json to_json(const MatchSummary& summary);
+Json to_json(const sim::RefereeEvent& event, sim::wire::TickRate rate);
+// "running", "stopped", ...
+std::string_view phase_name(sim::GamePhase phase);
+
+}  // namespace arena

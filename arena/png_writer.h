@@ -1,0 +1,26 @@
+// Writes 8-bit RGB images as PNG files, for `arena frame` (what a team's camera saw). The
+// image data goes into stored (uncompressed) deflate blocks, so no compression library is
+// needed; the format is the PNG specification's (ISO/IEC 15948), CRC-32 and Adler-32 included.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/wire/camera_frame.h"
+
+namespace arena {
+
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3, row-major
+};
+
+// BT.601 conversion of a UYVY camera frame.
+RgbImage to_rgb(const sim::wire::CameraFrame& frame);
+
+// False (with `error` set) when the file cannot be written.
+bool write_png(const std::string& path, const RgbImage& image, std::string& error);
+
+}  // namespace arena

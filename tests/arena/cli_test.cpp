@@ -1,0 +1,141 @@
+// The `arena` executable: success writes the outputs and exits 0; every class of bad input
+// prints "arena: error: ..." naming the file and the key or line:column and exits 2; --help
+// exits 0; usage errors exit 2. Runs the real binary (STP_ARENA_BINARY).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "arena/json_reader.h"
+#include "arena/sha256.h"
+#include "temp_dir.h"
+
+namespace arena {
+namespace {
+
+using arena::testing::contains;
+using arena::testing::TempDir;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome run_arena(const std::string& args) {
+  const std::string command = std::string("'") + STP_ARENA_BINARY + "' " + args + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return outcome;
+  std::array<char, 4096> buffer{};
+  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) {
+    outcome.output.append(buffer.data(), n);
+  }
+  const int status = ::pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+// Single quotes for the shell (GCC 12 warns falsely on "'" + std::string here: -Wrestrict).
+std::string quoted(const std::filesystem::path& p) {
+  std::string text(1, '\'');
+  text += p.string();
+  text += '\'';
+  return text;
+}
+
+constexpr std::string_view kGood = R"({"name": "cli_good", "description": "a rolling ball",
+  "duration_s": 0.5, "ball": {"vx": 1}})";
+
+TEST(CliTest, ScenarioRunWritesOutputsAndExitsZero) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto out = dir.path() / "out";
+  const Outcome o = run_arena("scenario " + quoted(file) + " --seed 9 --out " + quoted(out));
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_PRED2(contains, o.output, "cli_good");
+  EXPECT_PRED2(contains, o.output, "seed 9");
+  const Json summary = Json::parse(arena::testing::read_file(out / "summary.json"));
+  const std::string digest = sha256_hex(arena::testing::read_file(out / "log.jsonl"));
+  EXPECT_EQ(summary.at("log_digest"), digest);
+  EXPECT_PRED2(contains, o.output, digest);
+  EXPECT_EQ(summary.at("seed"), 9);
+}
+
+TEST(CliTest, HelpExitsZero) {
+  EXPECT_EQ(run_arena("--help").exit_code, 0);
+  const Outcome o = run_arena("scenario --help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_PRED2(contains, o.output, "--seed");
+  EXPECT_PRED2(contains, o.output, "--out");
+}
+
+TEST(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_arena("").exit_code, 2);
+  EXPECT_EQ(run_arena("scenario").exit_code, 2);
+  EXPECT_EQ(run_arena("scenario x.json --bogus").exit_code, 2);
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const Outcome o = run_arena("scenario " + quoted(file) + " --seed -1");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_PRED2(contains, o.output, "arena: error: --seed");
+}
+
+// One malformed file per class of bad input, and the message it must produce.
+struct BadInput {
+  const char* name;
+  const char* text;
+  const char* message;  // after "arena: error: FILE"
+};
+
+constexpr BadInput kBadInputs[] = {
+    {"syntax", "{\n  \"name\": \"x\",\n  \"duration_s\": 1\n  \"ball\": {}\n}",
+     ":4:8: syntax error"},
+    {"truncated", "{\"name\": \"x\", \"dura", ":1:20: syntax error"},
+    {"unknown_key", R"({"name": "x", "duration_s": 1, "config": {"radio": {"los_rate": 0.1}}})",
+     ": key 'config.radio.los_rate': unknown key"},
+    {"wrong_type", R"({"name": "x", "duration_s": "1"})", ": key 'duration_s': expected a number"},
+    {"invalid_value", R"({"name": "x", "duration_s": 1, "config": {"radio": {"loss_rate": -0.1}}})",
+     ": key 'config.radio.loss_rate': must be in [0, 1], got -0.1"},
+    {"missing_key", R"({"duration_s": 1})", ": key 'name': missing"},
+    {"bad_robot",
+     R"({"name": "x", "duration_s": 1, "robots": [{"team": "red", "id": 0, "x": 0, "y": 0}]})",
+     ": key 'robots[0].team': expected \"yellow\" or \"blue\""},
+    {"bad_event", R"({"name": "x", "duration_s": 1, "events": [{"t": 0.5, "referee": "SS"}]})",
+     ": key 'events[0].referee': expected one RefBox character"},
+    {"not_an_object", "[]", ": top level: expected an object"},
+    {"binary", "\x01\x02\xff", ":1:1: syntax error"},
+};
+
+TEST(CliTest, EveryBadInputClassExitsTwoNamingFileAndKey) {
+  const TempDir dir;
+  for (const BadInput& bad : kBadInputs) {
+    const auto file = dir.write(std::string(bad.name) + ".json", bad.text);
+    const Outcome o =
+        run_arena("scenario " + quoted(file) + " --out " + quoted(dir.path() / "out"));
+    EXPECT_EQ(o.exit_code, 2) << bad.name << ": " << o.output;
+    EXPECT_PRED2(contains, o.output, "arena: error: " + file.string() + bad.message) << bad.name;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out")) << "nothing is written for bad input";
+}
+
+TEST(CliTest, MissingFileExitsTwo) {
+  const TempDir dir;
+  const auto file = dir.path() / "absent.json";
+  const Outcome o = run_arena("scenario " + quoted(file));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_PRED2(contains, o.output, "arena: error: " + file.string() + ": cannot open file");
+}
+
+TEST(CliTest, UnwritableOutputFolderExitsTwo) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto blocker = dir.write("blocker", "a file where a folder should be");
+  const Outcome o = run_arena("scenario " + quoted(file) + " --out " + quoted(blocker / "out"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_PRED2(contains, o.output, "arena: error: " + (blocker / "out").string());
+}
+
+}  // namespace
+}  // namespace arena

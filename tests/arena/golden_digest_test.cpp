@@ -1,0 +1,47 @@
+// The golden determinism test (STYLE.md item 10, after Box2D v3's state-hash test): a fixed
+// short scenario, with a robot, a kick, radio loss and the referee, is run and its log digest
+// is compared with a committed constant.
+//
+// The digest covers every byte of the log: the header's resolved config (so a new config field
+// or a changed default changes it), the log format, and the simulated motion to 1e-6. When a
+// change alters any of these on purpose, run this test, put the new digest in kGoldenDigest and
+// say in the commit message why the behaviour changed. A change that was not meant to alter
+// behaviour must leave the digest alone.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "arena/scenario.h"
+
+namespace arena {
+namespace {
+
+constexpr std::string_view kGoldenScenario = R"({
+  "name": "golden", "seed": 2004, "duration_s": 1.5,
+  "config": {"radio": {"loss_rate": 0.2}},
+  "ball": {"x": -0.4, "y": 0.1},
+  "robots": [{"team": "yellow", "id": 1, "x": -0.8, "y": 0.1, "theta": 0},
+             {"team": "blue", "id": 0, "x": 1.2, "y": 0.0, "theta": 3.14159265}],
+  "events": [
+    {"t": 0.0, "robot": "yellow/1", "command": {"vx": 0.8, "kick": 3.5}},
+    {"t": 0.0, "robot": "blue/0", "command": {"vy": 0.4, "omega": 1}},
+    {"t": 0.7, "robot": "yellow/1", "command": {"vx": 0, "omega": 2}},
+    {"t": 1.0, "referee": "S"},
+    {"t": 1.2, "place_ball": {"x": 0, "y": 0, "vx": 0.5, "vy": -0.5}}
+  ]})";
+
+constexpr std::string_view kGoldenDigest =
+    "ff510055deef2e3cdf00da11d24ccc9849420cf07d50f08147f84b8bfd0b2776";
+
+TEST(GoldenDigestTest, FixedScenarioGivesTheCommittedDigest) {
+  const Result<Scenario> s = parse_scenario(kGoldenScenario, "golden.json");
+  ASSERT_TRUE(s.ok()) << s.error().what();
+  StringLogSink sink;
+  const MatchSummary summary = run_scenario(s.value(), s.value().seed, sink);
+  EXPECT_EQ(summary.log_digest, kGoldenDigest)
+      << "The golden log changed. If the change in behaviour is intended, update kGoldenDigest "
+         "and explain why in the commit.";
+}
+
+}  // namespace
+}  // namespace arena
