@@ -444,8 +444,11 @@ void Referee::apply_operator(RefereeCommand c, Time now, RefereeOutput& out) {
       break;
   }
   issue(c, out);
-  record(now, operator_event_kind(c), wire::team_of(c),
-         "operator: " + std::string(wire::describe(c)));
+  // The kind says it was the operator when the command is no decision of its own.
+  const std::string kind = operator_event_kind(c);
+  record(now, kind, wire::team_of(c),
+         kind == "operator" ? std::string(wire::describe(c))
+                            : "operator: " + std::string(wire::describe(c)));
   const std::int64_t delay = rate_.ticks(config_.restart_delay_s);
   const std::optional<TeamColour> team = wire::team_of(c);
   switch (c) {
