@@ -294,14 +294,18 @@ bool Camera::capture(const WorldTruth& truth, std::int64_t sequence, wire::Camer
   return true;
 }
 
-void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
-  frame.capture_time = truth.now;
+void Camera::render_empty_field(wire::Time now, wire::CameraFrame& frame) {
+  frame.capture_time = now;
   frame.width_px = model_.width_px;
   frame.height_px = model_.height_px;
   frame.uyvy.resize(background_.size());
   noise_offset_ = static_cast<int>(4 * stream_.below(kNoisePadBytes / 4));
   jitter_ = static_cast<int>(std::lround(stream_.normal() * config_.brightness_jitter_sigma));
   add_noise(frame);
+}
+
+void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
+  render_empty_field(truth.now, frame);
   draw_ball(truth, frame);
   for (const RobotTruth& r : truth.robots) {
     draw_housing(r, frame);

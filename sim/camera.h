@@ -46,6 +46,9 @@ class Camera {
   bool capture(const WorldTruth& truth, std::int64_t sequence, wire::CameraFrame& frame);
   // Renders without the drop decision (for tools that must show a given instant).
   void render(const WorldTruth& truth, wire::CameraFrame& frame);
+  // The field with nothing on it (robots off, the ball in the referee's hand), with the camera's
+  // noise: what a team sees at game setup, when it calibrates its camera.
+  void render_empty_field(wire::Time now, wire::CameraFrame& frame);
   // The clean static scene (no noise), e.g. for calibration tests.
   const std::vector<std::uint8_t>& background() const { return background_; }
 

@@ -1,0 +1,98 @@
+// One STP team as the arena sees it (DESIGN.md section 3): RefBox characters and camera frames
+// in, radio packets out, and a report for the log. This is Table 1 of the paper, one execution
+// per delivered camera frame; so far its perception part (section 2.2.1): camera calibration
+// at game setup, vision on every frame, and Kalman tracking predicted to the present. A team
+// that only perceives sends no commands (the "idle" team of scenarios).
+//
+// The team never sees ground truth: it gets the pixels of its own camera (or, in the reduced
+// perception mode, that camera's detections) and its own RefBox stream.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "sim/wire/camera_frame.h"
+#include "sim/wire/detection_frame.h"
+#include "sim/wire/field_geometry.h"
+#include "sim/wire/radio_packet.h"
+#include "sim/wire/random_stream.h"
+#include "sim/wire/referee_command.h"
+#include "sim/wire/team_colour.h"
+#include "sim/wire/time.h"
+#include "stp/team_frame.h"
+#include "stp/tracking/tracked_world.h"
+#include "stp/tracking/tracker.h"
+#include "stp/tracking/tracking_config.h"
+#include "stp/vision/calibration.h"
+#include "stp/vision/vision.h"
+
+namespace stp {
+
+// What a team's operator types in at setup: where the camera roughly is.
+struct CameraGuess {
+  double height_m = 3.5;
+  double focal_px = 580.0;
+  bool operator==(const CameraGuess&) const = default;
+};
+
+struct TeamConfig {
+  vision::VisionConfig vision;
+  vision::CalibrationConfig calibration;
+  CameraGuess camera_guess;
+  tracking::TrackerConfig tracking;
+};
+
+// The team's own summary of its calibration, for the match summary.
+struct CalibrationReport {
+  vision::CalibrationStatus status = vision::CalibrationStatus::kBadFrame;
+  std::string message;
+  sim::wire::CameraModel model;
+  double rms_px = 0.0;
+  int samples = 0;
+};
+
+struct TeamReport {
+  std::optional<CalibrationReport> calibration;  // after on_setup_frame
+  vision::VisionCounts vision;                   // of the last frame
+  std::int64_t frames = 0;                       // frames processed
+  std::int64_t stale_frames = 0;                 // frames older than one already used
+};
+
+class Team {
+ public:
+  Team(const TeamConfig& config, sim::wire::TeamColour colour,
+       const sim::wire::FieldGeometry& field, sim::wire::TickRate rate,
+       sim::wire::RandomStream decisions);
+
+  sim::wire::TeamColour colour() const { return colour_; }
+  // Game setup: the empty field seen by the team's camera; the vision uses the calibrated model
+  // from then on (the setup guess until then).
+  const CalibrationReport& on_setup_frame(const sim::wire::CameraFrame& frame);
+  void on_referee(sim::wire::RefereeCommand command);
+  // One execution of Table 1 on a delivered frame; returns the radio packets to send now.
+  std::vector<sim::wire::RadioPacket> on_frame(const sim::wire::CameraFrame& frame,
+                                               sim::wire::Time now);
+  // The same from detections (the reduced perception mode skips the team's vision).
+  std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
+                                                    sim::wire::Time now);
+
+  // The team's belief about the world at `now`, in the world frame.
+  tracking::TrackedWorld belief(sim::wire::Time now) const { return tracker_.belief(now); }
+  const TeamReport& report() const { return report_; }
+  const TeamFrame& frame() const { return frame_; }
+  const vision::Vision& vision() const { return vision_; }
+
+ private:
+  std::vector<sim::wire::RadioPacket> think(sim::wire::Time now);
+
+  TeamConfig config_;
+  sim::wire::TeamColour colour_;
+  sim::wire::FieldGeometry field_;
+  sim::wire::RandomStream decisions_;
+  TeamFrame frame_;
+  vision::Vision vision_;
+  tracking::Tracker tracker_;
+  TeamReport report_;
+};
+
+}  // namespace stp
