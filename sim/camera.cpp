@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -425,23 +426,42 @@ Camera::Sprite Camera::build_sprite(wire::TeamColour team, int id) const {
 namespace {
 
 // Bilinear sample of a premultiplied sprite at local point t (metres), alpha in 0..1; zero
-// outside.
+// outside. The weights are 8-bit fixed point (1/256 of a 3 mm texel is far below a pixel) and
+// sum to exactly 256, so the four products of a channel fit 16 bits; SSE2 does the four
+// channels at once and the fallback does the same integer arithmetic.
 void sample(const std::vector<std::uint8_t>& texels, int size, double texel_m, double half_extent_m,
             wire::Vec2 t, float out[4]) {
   const double fx = (t.x + half_extent_m) / texel_m, fy = (t.y + half_extent_m) / texel_m;
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   if (fx < 0 || fy < 0 || fx >= size - 1 || fy >= size - 1) return;
   const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-  const float ax = static_cast<float>(fx - ix), ay = static_cast<float>(fy - iy);
+  const int ax = static_cast<int>((fx - ix) * 256.0), ay = static_cast<int>((fy - iy) * 256.0);
+  const int w00 = ((256 - ax) * (256 - ay)) >> 8, w10 = (ax * (256 - ay)) >> 8;
+  const int w01 = ((256 - ax) * ay) >> 8, w11 = 256 - w00 - w10 - w01;
   const std::uint8_t* p00 = &texels[(static_cast<size_t>(iy) * size + ix) * 4];
-  const std::uint8_t* p10 = p00 + 4;
   const std::uint8_t* p01 = p00 + static_cast<size_t>(size) * 4;
-  const std::uint8_t* p11 = p01 + 4;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  auto load = [&](const std::uint8_t* p) {  // two texels side by side -> 8 x u16
+    std::int64_t bits;
+    std::memcpy(&bits, p, 8);
+    return _mm_unpacklo_epi8(_mm_cvtsi64_si128(bits), zero);
+  };
+  const __m128i top =
+      _mm_mullo_epi16(load(p00), _mm_set_epi16(w10, w10, w10, w10, w00, w00, w00, w00));
+  const __m128i bottom =
+      _mm_mullo_epi16(load(p01), _mm_set_epi16(w11, w11, w11, w11, w01, w01, w01, w01));
+  __m128i sum = _mm_adds_epu16(top, bottom);
+  sum = _mm_adds_epu16(sum, _mm_srli_si128(sum, 8));
+  alignas(16) std::uint16_t lanes[8];
+  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), sum);
+  for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(lanes[c] >> 8);
+#else
   for (int c = 0; c < 4; ++c) {
-    const float top = p00[c] + (p10[c] - p00[c]) * ax;
-    const float bottom = p01[c] + (p11[c] - p01[c]) * ax;
-    out[c] = top + (bottom - top) * ay;
+    const int v = p00[c] * w00 + p00[4 + c] * w10 + p01[c] * w01 + p01[4 + c] * w11;
+    out[c] = static_cast<float>(v >> 8);
   }
+#endif
   out[3] *= 1.0f / 255.0f;
 }
 
