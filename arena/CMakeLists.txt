@@ -1,5 +1,6 @@
 # arena: the harness around the world (DESIGN.md section 1): strict JSON input, scenarios,
-# the match log with its SHA-256 digest, and the `arena` command line program.
+# perceiving teams and their error reports, the match log with its SHA-256 digest, camera
+# views as PNG, and the `arena` command line program.
 add_library(arena STATIC
   json_reader.cpp
   config_json.cpp
@@ -7,6 +8,13 @@ add_library(arena STATIC
   sha256.cpp
   log.cpp
   png_writer.cpp
+  team_setup.cpp
+  perception_config.cpp
+  perception_report.cpp
+  perceiving_team.cpp
+  scenario_run.cpp
+  overlay.cpp
+  team_view.cpp
 )
 target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)

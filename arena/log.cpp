@@ -52,6 +52,49 @@ Json command_json(std::optional<sim::wire::RefereeCommand> command) {
   return std::string(1, sim::wire::to_char(*command));
 }
 
+Json belief_ball_json(const stp::tracking::BallBelief& ball) {
+  if (!ball.valid) return nullptr;
+  Json j = Json::object();
+  put_vec(j, "x", "y", ball.pos_m);
+  put_vec(j, "vx", "vy", ball.vel_mps);
+  j["seen"] = ball.seen;
+  if (ball.on_dribbler_of) {
+    const bool own = ball.on_dribbler_of->side == stp::tracking::Side::kOwn;
+    j["on_dribbler_of"] = Json{{"side", own ? "own" : "opponent"}, {"id", ball.on_dribbler_of->id}};
+  }
+  return j;
+}
+
+Json belief_own_json(const stp::tracking::OwnRobotBelief& robot) {
+  Json j = Json::object();
+  j["id"] = robot.id;
+  put_vec(j, "x", "y", robot.pos_m);
+  j["theta"] = round_for_log(wrap_angle(robot.theta_rad));
+  put_vec(j, "vx", "vy", robot.vel_mps);
+  return j;
+}
+
+Json belief_opponent_json(const stp::tracking::OpponentBelief& robot) {
+  Json j = Json::object();
+  j["track"] = robot.track_id;
+  put_vec(j, "x", "y", robot.pos_m);
+  put_vec(j, "vx", "vy", robot.vel_mps);
+  return j;
+}
+
+Json counts_json(const stp::vision::VisionCounts& c) {
+  return Json{
+      {"regions", c.regions}, {"balls", c.balls}, {"own", c.own}, {"opponents", c.opponents}};
+}
+
+Json teams_json(const TeamSetups& teams) {
+  Json j = Json::object();
+  for (TeamColour team : sim::wire::kBothTeams) {
+    j[std::string(sim::wire::to_string(team))] = to_json(teams[sim::wire::index(team)]);
+  }
+  return j;
+}
+
 Json radio_json(const sim::RadioStats& stats) {
   return Json{{"sent", stats.sent}, {"lost", stats.lost}, {"delivered", stats.delivered}};
 }
@@ -122,15 +165,36 @@ void MatchLog::write_line(const Json& line) {
   sink_.write(text);
 }
 
+Json to_json(const sim::WorldConfig& config, const PerceptionConfig& perception) {
+  Json j = to_json(config);
+  j["perception"] = to_json(perception);
+  return j;
+}
+
+Json to_json(const TeamBelief& b) {
+  Json belief = Json::object();
+  belief["ball"] = belief_ball_json(b.belief.ball);
+  belief["own"] = Json::array();
+  for (const auto& r : b.belief.own) belief["own"].push_back(belief_own_json(r));
+  belief["opponents"] = Json::array();
+  for (const auto& r : b.belief.opponents) belief["opponents"].push_back(belief_opponent_json(r));
+  Json j = Json::object();
+  j["belief"] = std::move(belief);
+  j["vision"] = counts_json(b.counts);
+  return j;
+}
+
 void MatchLog::write_header(std::uint64_t seed, std::string_view scenario,
-                            const sim::WorldConfig& config) {
+                            const sim::WorldConfig& config, const PerceptionConfig& perception,
+                            const TeamSetups& teams) {
   Json header = Json::object();
   header["type"] = "header";
   header["format"] = kLogFormat;
   header["version"] = kLogVersion;
   header["seed"] = seed;
   header["scenario"] = scenario;
-  header["config"] = to_json(config);
+  header["teams"] = teams_json(teams);
+  header["config"] = to_json(config, perception);
   write_line(header);
 }
 
@@ -138,8 +202,8 @@ void MatchLog::add_tick(const sim::TickEvents& events) {
   delivered_.insert(delivered_.end(), events.referee.begin(), events.referee.end());
 }
 
-void MatchLog::write_frame(const sim::World& world) {
-  const sim::WorldTruth truth = world.truth();
+void MatchLog::write_frame(const sim::World& world, const sim::WorldTruth& truth,
+                           const std::vector<TeamBelief>& beliefs) {
   const sim::Referee& referee = world.referee();
   Json frame = Json::object();
   frame["type"] = "frame";
@@ -163,6 +227,12 @@ void MatchLog::write_frame(const sim::World& world) {
       frame["events"].push_back(to_json(events[events_logged_], world.rate()));
     }
   }
+  if (!beliefs.empty()) {
+    Json teams = Json::object();
+    for (const TeamBelief& b : beliefs)
+      teams[std::string(sim::wire::to_string(b.team))] = to_json(b);
+    frame["teams"] = std::move(teams);
+  }
   write_line(frame);
   ++frames_;
 }
@@ -183,9 +253,35 @@ Json to_json(const MatchSummary& s) {
     j["referee_events"].push_back(to_json(e, s.rate));
   j["radio"] = Json{{"yellow", radio_json(s.radio[sim::wire::index(TeamColour::kYellow)])},
                     {"blue", radio_json(s.radio[sim::wire::index(TeamColour::kBlue)])}};
+  j["teams"] = teams_json(s.teams);
+  if (!s.perception.empty()) {
+    Json perception = Json::object();
+    for (const PerceptionReport& r : s.perception) {
+      perception[std::string(sim::wire::to_string(r.team))] = to_json(r);
+    }
+    j["perception"] = std::move(perception);
+  }
   j["log"] = "log.jsonl";
   j["log_digest"] = s.log_digest;
   j["wall_time_s"] = round_for_log(s.wall_time_s);
+  j["speed_factor"] = round_for_log(s.speed_factor());
+  j["profile"] = to_json(s.profile);
+  return j;
+}
+
+double MatchSummary::speed_factor() const {
+  return wall_time_s > 0 ? rate.seconds(ticks) / wall_time_s : 0.0;
+}
+
+Json to_json(const RunProfile& p) {
+  Json j = Json::object();
+  j["setup_s"] = round_for_log(p.setup_s);
+  j["physics_s"] = round_for_log(p.physics_s);
+  j["render_s"] = round_for_log(p.render_s);
+  j["vision_s"] = round_for_log(p.vision_s);
+  j["tracking_s"] = round_for_log(p.tracking_s);
+  j["log_s"] = round_for_log(p.log_s);
+  j["total_s"] = round_for_log(p.total_s);
   return j;
 }
 

@@ -2,8 +2,9 @@
 // documented, with its version, in docs/log-format.md.
 //
 // The log is JSON Lines: a header line, then one frame line per camera period with the true
-// ball and robots, the referee's last command, phase and score, and what happened since the
-// previous frame (RefBox characters delivered to the teams, judged referee events). Floats are
+// ball and robots, the referee's last command, phase and score, what happened since the
+// previous frame (RefBox characters delivered to the teams, judged referee events), and for
+// each team that perceives its belief at the frame's time and its vision's counts. Floats are
 // rounded to 1e-6 so the lines stay readable. Lines go to a LogSink that the caller passes in
 // (a file, or a string in tests) and through a streaming SHA-256 at the same time: the digest
 // is that of the exact bytes written. The log holds nothing that depends on the machine or the
@@ -20,15 +21,24 @@
 #include <vector>
 
 #include "arena/json_reader.h"
+#include "arena/perception_config.h"
+#include "arena/perception_report.h"
+#include "arena/profile.h"
 #include "arena/sha256.h"
+#include "arena/team_setup.h"
 #include "sim/world.h"
+#include "stp/tracking/tracked_world.h"
+#include "stp/vision/vision.h"
 
 namespace arena {
 
 inline constexpr std::string_view kLogFormat = "stp-arena-log";
-inline constexpr int kLogVersion = 1;
+// Version 2: the header's config gains "perception" and the header "teams"; frame lines gain
+// "teams" (each perceiving team's belief and vision counts). Summary version 2: "teams",
+// "perception" (the error report per perceiving team) and "profile".
+inline constexpr int kLogVersion = 2;
 inline constexpr std::string_view kSummaryFormat = "stp-arena-summary";
-inline constexpr int kSummaryVersion = 1;
+inline constexpr int kSummaryVersion = 2;
 
 // Where the lines of a log go.
 class LogSink {
@@ -63,16 +73,39 @@ class FileLogSink : public LogSink {
 // `v` rounded to 1e-6, with -0 written as 0: the precision of every float in the log.
 double round_for_log(double v);
 
+// Discards the lines (a run whose log nobody reads, e.g. `arena frame`); the digest is still
+// computed.
+class NullLogSink : public LogSink {
+ public:
+  void write(std::string_view) override {}
+};
+
+// Who drives each team, by wire::index(team).
+using TeamSetups = std::array<TeamSetup, 2>;
+
+// A perceiving team's belief at a frame line's time (world frame) and its vision's raw counts
+// of the last frame it processed.
+struct TeamBelief {
+  sim::wire::TeamColour team = sim::wire::TeamColour::kYellow;
+  stp::tracking::TrackedWorld belief;
+  stp::vision::VisionCounts counts;
+};
+
 class MatchLog {
  public:
   explicit MatchLog(LogSink& sink);
 
-  // The first line: format, version, seed, scenario name and the full resolved config.
-  void write_header(std::uint64_t seed, std::string_view scenario, const sim::WorldConfig& config);
+  // The first line: format, version, seed, scenario name, who drives each team and the full
+  // resolved config (the perception config as its "perception" key).
+  void write_header(std::uint64_t seed, std::string_view scenario, const sim::WorldConfig& config,
+                    const PerceptionConfig& perception, const TeamSetups& teams);
   // Remembers what a tick delivered, for the next frame line.
   void add_tick(const sim::TickEvents& events);
-  // One frame line: the world now, and what happened since the previous frame line.
-  void write_frame(const sim::World& world);
+  // One frame line: the world now (`truth` is world.truth()), what happened since the previous
+  // frame line, and the perceiving teams' beliefs (yellow first; "teams" is left out when there
+  // are none).
+  void write_frame(const sim::World& world, const sim::WorldTruth& truth,
+                   const std::vector<TeamBelief>& beliefs);
 
   std::int64_t frames() const { return frames_; }
   // SHA-256 of every byte written; call once the log is complete.
@@ -101,9 +134,19 @@ struct MatchSummary {
   std::vector<sim::RefereeEvent> referee_events;
   std::array<sim::RadioStats, 2> radio;  // by wire::index(team)
   std::string log_digest;
-  double wall_time_s = 0.0;  // measured by the caller; never part of the log
+  TeamSetups teams;
+  std::vector<PerceptionReport> perception;  // one per perceiving team, yellow first
+  RunProfile profile;                        // wall time by part; never part of the log
+  double wall_time_s = 0.0;                  // the whole run; never part of the log
+
+  // Simulated seconds per wall second (0 when no wall time was measured).
+  double speed_factor() const;
 };
 
+// The config as the log header writes it: sim::WorldConfig's fields and "perception".
+Json to_json(const sim::WorldConfig& config, const PerceptionConfig& perception);
+Json to_json(const TeamBelief& belief);
+Json to_json(const RunProfile& profile);
 Json to_json(const MatchSummary& summary);
 Json to_json(const sim::RefereeEvent& event, sim::wire::TickRate rate);
 // "running", "stopped", ...

@@ -67,18 +67,23 @@ std::uint8_t clamp_byte(double x) {
 
 }  // namespace
 
+Rgb yuv_to_rgb(int y, int u, int v) {
+  const double cu = u - 128.0, cv = v - 128.0;
+  return {clamp_byte(y + 1.402 * cv), clamp_byte(y - 0.344136 * cu - 0.714136 * cv),
+          clamp_byte(y + 1.772 * cu)};
+}
+
 RgbImage to_rgb(const sim::wire::CameraFrame& frame) {
   RgbImage img{frame.width_px, frame.height_px, {}};
   img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
   for (size_t p = 0; p + 1 < static_cast<size_t>(img.width) * img.height; p += 2) {
     const std::uint8_t* q = &frame.uyvy[p * 2];
-    const double u = q[0] - 128.0, v = q[2] - 128.0;
     for (int k = 0; k < 2; ++k) {
-      const double y = q[1 + 2 * k];
+      const Rgb c = yuv_to_rgb(q[1 + 2 * k], q[0], q[2]);
       std::uint8_t* o = &img.rgb[(p + k) * 3];
-      o[0] = clamp_byte(y + 1.402 * v);
-      o[1] = clamp_byte(y - 0.344136 * u - 0.714136 * v);
-      o[2] = clamp_byte(y + 1.772 * u);
+      o[0] = c.r;
+      o[1] = c.g;
+      o[2] = c.b;
     }
   }
   return img;

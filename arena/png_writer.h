@@ -17,7 +17,14 @@ struct RgbImage {
   std::vector<std::uint8_t> rgb;  // width * height * 3, row-major
 };
 
-// BT.601 conversion of a UYVY camera frame.
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb&) const = default;
+};
+
+// BT.601 conversion of one pixel (full-range Y, U and V centred on 128).
+Rgb yuv_to_rgb(int y, int u, int v);
+// The same for a whole UYVY camera frame.
 RgbImage to_rgb(const sim::wire::CameraFrame& frame);
 
 // False (with `error` set) when the file cannot be written.

@@ -3,11 +3,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
-#include <system_error>
 
 #include "arena/config_json.h"
 
@@ -25,14 +22,6 @@ std::string point(Vec2 p) {
   out.precision(10);
   out << "(" << p.x << ", " << p.y << ")";
   return out.str();
-}
-
-// The tick of the last frame line: duration_s rounded down to a whole camera period (the
-// config is validated, so frame_hz divides physics_hz as in World::camera_period_ticks()).
-std::int64_t last_frame_tick(const sim::WorldConfig& config, double duration_s) {
-  const sim::wire::TickRate rate{config.physics.physics_hz};
-  const std::int64_t period = config.physics.physics_hz / config.camera.frame_hz;
-  return rate.ticks(duration_s) / period * period;
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -129,16 +118,6 @@ std::vector<RobotStart> read_robots(JsonReader& root, const sim::WorldConfig& co
     robots.push_back(robot);
   }
   return robots;
-}
-
-TeamSetup read_team_setup(JsonReader& reader, std::string_view key) {
-  TeamSetup setup;
-  if (!reader.has(key)) return setup;
-  const Json& value = reader.raw(key);
-  if (!value.is_string() || value.get<std::string>() != "none") {
-    reader.fail(key, "expected \"none\" (the only team setup so far), got " + describe_json(value));
-  }
-  return setup;
 }
 
 ScenarioTeams read_teams(JsonReader reader) {
@@ -244,6 +223,7 @@ Scenario read_scenario(JsonReader& root) {
                                 format_number(s.duration_s));
   }
   JsonReader config = root.object("config");
+  read_perception(config, s.perception);  // first: from_json rejects keys not yet read
   from_json(config, s.config);
   s.ball = read_ball(root.object("ball"), s.config);
   s.robots = read_robots(root, s.config);
@@ -253,103 +233,13 @@ Scenario read_scenario(JsonReader& root) {
   return s;
 }
 
-// ---- running -------------------------------------------------------------------------------
-
-// The scripted events in the order they apply: by tick, file order within a tick.
-class EventSchedule {
- public:
-  EventSchedule(const std::vector<ScenarioEvent>& events, sim::wire::TickRate rate) {
-    for (const ScenarioEvent& e : events) entries_.push_back({rate.ticks(e.t_s), &e});
-    std::stable_sort(entries_.begin(), entries_.end(),
-                     [](const Entry& a, const Entry& b) { return a.tick < b.tick; });
-  }
-  // The events of tick `now`, each once.
-  std::vector<const ScenarioEvent*> take_due(sim::wire::Time now) {
-    std::vector<const ScenarioEvent*> due;
-    while (next_ < entries_.size() && entries_[next_].tick <= now.tick)
-      due.push_back(entries_[next_++].event);
-    return due;
-  }
-  bool referee_at_start() const {
-    return std::any_of(entries_.begin(), entries_.end(), [](const Entry& e) {
-      return e.tick == 0 && std::holds_alternative<RefereeInjection>(e.event->action);
-    });
-  }
-
- private:
-  struct Entry {
-    std::int64_t tick;
-    const ScenarioEvent* event;
-  };
-  std::vector<Entry> entries_;
-  std::size_t next_ = 0;
-};
-
-// The scripted robot commands, each re-sent every control period until the robot's next one.
-class ScriptedRadio {
- public:
-  explicit ScriptedRadio(std::int64_t period_ticks) : period_(period_ticks) {}
-
-  void command(const RobotCommand& c, sim::wire::Time now) {
-    current_[{sim::wire::index(c.team), c.packet.robot_id}] = {c.packet, now};
-  }
-  // Sends, per team in robot id order, the packets whose time has come.
-  void send_due(sim::World& world) {
-    for (TeamColour team : sim::wire::kBothTeams) {
-      std::vector<sim::wire::RadioPacket> packets;
-      for (auto& [key, scripted] : current_) {
-        if (key.first != sim::wire::index(team) || scripted.next_send > world.now()) continue;
-        packets.push_back(scripted.packet);
-        scripted.next_send = scripted.next_send + period_;
-      }
-      if (!packets.empty()) world.send_radio(team, packets);
-    }
-  }
-
- private:
-  struct Scripted {
-    sim::wire::RadioPacket packet;
-    sim::wire::Time next_send;
-  };
-  std::int64_t period_;
-  std::map<std::pair<int, int>, Scripted> current_;  // by (team index, robot id)
-};
-
-void apply_event(const ScenarioEvent& event, sim::World& world, ScriptedRadio& radio) {
-  if (const auto* c = std::get_if<RobotCommand>(&event.action)) {
-    radio.command(*c, world.now());
-  } else if (const auto* r = std::get_if<RefereeInjection>(&event.action)) {
-    world.inject_referee(r->command);
-  } else if (const auto* b = std::get_if<BallPlacement>(&event.action)) {
-    world.place_ball(b->ball.pos_m, b->ball.vel_mps);
-  }
-}
-
-void set_up(const Scenario& s, sim::World& world, const EventSchedule& schedule) {
-  for (const RobotStart& r : s.robots) world.place_robot(r.team, r.id, r.pos_m, r.theta_rad);
-  world.place_ball(s.ball.pos_m, s.ball.vel_mps);
-  if (!schedule.referee_at_start()) world.start_running();
-}
-
-MatchSummary summarise(const Scenario& s, std::uint64_t seed, sim::World& world, MatchLog& log) {
-  MatchSummary summary;
-  summary.scenario = s.name;
-  summary.description = s.description;
-  summary.seed = seed;
-  summary.duration_s = s.duration_s;
-  summary.rate = world.rate();
-  summary.ticks = world.now().tick;
-  summary.frames = log.frames();
-  summary.score = world.referee().score();
-  summary.referee_events = world.referee().events();
-  for (TeamColour team : sim::wire::kBothTeams) {
-    summary.radio[sim::wire::index(team)] = world.radio(team).stats();
-  }
-  summary.log_digest = log.digest();
-  return summary;
-}
-
 }  // namespace
+
+std::int64_t last_frame_tick(const sim::WorldConfig& config, double duration_s) {
+  const sim::wire::TickRate rate{config.physics.physics_hz};
+  const std::int64_t period = config.physics.physics_hz / config.camera.frame_hz;
+  return rate.ticks(duration_s) / period * period;
+}
 
 Result<Scenario> parse_scenario(std::string_view text, std::string_view file) {
   try {
@@ -369,49 +259,6 @@ Result<Scenario> load_scenario(const std::filesystem::path& path) {
   } catch (const InputError& e) {
     return e;
   }
-}
-
-MatchSummary run_scenario(const Scenario& s, std::uint64_t seed, LogSink& sink) {
-  sim::World world(s.config, seed);
-  const std::int64_t period = world.camera_period_ticks();
-  EventSchedule schedule(s.events, world.rate());
-  ScriptedRadio radio(period);
-  MatchLog log(sink);
-  const std::int64_t end_tick = last_frame_tick(s.config, s.duration_s);
-  set_up(s, world, schedule);
-  log.write_header(seed, s.name, s.config);
-  while (true) {
-    for (const ScenarioEvent* e : schedule.take_due(world.now())) apply_event(*e, world, radio);
-    radio.send_due(world);
-    if (world.now().tick % period == 0) log.write_frame(world);
-    if (world.now().tick >= end_tick) break;
-    log.add_tick(world.step());
-  }
-  return summarise(s, seed, world, log);
-}
-
-Result<MatchSummary> run_scenario_to_dir(const Scenario& s, std::uint64_t seed,
-                                         const std::filesystem::path& out_dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec)
-    return InputError(out_dir.string() + ": cannot create the output folder: " + ec.message());
-  const std::filesystem::path log_path = out_dir / "log.jsonl";
-  FileLogSink sink(log_path);
-  if (!sink.ok()) return InputError(log_path.string() + ": cannot open for writing");
-
-  const auto start = std::chrono::steady_clock::now();  // wall time: the summary only
-  MatchSummary summary = run_scenario(s, seed, sink);
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!sink.close()) return InputError(log_path.string() + ": write failed");
-
-  const std::filesystem::path summary_path = out_dir / "summary.json";
-  std::ofstream out(summary_path, std::ios::binary | std::ios::trunc);
-  out << to_json(summary).dump(2) << "\n";
-  out.close();
-  if (!out) return InputError(summary_path.string() + ": write failed");
-  return summary;
 }
 
 }  // namespace arena

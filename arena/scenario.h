@@ -2,17 +2,18 @@
 // and run in a sim::World with the match log written as it goes.
 //
 //   {"name": "straight_kick", "description": "...", "seed": 1, "duration_s": 2,
-//    "config": {"radio": {"loss_rate": 0}},            overrides of the match config
+//    "config": {"radio": {"loss_rate": 0}, "perception": "pixels"},   the match config
 //    "ball": {"x": 0, "y": 0, "vx": 0, "vy": 0},       world frame, m and m/s
 //    "robots": [{"team": "yellow", "id": 0, "x": -0.3, "y": 0, "theta": 0}],
-//    "teams": {"yellow": "none", "blue": "none"},
+//    "teams": {"yellow": "idle", "blue": "none"},
 //    "events": [{"t": 0.5, "robot": "yellow/0", "command": {"vx": 1, "kick": 3.5}},
 //               {"t": 1, "referee": "S"}, {"t": 2, "place_ball": {"x": 0, "y": 0}}]}
 //
 // Required: name (letters, digits, '_', '-', '.'; it names the output folder) and duration_s.
 // Defaults: seed 1, ball at rest on the centre spot, no robots (unlisted robots are absent),
-// both teams "none", no events. Robots must lie wholly inside the field, ids in
-// [0, robots_per_team), none listed twice, none overlapping; the ball inside the field or a goal.
+// both teams "none" (team_setup.h), pixel perception (perception_config.h), no events. Robots must
+// lie wholly inside the field, ids in [0, robots_per_team), none listed twice, none overlapping;
+// the ball inside the field or a goal.
 //
 // Running: robots and ball are placed, then the game runs as after a force start, unless an
 // event at t = 0 is a referee command, in which case that command sets the game state. Event
@@ -22,7 +23,8 @@
 // every control period (one camera period) until that robot's next command, as a team program
 // would, so the watchdog never stops it. The run ends at the last camera frame at or before
 // duration_s, so the log holds floor(duration_s * frame_hz) + 1 frame lines (tick 0 included);
-// an event later than that last frame is an error.
+// an event later than that last frame is an error. Teams set up as "idle" perceive through
+// their own cameras in a fixed order each tick, described in scenario_run.h.
 #pragma once
 
 #include <cstdint>
@@ -33,21 +35,18 @@
 
 #include "arena/json_reader.h"
 #include "arena/log.h"
+#include "arena/perception_config.h"
+#include "arena/team_setup.h"
 #include "sim/world.h"
 
 namespace arena {
 
-// Who controls a team. Only "none" exists so far: no team program, robots move only by
-// scripted commands. Later issues add "idle" and team configs.
-struct TeamSetup {
-  enum class Kind { kNone };
-  Kind kind = Kind::kNone;
-  bool operator==(const TeamSetup&) const = default;
-};
-
 struct ScenarioTeams {
   TeamSetup yellow;
   TeamSetup blue;
+  const TeamSetup& of(sim::wire::TeamColour team) const {
+    return team == sim::wire::TeamColour::kYellow ? yellow : blue;
+  }
 };
 
 struct BallStart {
@@ -84,7 +83,8 @@ struct Scenario {
   std::string description;
   std::uint64_t seed = 1;
   double duration_s = 0.0;
-  sim::WorldConfig config;
+  sim::WorldConfig config;      // "config" but for its "perception" key
+  PerceptionConfig perception;  // "config.perception"
   BallStart ball;
   std::vector<RobotStart> robots;
   ScenarioTeams teams;
@@ -96,12 +96,17 @@ Result<Scenario> load_scenario(const std::filesystem::path& path);
 // The same from text; `file` is the name used in messages.
 Result<Scenario> parse_scenario(std::string_view text, std::string_view file);
 
-// Runs a scenario with a seed, writing the match log to `log`. No files, no wall clock:
-// the summary's wall_time_s is left at 0.
+// The tick of the last frame line: duration_s rounded down to a whole camera period (for a
+// validated config, whose camera.frame_hz divides physics.physics_hz).
+std::int64_t last_frame_tick(const sim::WorldConfig& config, double duration_s);
+
+// Runs a scenario with a seed (scenario_run.h), writing the match log to `log`. No files. The
+// wall time of the run and of its parts goes to the summary (wall_time_s, profile and the
+// perception reports' timing), never into the log.
 MatchSummary run_scenario(const Scenario& scenario, std::uint64_t seed, LogSink& log);
 
-// Runs a scenario into a folder (created if needed): DIR/log.jsonl and DIR/summary.json,
-// with the wall time of the run in the summary. The error names the file that failed.
+// Runs a scenario into a folder (created if needed): DIR/log.jsonl and DIR/summary.json.
+// The error names the file that failed.
 Result<MatchSummary> run_scenario_to_dir(const Scenario& scenario, std::uint64_t seed,
                                          const std::filesystem::path& out_dir);
 

@@ -32,15 +32,24 @@ const CalibrationReport& Team::on_setup_frame(const sim::wire::CameraFrame& fram
   return *report_.calibration;
 }
 
+void Team::on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets,
+                            sim::wire::Time sent) {
+  for (const sim::wire::RadioPacket& p : packets) tracker_.record_command(p, sent);
+}
+
 void Team::on_referee(sim::wire::RefereeCommand command) {
   frame_.on_referee(command);
 }
 
 std::vector<sim::wire::RadioPacket> Team::on_frame(const sim::wire::CameraFrame& frame,
                                                    sim::wire::Time now) {
-  const sim::wire::DetectionFrame detections = vision_.process(frame);
+  return on_detections(see(frame), now);
+}
+
+sim::wire::DetectionFrame Team::see(const sim::wire::CameraFrame& frame) {
+  sim::wire::DetectionFrame detections = vision_.process(frame);
   report_.vision = vision_.counts();
-  return on_detections(detections, now);
+  return detections;
 }
 
 std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::DetectionFrame& frame,

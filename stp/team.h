@@ -70,8 +70,16 @@ class Team {
   const CalibrationReport& on_setup_frame(const sim::wire::CameraFrame& frame);
   void on_referee(sim::wire::RefereeCommand command);
   // One execution of Table 1 on a delivered frame; returns the radio packets to send now.
+  // It is on_detections(see(frame), now).
   std::vector<sim::wire::RadioPacket> on_frame(const sim::wire::CameraFrame& frame,
                                                sim::wire::Time now);
+  // Radio packets sent to the team's robots at `sent` on the team's behalf (a scenario's
+  // script standing in for the team's control layer): tracking predicts those robots with them,
+  // as it does with the commands the team sends itself.
+  void on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets, sim::wire::Time sent);
+  // The vision half of on_frame alone: the frame's detections, with their counts in
+  // report().vision (the arena times vision and the rest apart, and judges the detections).
+  sim::wire::DetectionFrame see(const sim::wire::CameraFrame& frame);
   // The same from detections (the reduced perception mode skips the team's vision).
   std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
                                                     sim::wire::Time now);

@@ -3,14 +3,24 @@
 //   arena scenario FILE.json [--seed N] [--out DIR]
 //
 // runs a scenario and writes DIR/log.jsonl and DIR/summary.json (default DIR:
-// runs/scenarios/<scenario name>), then prints a short summary. Exit codes: 0 on success,
-// 2 for bad input (a file that is missing or is not valid JSON, an unknown key, a wrong type,
-// a value out of range, an output folder that cannot be written) and for usage errors, with
-// "arena: error: ..." on stderr naming the file and the key or line:column; 1 only for an
-// internal error, which is caught and reported too: the program never crashes.
+// runs/scenarios/<scenario name>), then prints a short summary: score, referee events, digest,
+// for each perceiving team a line of its perception error report (issue 3, section 4), and the
+// speed of the run with the wall time of its parts.
+//
+//   arena frame FILE.json --t SECONDS --team yellow|blue --out FILE.png [--overlay] [--seed N]
+//
+// runs the scenario up to t and writes what that team's camera sees then as a PNG, with the
+// team's vision drawn over it when --overlay is given (arena/team_view.h).
+//
+// Exit codes: 0 on success, 2 for bad input (a file that is missing or is not valid JSON, an
+// unknown key, a wrong type, a value out of range, a bad flag value, an output that cannot be
+// written) and for usage errors, with "arena: error: ..." on stderr naming the file and the key
+// or line:column, or the flag; 1 only for an internal error, which is caught and reported too:
+// the program never crashes.
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -20,7 +30,10 @@
 #include <sstream>
 #include <string>
 
+#include "arena/config_json.h"
+#include "arena/png_writer.h"
 #include "arena/scenario.h"
+#include "arena/team_view.h"
 
 namespace {
 
@@ -33,6 +46,15 @@ struct ScenarioOptions {
   std::string out;
 };
 
+struct FrameOptions {
+  std::string file;
+  std::optional<std::uint64_t> seed;
+  double t_s = 0.0;
+  std::string team;
+  std::string out;
+  bool overlay = false;
+};
+
 // CLI11 would wrap "-1" around to 2^64 - 1 and saturate overflows; seeds are parsed here.
 std::optional<std::uint64_t> parse_seed(const std::string& text) {
   std::uint64_t value = 0;
@@ -42,10 +64,60 @@ std::optional<std::uint64_t> parse_seed(const std::string& text) {
   return value;
 }
 
-std::string seconds(double s) {
+std::string fixed(double v, int digits) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(3) << s << " s";
+  out << std::fixed << std::setprecision(digits) << v;
   return out.str();
+}
+
+std::string seconds(double s) {
+  return fixed(s, 3) + " s";
+}
+
+std::string mm(double m) {
+  return fixed(m * 1000, 2) + " mm";
+}
+
+std::string percent(double f) {
+  return fixed(f * 100, 1) + " %";
+}
+
+void print_perception(const arena::PerceptionReport& r) {
+  const double deg = 180.0 / 3.14159265358979323846;
+  std::cout << "perception " << sim::wire::to_string(r.team) << " (" << arena::to_string(r.mode)
+            << ")\n";
+  if (r.calibration.ran) {
+    std::cout << "          calibration " << r.calibration.status << ", "
+              << fixed(r.calibration.rms_px, 3) << " px RMS, camera position off by "
+              << mm(r.calibration.position_error_m) << ", field at robot tops off by up to "
+              << mm(r.calibration.field_error_max_m) << "\n";
+  }
+  std::cout << "          ball " << mm(r.ball_seen_m.rms()) << " RMS while seen ("
+            << percent(r.ball_seen_fraction()) << " of frames), " << mm(r.ball_unseen_m.rms())
+            << " while not\n";
+  std::cout << "          own robots " << mm(r.own_position_m.rms()) << ", "
+            << fixed(r.own_theta_rad.rms() * deg, 2) << " deg RMS, ids right in "
+            << percent(r.own_ids_correct_fraction()) << " of frames ("
+            << percent(r.own_detection_id_fraction()) << " of detections)\n";
+  std::cout << "          opponents " << mm(r.opponent_position_m.rms()) << " RMS, "
+            << r.opponents_missing << " of " << r.opponents_expected << " missing\n";
+  std::cout << "          detections (before tracking): ball " << mm(r.ball_detection_m.rms())
+            << ", own " << mm(r.own_detection_m.rms()) << " and "
+            << fixed(r.own_detection_theta_rad.rms() * deg, 2) << " deg, opponents "
+            << mm(r.opponent_detection_m.rms()) << " RMS\n";
+  std::cout << "          " << fixed(r.perception_s_per_frame() * 1000, 3)
+            << " ms wall time per frame (" << r.timing.processed << " frames, " << r.timing.dropped
+            << " dropped)\n";
+}
+
+void print_profile(const arena::MatchSummary& s) {
+  const arena::RunProfile& p = s.profile;
+  std::cout << "speed     " << fixed(s.speed_factor(), 1)
+            << "x real time: " << seconds(s.wall_time_s) << " wall for "
+            << seconds(s.rate.seconds(s.ticks)) << " simulated\n";
+  std::cout << "          setup " << seconds(p.setup_s) << ", physics " << seconds(p.physics_s)
+            << ", render " << seconds(p.render_s) << ", vision " << seconds(p.vision_s)
+            << ", tracking " << seconds(p.tracking_s) << ", log " << seconds(p.log_s) << "\n";
 }
 
 void print_summary(const arena::MatchSummary& s, const std::filesystem::path& out_dir) {
@@ -53,6 +125,8 @@ void print_summary(const arena::MatchSummary& s, const std::filesystem::path& ou
   if (!s.description.empty()) std::cout << "          " << s.description << "\n";
   std::cout << "duration  " << seconds(s.duration_s) << ", " << s.ticks << " ticks, " << s.frames
             << " frames\n";
+  std::cout << "teams     yellow " << arena::to_string(s.teams[0].kind) << ", blue "
+            << arena::to_string(s.teams[1].kind) << "\n";
   std::cout << "score     yellow " << s.score.yellow << " : " << s.score.blue << " blue\n";
   std::cout << "events    " << s.referee_events.size() << "\n";
   for (const sim::RefereeEvent& e : s.referee_events) {
@@ -61,17 +135,20 @@ void print_summary(const arena::MatchSummary& s, const std::filesystem::path& ou
     if (!e.detail.empty()) std::cout << ": " << e.detail;
     std::cout << "\n";
   }
+  for (const arena::PerceptionReport& r : s.perception) print_perception(r);
   std::cout << "digest    " << s.log_digest << "\n";
-  std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json, " << std::fixed
-            << std::setprecision(3) << s.wall_time_s << " s wall time)\n";
+  print_profile(s);
+  std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json)\n";
+}
+
+int bad_input(const std::string& message) {
+  std::cerr << "arena: error: " << message << "\n";
+  return kExitBadInput;
 }
 
 int run_scenario_command(const ScenarioOptions& options) {
   const arena::Result<arena::Scenario> loaded = arena::load_scenario(options.file);
-  if (!loaded.ok()) {
-    std::cerr << "arena: error: " << loaded.error().what() << "\n";
-    return kExitBadInput;
-  }
+  if (!loaded.ok()) return bad_input(loaded.error().what());
   const arena::Scenario& scenario = loaded.value();
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
   const std::filesystem::path out_dir =
@@ -79,26 +156,72 @@ int run_scenario_command(const ScenarioOptions& options) {
                           : std::filesystem::path(options.out);
   const arena::Result<arena::MatchSummary> run =
       arena::run_scenario_to_dir(scenario, seed, out_dir);
-  if (!run.ok()) {
-    std::cerr << "arena: error: " << run.error().what() << "\n";
-    return kExitBadInput;
-  }
+  if (!run.ok()) return bad_input(run.error().what());
   print_summary(run.value(), out_dir);
   return 0;
+}
+
+int run_frame_command(const FrameOptions& options) {
+  const auto team = arena::team_colour_from_string(options.team);
+  if (!team) return bad_input("--team: expected yellow or blue, got '" + options.team + "'");
+  if (!std::isfinite(options.t_s)) return bad_input("--t: expected a number of seconds");
+  const arena::Result<arena::Scenario> loaded = arena::load_scenario(options.file);
+  if (!loaded.ok()) return bad_input(loaded.error().what());
+  const arena::Scenario& scenario = loaded.value();
+  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  const arena::Result<arena::RgbImage> image =
+      arena::render_team_view(scenario, seed, {options.t_s, *team, options.overlay});
+  if (!image.ok()) return bad_input(image.error().what());
+  std::string error;
+  if (!arena::write_png(options.out, image.value(), error)) {
+    return bad_input("--out: " + error);
+  }
+  std::cout << "frame     " << scenario.name << " (seed " << seed
+            << ") at t = " << seconds(options.t_s) << ", " << options.team << " camera"
+            << (options.overlay ? " with the vision overlay" : "") << "\n";
+  std::cout << "out       " << options.out << " (" << image.value().width << " x "
+            << image.value().height << " PNG)\n";
+  return 0;
+}
+
+// Parses --seed's text into `seed`; false (after printing the error) for a bad value.
+bool read_seed(const CLI::Option* option, const std::string& text,
+               std::optional<std::uint64_t>& seed) {
+  if (option->count() == 0) return true;
+  seed = parse_seed(text);
+  if (seed) return true;
+  std::cerr << "arena: error: --seed: expected an integer from 0 to 18446744073709551615, got '"
+            << text << "'\n";
+  return false;
 }
 
 int run(int argc, char** argv) {
   CLI::App app{"Deterministic, headless RoboCup Small-Size (2004) simulation harness.", "arena"};
   app.require_subcommand(1);
+
   ScenarioOptions options;
+  std::string seed_text;
   CLI::App* scenario = app.add_subcommand(
       "scenario", "Run a scenario file; writes DIR/log.jsonl and DIR/summary.json.");
   scenario->add_option("file", options.file, "Scenario JSON file")->required();
-  std::string seed_text;
   CLI::Option* seed = scenario->add_option(
       "--seed", seed_text, "Match seed, 0 to 2^64-1 (default: the scenario's \"seed\")");
   scenario->add_option("--out", options.out,
                        "Output folder (default: runs/scenarios/<scenario name>)");
+
+  FrameOptions frame_options;
+  std::string frame_seed_text;
+  CLI::App* frame = app.add_subcommand(
+      "frame", "Write what a team's camera sees at time t of a scenario as a PNG.");
+  frame->add_option("file", frame_options.file, "Scenario JSON file")->required();
+  frame->add_option("--t", frame_options.t_s, "Simulated time in seconds")->required();
+  frame->add_option("--team", frame_options.team, "Whose camera: yellow or blue")->required();
+  frame->add_option("--out", frame_options.out, "PNG file to write")->required();
+  frame->add_flag("--overlay", frame_options.overlay,
+                  "Draw the team's vision on the image: regions, ball, robots with ids");
+  CLI::Option* frame_seed = frame->add_option(
+      "--seed", frame_seed_text, "Match seed, 0 to 2^64-1 (default: the scenario's \"seed\")");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -106,15 +229,14 @@ int run(int argc, char** argv) {
     std::cerr << "arena: error: " << e.what() << "\nRun 'arena --help' for usage.\n";
     return kExitBadInput;
   }
-  if (seed->count() > 0) {
-    options.seed = parse_seed(seed_text);
-    if (!options.seed) {
-      std::cerr << "arena: error: --seed: expected an integer from 0 to 18446744073709551615, got '"
-                << seed_text << "'\n";
-      return kExitBadInput;
-    }
+  if (scenario->parsed()) {
+    if (!read_seed(seed, seed_text, options.seed)) return kExitBadInput;
+    return run_scenario_command(options);
   }
-  if (scenario->parsed()) return run_scenario_command(options);
+  if (frame->parsed()) {
+    if (!read_seed(frame_seed, frame_seed_text, frame_options.seed)) return kExitBadInput;
+    return run_frame_command(frame_options);
+  }
   return kExitBadInput;
 }
 

@@ -30,8 +30,14 @@ constexpr std::string_view kGoldenScenario = R"({
     {"t": 1.2, "place_ball": {"x": 0, "y": 0, "vx": 0.5, "vy": -0.5}}
   ]})";
 
+// Updated for log format version 2 (issue 3, section 4): the header gains "teams" and
+// config.perception, and its version is 2. The scenario keeps both teams "none", so the frame
+// lines hold no beliefs and this stays a physics golden; its frame lines are byte for byte those
+// of the previous build but for the referee's operator-event detail ("stop" for "operator:
+// stop"), a sim/referee.cpp change that had already moved the old digest, as had the camera
+// config fields added to the header by the perception commits.
 constexpr std::string_view kGoldenDigest =
-    "ff510055deef2e3cdf00da11d24ccc9849420cf07d50f08147f84b8bfd0b2776";
+    "d2a1e0c4f1548e8af782e30ae8c416c0f8eb488b5c78b00f82455144b22d9d97";
 
 TEST(GoldenDigestTest, FixedScenarioGivesTheCommittedDigest) {
   const Result<Scenario> s = parse_scenario(kGoldenScenario, "golden.json");

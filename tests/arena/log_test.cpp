@@ -65,11 +65,13 @@ TEST(MatchLogTest, HeaderCarriesFormatSeedAndResolvedConfig) {
   const Json header = Json::parse(r.text.substr(0, r.text.find('\n')));
   EXPECT_EQ(header.at("type"), "header");
   EXPECT_EQ(header.at("format"), "stp-arena-log");
-  EXPECT_EQ(header.at("version"), 1);
+  EXPECT_EQ(header.at("version"), 2);
   EXPECT_EQ(header.at("seed"), 77);
   EXPECT_EQ(header.at("scenario"), "lossy");
-  EXPECT_EQ(header.at("config"), to_json(s.config));
+  EXPECT_EQ(header.at("teams"), Json({{"yellow", "none"}, {"blue", "none"}}));
+  EXPECT_EQ(header.at("config"), to_json(s.config, s.perception));
   EXPECT_EQ(header.at("config").at("radio").at("loss_rate"), 0.3);
+  EXPECT_EQ(header.at("config").at("perception").at("mode"), "pixels");
 }
 
 TEST(MatchLogTest, FrameLinesCarryTruthRefereeAndScore) {
@@ -90,6 +92,7 @@ TEST(MatchLogTest, FrameLinesCarryTruthRefereeAndScore) {
   }
   EXPECT_TRUE(frame.at("referee").is_null());
   EXPECT_EQ(frame.at("score"), Json({{"yellow", 0}, {"blue", 0}}));
+  EXPECT_FALSE(frame.contains("teams")) << "no team perceives, so no beliefs";
 }
 
 TEST(MatchLogTest, DigestIsTheSha256OfTheBytesWritten) {

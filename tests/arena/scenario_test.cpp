@@ -73,7 +73,7 @@ TEST(ScenarioTest, LoadsEveryPartAndAppliesOverrides) {
     "config": {"radio": {"loss_rate": 0.2}, "ball": {"roll_decel_mps2": 0.5}},
     "ball": {"x": 0.1, "y": -0.2, "vx": 1, "vy": 0},
     "robots": [{"team": "blue", "id": 3, "x": 0.5, "y": 0.5, "theta": 1.5}],
-    "teams": {"yellow": "none", "blue": "none"},
+    "teams": {"yellow": "none", "blue": "idle"},
     "events": [{"t": 0.5, "robot": "blue/3", "command": {"vx": 1, "kick": 3.5, "dribble": true}},
                {"t": 1, "referee": " "},
                {"t": 1.2, "place_ball": {"x": 0, "y": 0}}]})");
@@ -83,6 +83,8 @@ TEST(ScenarioTest, LoadsEveryPartAndAppliesOverrides) {
   EXPECT_EQ(s.config.radio.loss_rate, 0.2);
   EXPECT_EQ(s.config.ball.roll_decel_mps2, 0.5);
   EXPECT_EQ(s.config.radio.latency_s, sim::RadioConfig{}.latency_s);  // not named: default
+  EXPECT_EQ(s.teams.yellow.kind, TeamSetup::Kind::kNone);
+  EXPECT_EQ(s.teams.blue.kind, TeamSetup::Kind::kIdle);
   EXPECT_EQ(s.ball.pos_m, (sim::wire::Vec2{0.1, -0.2}));
   ASSERT_EQ(s.robots.size(), 1u);
   EXPECT_EQ(s.robots[0].team, sim::wire::TeamColour::kBlue);
@@ -103,6 +105,9 @@ TEST(ScenarioTest, DefaultsForOptionalKeys) {
   EXPECT_TRUE(s.robots.empty());
   EXPECT_TRUE(s.events.empty());
   EXPECT_EQ(s.config, sim::WorldConfig{});
+  EXPECT_EQ(s.perception, PerceptionConfig{});
+  EXPECT_EQ(s.teams.yellow, TeamSetup{});
+  EXPECT_EQ(s.teams.blue.kind, TeamSetup::Kind::kNone);
 }
 
 TEST(ScenarioTest, BadInputNamesFileAndKey) {
@@ -132,9 +137,10 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
                "test.json: key 'robots[1]': overlaps robots[0]");
   EXPECT_PRED2(contains, error_of(R"({"name": "x", "duration_s": 1, "ball": {"x": 2}})"),
                "test.json: key 'ball': the ball at (2, 0) is not inside the field or a goal");
-  EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"blue": "idle"}})"),
-            "test.json: key 'teams.blue': expected \"none\" (the only team setup so far), got "
-            "string \"idle\"");
+  EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"blue": "busy"}})"),
+            "test.json: key 'teams.blue': expected \"none\" or \"idle\", got string \"busy\"");
+  EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"yellow": {"file": "a.json"}}})"),
+            "test.json: key 'teams.yellow': expected \"none\" or \"idle\", got object");
 }
 
 TEST(ScenarioTest, BadEventsNameTheirKey) {

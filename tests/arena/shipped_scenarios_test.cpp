@@ -1,6 +1,7 @@
 // The scenarios in scenarios/ show what their descriptions promise: each is run and its log
 // and summary are checked for the effect (a kick at 3.5-4 m/s, a ball kept on the dribbler,
-// a goal and the kickoff sequence, a free kick for a stuck ball, a penalty).
+// a goal and the kickoff sequence, a free kick for a stuck ball, a penalty, robots that move
+// apart while two teams perceive them).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +93,48 @@ TEST(ShippedScenariosTest, StuckBallGivesAFreeKick) {
   const ShippedRun r = run_shipped("stuck_ball");
   EXPECT_TRUE(has_event(r.summary, "free_kick", sim::wire::TeamColour::kBlue));
   EXPECT_EQ(r.delivered, "SF");
+}
+
+// Physics does not depend on how the idle teams perceive (they send nothing), so the cheap
+// detections mode shows the motion of the pixel scenario.
+TEST(ShippedScenariosTest, PerceptionMovingPassesARobotCatchesTheBallAndKeepsRobotsApart) {
+  const auto path =
+      std::filesystem::path(STP_ARENA_SOURCE_DIR) / "scenarios" / "perception_moving.json";
+  Result<Scenario> s = load_scenario(path);
+  ASSERT_TRUE(s.ok()) << s.error().what();
+  EXPECT_TRUE(s.value().teams.yellow.has_team() && s.value().teams.blue.has_team());
+  s.value().perception.mode = PerceptionMode::kDetections;
+  StringLogSink sink;
+  run_scenario(s.value(), s.value().seed, sink);
+  std::istringstream lines(sink.text());
+  double closest_pass = 1e9, closest_robots = 1e9;
+  Json last;
+  for (std::string line; std::getline(lines, line);) {
+    Json f = Json::parse(line);
+    if (f.at("type") != "frame") continue;
+    const Json& robots = f.at("robots");
+    const Json& ball = f.at("ball");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const double bx = ball.at("x").get<double>() - robots[i].at("x").get<double>();
+      const double by = ball.at("y").get<double>() - robots[i].at("y").get<double>();
+      if (robots[i].at("team") == "yellow" && robots[i].at("id") == 2)
+        closest_pass = std::min(closest_pass, std::hypot(bx, by));
+      for (std::size_t j = i + 1; j < robots.size(); ++j) {
+        const double dx = robots[i].at("x").get<double>() - robots[j].at("x").get<double>();
+        const double dy = robots[i].at("y").get<double>() - robots[j].at("y").get<double>();
+        closest_robots = std::min(closest_robots, std::hypot(dx, dy));
+      }
+    }
+    last = std::move(f);
+  }
+  EXPECT_LT(closest_pass, 0.25) << "the ball rolls past yellow/2";
+  EXPECT_GT(closest_robots, 0.2) << "no two robots touch, so every pattern stays readable";
+  const Json& holder = last.at("robots")[6];  // blue/2
+  ASSERT_EQ(holder.at("id"), 2);
+  const double hx = last.at("ball").at("x").get<double>() - holder.at("x").get<double>();
+  const double hy = last.at("ball").at("y").get<double>() - holder.at("y").get<double>();
+  EXPECT_LT(std::hypot(hx, hy), 0.105) << "blue/2 holds the ball on its dribbler at the end";
+  EXPECT_LT(speed(last.at("ball")), 0.01) << "at rest on the dribbler";
 }
 
 TEST(ShippedScenariosTest, DefenseAreaTouchGivesAPenalty) {
