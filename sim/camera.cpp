@@ -336,12 +336,15 @@ void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& 
 }
 
 // The ball as a shaded disc, smeared along its path during the exposure: a pixel on the path
-// is covered for the fraction of the exposure the ball spends over it.
+// is covered for the fraction of the exposure the ball spends over it. The capture time is the
+// middle of the exposure, so the smear is centred on the ball's position at that time and a
+// moving ball's centroid is not biased backwards along its path.
 void Camera::draw_ball(const WorldTruth& truth, wire::CameraFrame& frame) {
   const double r = ball_.radius_m;
-  const wire::Vec2 end = truth.ball.pos_m;
-  const wire::Vec2 start = end - truth.ball.vel_mps * config_.exposure_s;
-  const auto map = local_map(model_, end, r);
+  const wire::Vec2 half_smear = truth.ball.vel_mps * (config_.exposure_s / 2);
+  const wire::Vec2 start = truth.ball.pos_m - half_smear;
+  const wire::Vec2 end = truth.ball.pos_m + half_smear;
+  const auto map = local_map(model_, truth.ball.pos_m, r);
   if (!map) return;
   const double smear = (end - start).norm();
   const double dwell = std::min(1.0, 2 * r / std::max(2 * r, smear));
@@ -355,8 +358,8 @@ void Camera::draw_ball(const WorldTruth& truth, wire::CameraFrame& frame) {
     for (int u = u_lo; u <= u_hi; u += 2) {
       Cover c[2];
       for (int k = 0; k < 2; ++k) {
-        const wire::Vec2 p =
-            end + map->to_plane(u + k + 0.5 - map->centre_px.u, v + 0.5 - map->centre_px.v);
+        const wire::Vec2 p = truth.ball.pos_m + map->to_plane(u + k + 0.5 - map->centre_px.u,
+                                                              v + 0.5 - map->centre_px.v);
         const double d = segment_distance(p, start, end);
         const double shade = 0.72 + 0.28 * std::sqrt(std::max(0.0, 1 - (d * d) / (r * r)));
         c[k] = {orange.y * shade, static_cast<double>(orange.u), static_cast<double>(orange.v),
