@@ -308,10 +308,11 @@ void Camera::render_empty_field(wire::Time now, wire::CameraFrame& frame) {
 void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
   render_empty_field(truth.now, frame);
   draw_ball(truth, frame);
-  for (const RobotTruth& r : truth.robots) {
-    draw_housing(r, frame);
-    draw_robot(r, frame);
-  }
+  // Layers from the carpet up: housings, then every robot's side, then every top. Tops are the
+  // highest surfaces, so no robot's side may be painted over another robot's top.
+  for (const RobotTruth& r : truth.robots) draw_housing(r, frame);
+  for (const RobotTruth& r : truth.robots) draw_robot(r, RobotLayer::kSide, frame);
+  for (const RobotTruth& r : truth.robots) draw_robot(r, RobotLayer::kTop, frame);
 }
 
 void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0,
@@ -524,11 +525,11 @@ void Camera::draw_housing(const RobotTruth& robot, wire::CameraFrame& frame) {
 
 // A robot: its top sprite at its true height, and the black side of the cylinder wherever the
 // camera ray passes through the body below the top (visible off the camera's axis).
-void Camera::draw_robot(const RobotTruth& robot, wire::CameraFrame& frame) {
+void Camera::draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraFrame& frame) {
   const auto top = local_map(model_, robot.pos_m, robot_.height_m);
   const auto bottom = local_map(model_, robot.pos_m, 0.0);
   if (!top || !bottom) return;
-  const Sprite& sp = sprite(robot.team, robot.id);
+  const Sprite& sp = sprite(robot.team, robot.id);  // built before any pixel is drawn
   const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
   // Pixel offsets to the robot frame on the top plane: the local map, then the heading.
   const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
@@ -548,27 +549,27 @@ void Camera::draw_robot(const RobotTruth& robot, wire::CameraFrame& frame) {
   const int v_hi =
       std::min(model_.height_px - 1, static_cast<int>(std::max(top_px.y, bottom_px.y) + reach_px));
   const bool side_visible = (bottom_px - top_px).norm() > 0.25;
+  if (layer == RobotLayer::kSide && !side_visible) return;
   for (int v = v_lo; v <= v_hi; ++v) {
     const auto [span_lo, span_hi] =
         capsule_span(top_px, bottom_px, reach_px, v + 0.5, model_.width_px);
     for (int u = std::max(u_lo, span_lo & ~1); u <= std::min(u_hi, span_hi); u += 2) {
       Cover px[2];
       for (int k = 0; k < 2; ++k) {
+        if (layer == RobotLayer::kSide) {
+          const wire::Vec2 p{u + k + 0.5, v + 0.5};
+          const double a = coverage(segment_distance(p, top_px, bottom_px) - radius_px, 1.0);
+          px[k] = {static_cast<double>(black.y), static_cast<double>(black.u),
+                   static_cast<double>(black.v), a};
+          continue;
+        }
         const double du = u + k + 0.5 - top_px.x, dv = v + 0.5 - top_px.y;
         float t[4];
         sample(sp.texels, sp.size, sp.texel_m, sp.half_extent_m,
                {m00 * du + m01 * dv, m10 * du + m11 * dv}, t);
-        double side_a = 0.0;
-        if (side_visible && t[3] < 1.0f) {
-          const wire::Vec2 p{u + k + 0.5, v + 0.5};
-          side_a = coverage(segment_distance(p, top_px, bottom_px) - radius_px, 1.0);
-        }
-        const double alpha = std::max<double>(t[3], side_a);
-        if (alpha <= 0) continue;
-        // The top over the black side: premultiplied top plus black for the rest.
-        const double rest = alpha - t[3], inv = 1.0 / alpha;
-        px[k] = {(t[0] + rest * black.y) * inv, (t[1] + rest * black.u) * inv,
-                 (t[2] + rest * black.v) * inv, alpha};
+        if (t[3] <= 0.0f) continue;
+        const double inv = 1.0 / t[3];  // the sprite is premultiplied
+        px[k] = {t[0] * inv, t[1] * inv, t[2] * inv, t[3]};
       }
       blend_pair(frame, u, v, px[0], px[1]);
     }

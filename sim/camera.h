@@ -73,7 +73,8 @@ class Camera {
   void add_noise(wire::CameraFrame& frame);
   int noise_at(size_t byte) const;  // the signed noise of a byte of this frame
   void draw_ball(const WorldTruth& truth, wire::CameraFrame& frame);
-  void draw_robot(const RobotTruth& robot, wire::CameraFrame& frame);
+  enum class RobotLayer { kSide, kTop };
+  void draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraFrame& frame);
   void draw_housing(const RobotTruth& robot, wire::CameraFrame& frame);
   // A pixel's colour over the scene and its coverage (0: leaves the pixel as it is).
   struct Cover {

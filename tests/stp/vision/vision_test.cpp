@@ -106,6 +106,31 @@ TEST_P(VisionTest, BallOnADribblerIsNotReported) {
   EXPECT_TRUE(vision.process(frame).balls.empty());
 }
 
+TEST_P(VisionTest, RobotsInContactKeepTheirIdsOffTheCameraAxis) {
+  // Far from the camera axis a robot's side shows in the image toward the axis; a neighbour
+  // pressed against it on that side must still show its whole top (tops are highest).
+  sim::Camera cam = camera();
+  Vision vision(VisionConfig{}, team(), cam.model());
+  sim::WorldTruth truth;
+  truth.ball.pos_m = {0.0, 0.0};
+  for (double angle : {0.6, 2.4, -2.0, -0.9}) {
+    const Vec2 outer = Vec2{1.2, 0.0}.rotated(angle), inward = Vec2{-0.182, 0.0}.rotated(angle);
+    // The inner robot first: drawn in list order, the outer one's side would land on its top.
+    truth.robots.push_back(
+        {team(), static_cast<int>(truth.robots.size()), outer + inward, -angle, {}, 0.0});
+    truth.robots.push_back({team(), static_cast<int>(truth.robots.size()), outer, angle, {}, 0.0});
+    if (truth.robots.size() >= 8) break;
+  }
+  sim::wire::CameraFrame frame;
+  cam.render(truth, frame);
+  const auto d = vision.process(frame);
+  ASSERT_EQ(d.own.size(), truth.robots.size());
+  for (const auto& r : truth.robots) {
+    EXPECT_EQ(d.own[r.id].id, r.id);
+    EXPECT_LT((d.own[r.id].pos_m - r.pos_m).norm(), 0.004) << r.id;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothTeams, VisionTest,
                          ::testing::Values(TeamColour::kYellow, TeamColour::kBlue));
 
