@@ -315,8 +315,8 @@ void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
   for (const RobotTruth& r : truth.robots) draw_robot(r, RobotLayer::kTop, frame);
 }
 
-void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0,
-                        const Cover& c1) {
+inline void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0,
+                               const Cover& c1) {
   if (c0.alpha <= 0 && c1.alpha <= 0) return;
   const size_t i = (static_cast<size_t>(row) * model_.width_px + u0) * 2;
   std::uint8_t* q = frame.uyvy.data() + i;
@@ -433,8 +433,9 @@ namespace {
 // outside. The weights are 8-bit fixed point (1/256 of a 3 mm texel is far below a pixel) and
 // sum to exactly 256, so the four products of a channel fit 16 bits; SSE2 does the four
 // channels at once and the fallback does the same integer arithmetic.
-void sample(const std::vector<std::uint8_t>& texels, int size, double texel_m, double half_extent_m,
-            wire::Vec2 t, float out[4]) {
+[[gnu::always_inline]] inline void sample(const std::vector<std::uint8_t>& texels, int size,
+                                          double texel_m, double half_extent_m, wire::Vec2 t,
+                                          float out[4]) {
   const double fx = (t.x + half_extent_m) / texel_m, fy = (t.y + half_extent_m) / texel_m;
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   if (fx < 0 || fy < 0 || fx >= size - 1 || fy >= size - 1) return;
@@ -550,14 +551,21 @@ void Camera::draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraF
       std::min(model_.height_px - 1, static_cast<int>(std::max(top_px.y, bottom_px.y) + reach_px));
   const bool side_visible = (bottom_px - top_px).norm() > 0.25;
   if (layer == RobotLayer::kSide && !side_visible) return;
+  // Within this distance of its centre the top is opaque whatever the heading (the flat front
+  // is the nearest edge), so the side pass can leave those pixels to the top pass.
+  const double opaque_top = std::max(0.0, robot_.front_distance_m / top->metres_per_px - 1.0);
+  const double opaque_top_px2 = opaque_top * opaque_top;
   for (int v = v_lo; v <= v_hi; ++v) {
+    // A top covers a disc; a side, the top disc swept to the bottom one.
+    const wire::Vec2 sweep_end = layer == RobotLayer::kTop ? top_px : bottom_px;
     const auto [span_lo, span_hi] =
-        capsule_span(top_px, bottom_px, reach_px, v + 0.5, model_.width_px);
+        capsule_span(top_px, sweep_end, reach_px, v + 0.5, model_.width_px);
     for (int u = std::max(u_lo, span_lo & ~1); u <= std::min(u_hi, span_hi); u += 2) {
       Cover px[2];
       for (int k = 0; k < 2; ++k) {
         if (layer == RobotLayer::kSide) {
           const wire::Vec2 p{u + k + 0.5, v + 0.5};
+          if ((p - top_px).squared_norm() < opaque_top_px2) continue;  // the top will cover it
           const double a = coverage(segment_distance(p, top_px, bottom_px) - radius_px, 1.0);
           px[k] = {static_cast<double>(black.y), static_cast<double>(black.u),
                    static_cast<double>(black.v), a};

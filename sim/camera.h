@@ -81,7 +81,9 @@ class Camera {
     double y = 0, u = 128, v = 128, alpha = 0;
   };
   // Blends the two pixels of one UYVY pair (u0 even) over the frame, with sensor noise.
-  void blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0, const Cover& c1);
+  // Always inlined: it runs for every object pixel pair, and a call costs as much as its body.
+  [[gnu::always_inline]] inline void blend_pair(wire::CameraFrame& frame, int u0, int row,
+                                                const Cover& c0, const Cover& c1);
 
   CameraConfig config_;
   wire::FieldGeometry field_;
