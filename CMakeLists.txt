@@ -14,7 +14,7 @@ endif()
 option(STP_ARENA_TESTS "Build the GoogleTest suites" ON)
 option(STP_ARENA_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-# Determinism (DESIGN.md section 4): no -ffast-math, no contraction of a*b+c into FMAs that
+# Determinism (DESIGN.md section 4): no fast-math flags, no contraction of a*b+c into FMAs that
 # would make results depend on the instruction selection.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 

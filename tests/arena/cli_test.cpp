@@ -10,6 +10,7 @@
 
 #include "arena/json_reader.h"
 #include "arena/sha256.h"
+#include "run_arena.h"
 #include "temp_dir.h"
 
 namespace arena {
@@ -18,32 +19,9 @@ namespace {
 using arena::testing::contains;
 using arena::testing::TempDir;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome run_arena(const std::string& args) {
-  const std::string command = std::string("'") + STP_ARENA_BINARY + "' " + args + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) {
-    outcome.output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
-
-// Single quotes for the shell (GCC 12 warns falsely on "'" + std::string here: -Wrestrict).
-std::string quoted(const std::filesystem::path& p) {
-  std::string text(1, '\'');
-  text += p.string();
-  text += '\'';
-  return text;
-}
+using arena::testing::Outcome;
+using arena::testing::quoted;
+using arena::testing::run_arena;
 
 constexpr std::string_view kGood = R"({"name": "cli_good", "description": "a rolling ball",
   "duration_s": 0.5, "ball": {"vx": 1}})";

@@ -3,28 +3,17 @@
 // background are built once, outside the timing, as in a match.
 #include <benchmark/benchmark.h>
 
+#include "bench_scenes.h"
 #include "sim/camera.h"
 #include "sim/world.h"
 
 namespace {
 
-sim::WorldTruth full_field() {
-  sim::WorldTruth t;
-  for (sim::wire::TeamColour team : sim::wire::kBothTeams) {
-    const double side = team == sim::wire::TeamColour::kYellow ? -1.0 : 1.0;
-    for (int id = 0; id < 5; ++id) {
-      t.robots.push_back({team, id, {side * (0.3 + 0.25 * id), -0.8 + 0.4 * id}, 0.3 * id, {}, 0});
-    }
-  }
-  t.ball = {{0.5, 0.3}, {2.0, 1.0}};
-  return t;
-}
-
 void BM_CameraRender(benchmark::State& state) {
   const sim::WorldConfig config;
   sim::Camera camera(config.camera, config.field, config.robot, config.ball,
                      sim::wire::TeamColour::kYellow, sim::wire::RandomStream(1, "yellow/camera"));
-  const sim::WorldTruth truth = full_field();
+  const sim::WorldTruth truth = bench::full_field();
   sim::wire::CameraFrame frame;
   camera.render(truth, frame);  // builds the robot sprites
   for (auto _ : state) {

@@ -3,23 +3,12 @@
 // robots and the ball on the field, as in a match.
 #include <benchmark/benchmark.h>
 
+#include "bench_scenes.h"
 #include "sim/camera.h"
 #include "sim/world.h"
 #include "stp/vision/vision.h"
 
 namespace {
-
-sim::WorldTruth full_field() {
-  sim::WorldTruth t;
-  for (sim::wire::TeamColour team : sim::wire::kBothTeams) {
-    const double side = team == sim::wire::TeamColour::kYellow ? -1.0 : 1.0;
-    for (int id = 0; id < 5; ++id) {
-      t.robots.push_back({team, id, {side * (0.3 + 0.25 * id), -0.8 + 0.4 * id}, 0.3 * id, {}, 0});
-    }
-  }
-  t.ball = {{0.5, 0.3}, {2.0, 1.0}};
-  return t;
-}
 
 void BM_VisionProcess(benchmark::State& state) {
   const sim::WorldConfig config;
@@ -27,7 +16,7 @@ void BM_VisionProcess(benchmark::State& state) {
   sim::Camera camera(config.camera, config.field, config.robot, config.ball, team,
                      sim::wire::RandomStream(1, "yellow/camera"));
   sim::wire::CameraFrame frame;
-  camera.render(full_field(), frame);
+  camera.render(bench::full_field(), frame);
   stp::vision::Vision vision(stp::vision::VisionConfig{}, team, camera.model());
   std::size_t found = 0;
   for (auto _ : state) {
