@@ -472,8 +472,9 @@ namespace {
 
 }  // namespace
 
-// The dribbler housing, a black box over the front, seen at its bottom, middle and top planes:
-// their union is the box's silhouette to within a fraction of a pixel (it is only 35 mm tall).
+// The dribbler housing, a black box over the front, seen at its bottom and top planes: the box
+// is only 35 mm tall, so even at the field's corners the two faces overlap (their parallax is
+// about 2.5 pixels against a 46 mm x 100 mm face) and their union is its silhouette.
 void Camera::draw_housing(const RobotTruth& robot, wire::CameraFrame& frame) {
   const double f = robot_.front_distance_m, len = robot_.housing_length_m;
   const double half = robot_.front_half_width_m();
@@ -486,9 +487,8 @@ void Camera::draw_housing(const RobotTruth& robot, wire::CameraFrame& frame) {
   std::vector<Level> levels;
   const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
   double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
-  for (int k = 0; k < 3; ++k) {
-    const double z =
-        robot_.housing_bottom_m + (robot_.housing_top_m - robot_.housing_bottom_m) * k / 2;
+  for (int k = 0; k < 2; ++k) {
+    const double z = robot_.housing_bottom_m + (robot_.housing_top_m - robot_.housing_bottom_m) * k;
     const auto map = local_map(model_, centre, z);
     if (!map) return;
     Level l{*map,
@@ -542,7 +542,7 @@ void Camera::draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraF
   const wire::Vec2 top_px{top->centre_px.u, top->centre_px.v};
   const wire::Vec2 bottom_px{bottom->centre_px.u, bottom->centre_px.v};
   const double radius_px = robot_.radius_m / top->metres_per_px;
-  const double reach_px = sp.half_extent_m / top->metres_per_px + 2;
+  const double reach_px = sp.half_extent_m / top->metres_per_px + 1;  // + the edge's blur
   const int u_lo = std::max(0, static_cast<int>(std::min(top_px.x, bottom_px.x) - reach_px) & ~1);
   const int u_hi =
       std::min(model_.width_px - 1, static_cast<int>(std::max(top_px.x, bottom_px.x) + reach_px));
