@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "arena/config_json.h"
+#include "sim/wire/angle.h"
 
 namespace arena {
 
@@ -13,12 +14,7 @@ namespace {
 using sim::wire::TeamColour;
 
 // Box2D keeps turning angles without bound; the log gives headings in (-pi, pi].
-double wrap_angle(double a) {
-  const double two_pi = 2 * std::numbers::pi;
-  double w = std::remainder(a, two_pi);
-  if (w <= -std::numbers::pi) w += two_pi;
-  return w;
-}
+using sim::wire::wrap_angle;
 
 void put_vec(Json& into, const char* x_key, const char* y_key, sim::wire::Vec2 v) {
   into[x_key] = round_for_log(v.x);

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "arena/log.h"
+#include "sim/wire/angle.h"
 #include "stp/vision/calibration.h"
 
 namespace arena {
@@ -14,13 +15,6 @@ namespace arena {
 namespace {
 
 using sim::wire::Vec2;
-
-double wrapped(double rad) {
-  const double two_pi = 2 * std::numbers::pi;
-  double w = std::remainder(rad, two_pi);
-  if (w <= -std::numbers::pi) w += two_pi;
-  return w;
-}
 
 double fraction(std::int64_t part, std::int64_t whole, double if_empty) {
   return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : if_empty;
@@ -155,7 +149,7 @@ void PerceptionScorer::score_own(const sim::WorldTruth& truth,
     }
     const double error = (b->pos_m - r.pos_m).norm();
     report_.own_position_m.add(error);
-    report_.own_theta_rad.add(wrapped(b->theta_rad - r.theta_rad));
+    report_.own_theta_rad.add(sim::wire::wrap_angle(b->theta_rad - r.theta_rad));
     if (error > robot_radius_m_) ids_right = false;
   }
   // Every believed id is one of the robots found above: no extra or phantom ids.
@@ -202,7 +196,8 @@ void PerceptionScorer::score_own_detection(const sim::wire::RobotDetection& d,
   if (error > robot_radius_m_) return;
   ++report_.own_detections_correct;
   report_.own_detection_m.add(error);
-  if (d.theta_rad) report_.own_detection_theta_rad.add(wrapped(*d.theta_rad - r->theta_rad));
+  if (d.theta_rad)
+    report_.own_detection_theta_rad.add(sim::wire::wrap_angle(*d.theta_rad - r->theta_rad));
 }
 
 CalibrationCheck check_calibration(const stp::CalibrationReport& team_report,

@@ -1,6 +1,8 @@
 // Detections straight from ground truth; see detection_camera.h.
 #include "sim/detection_camera.h"
 
+#include "sim/wire/angle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -61,8 +63,8 @@ std::optional<wire::DetectionFrame> DetectionCamera::capture(const WorldTruth& t
   for (const RobotTruth& r : truth.robots) {
     const wire::Vec2 pos = noisy(r.pos_m, noise_.robot_sigma_m);
     if (r.team == team_) {
-      const double theta = std::remainder(
-          r.theta_rad + stream_.normal(0.0, noise_.robot_theta_sigma_rad), 2 * std::numbers::pi);
+      const double theta =
+          wire::wrap_angle(r.theta_rad + stream_.normal(0.0, noise_.robot_theta_sigma_rad));
       d.own.push_back({r.id, pos, theta, 1.0, 0.0});
     } else {
       d.opponents.push_back({std::nullopt, pos, std::nullopt, 1.0, 0.0});

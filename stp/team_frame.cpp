@@ -6,12 +6,6 @@
 
 namespace stp {
 
-double wrap_angle(double rad) {
-  double a = std::remainder(rad, 2 * std::numbers::pi);
-  if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
-  return a;
-}
-
 double TeamFrame::angle_to_team(double world_rad) const {
   return wrap_angle(flipped_ ? world_rad + std::numbers::pi : world_rad);
 }

@@ -4,6 +4,7 @@
 // the team defends +x; it flips at half time when the referee says so.
 #pragma once
 
+#include "sim/wire/angle.h"
 #include "sim/wire/referee_command.h"
 #include "sim/wire/team_colour.h"
 #include "sim/wire/vec2.h"
@@ -31,7 +32,6 @@ class TeamFrame {
   bool flipped_;
 };
 
-// An angle wrapped to (-pi, pi].
-double wrap_angle(double rad);
+using sim::wire::wrap_angle;
 
 }  // namespace stp

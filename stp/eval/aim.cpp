@@ -1,6 +1,8 @@
 // Aim evaluation by angular sweep (paper, section 4.3); see aim.h for the geometry.
 #include "stp/eval/aim.h"
 
+#include "sim/wire/angle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,12 +20,6 @@ struct SpanFrame {
 
 double relative_angle(Vec2 unit_reference, Vec2 v) {
   return std::atan2(unit_reference.cross(v), unit_reference.dot(v));
-}
-
-double normalised(double a) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  a = std::remainder(a, two_pi);  // [-pi, pi]
-  return a <= -std::numbers::pi ? a + two_pi : a;
 }
 
 std::optional<SpanFrame> span_frame(Vec2 from, const Segment& target) {
@@ -107,7 +103,7 @@ std::vector<AngleInterval> open_intervals(Vec2 from, const Segment& target,
   if (!blocked) return open;
   const auto emit = [&](double lo, double hi) {
     if (hi - lo > config.min_open_width_rad) {
-      const double abs_lo = normalised(f->reference_rad + lo);
+      const double abs_lo = sim::wire::wrap_angle(f->reference_rad + lo);
       open.push_back({abs_lo, abs_lo + (hi - lo)});
     }
   };
@@ -137,7 +133,7 @@ std::optional<AimResult> aim(Vec2 from, const Segment& target, std::span<const C
     const double dir = std::atan2(v.y, v.x);
     for (std::size_t i = 0; i < open.size(); ++i) {
       // Unwrap the previous direction next to the interval before comparing.
-      const double off = normalised(dir - open[i].lo_rad);
+      const double off = sim::wire::wrap_angle(dir - open[i].lo_rad);
       const bool inside = off >= 0.0 && off <= open[i].width_rad();
       if (inside && open[i].width_rad() + config.hysteresis_rad >= open[best].width_rad()) {
         chosen = i;
@@ -149,7 +145,7 @@ std::optional<AimResult> aim(Vec2 from, const Segment& target, std::span<const C
 
   AimResult r;
   r.interval = open[chosen];
-  r.direction_rad = normalised(r.interval.centre_rad());
+  r.direction_rad = sim::wire::wrap_angle(r.interval.centre_rad());
   r.target_m = point_on_segment(from, r.direction_rad, target);
   r.width_rad = r.interval.width_rad();
   r.span_rad = 2.0 * f->half_rad;

@@ -19,14 +19,6 @@ AxisLimits scaled(double speed, double accel, double share) {
 
 }  // namespace
 
-double wrap_angle(double angle_rad) {
-  const double two_pi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle_rad, two_pi);
-  if (a <= -std::numbers::pi) a += two_pi;
-  if (a > std::numbers::pi) a -= two_pi;
-  return a;
-}
-
 AxisSplit synchronise_axes(double d_u, double v_u, double v_w, const MotionLimits& limits) {
   const double vmax = limits.max_speed_mps, amax = limits.max_accel_mps2;
   auto split_at = [&](double alpha) {

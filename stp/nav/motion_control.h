@@ -20,6 +20,8 @@
 // way-point moves on each frame, so the robot does not actually stop in between).
 #pragma once
 
+#include "sim/wire/angle.h"
+
 #include "sim/wire/vec2.h"
 #include "stp/nav/trapezoid.h"
 
@@ -69,7 +71,6 @@ AxisSplit synchronise_axes(double d_u, double v_u, double v_w, const MotionLimit
 MotionCommand motion_command(const MotionState& state, const MotionTarget& target,
                              const MotionLimits& limits, double dt_s);
 
-// Angle wrapped into (-pi, pi].
-double wrap_angle(double angle_rad);
+using sim::wire::wrap_angle;
 
 }  // namespace stp::nav
