@@ -29,11 +29,10 @@ TEST(RandomStreamTest, NamesAndSeedsGiveDifferentSequences) {
 }
 
 TEST(RandomStreamTest, KnownFirstValueGuardsAgainstAccidentalChanges) {
-  // Every match log depends on these bits; a change here changes every digest.
+  // Every match log depends on these bits: a change to the seeding or the generator changes
+  // every digest, so it must be deliberate and update this committed value.
   RandomStream s(1, "referee");
-  const std::uint64_t first = s.next_u64();
-  RandomStream again(1, "referee");
-  EXPECT_EQ(first, again.next_u64());
+  EXPECT_EQ(s.next_u64(), 0x0f6aeb232eec9ed6ULL);
   EXPECT_EQ(RandomStream::fnv1a("a"), 0xaf63dc4c8601ec8cULL);  // FNV-1a reference value
 }
 
