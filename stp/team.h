@@ -19,6 +19,8 @@
 #include "sim/wire/referee_command.h"
 #include "sim/wire/team_colour.h"
 #include "sim/wire/time.h"
+#include "stp/nav/navigator.h"
+#include "stp/tactics/tactic_spec.h"
 #include "stp/team_frame.h"
 #include "stp/tracking/tracked_world.h"
 #include "stp/tracking/tracker.h"
@@ -35,11 +37,25 @@ struct CameraGuess {
   bool operator==(const CameraGuess&) const = default;
 };
 
+// A tactic pinned to one robot by the team config (issue 4: tactics run without plays).
+struct PinnedTactic {
+  int robot_id = 0;
+  tactics::TacticSpec spec;
+  bool operator==(const PinnedTactic&) const = default;
+};
+
 struct TeamConfig {
   vision::VisionConfig vision;
   vision::CalibrationConfig calibration;
   CameraGuess camera_guess;
   tracking::TrackerConfig tracking;
+  // The goalie runs `goalie` always (Table 1); nullopt: no goalie.
+  std::optional<int> goalie_id = 0;
+  // Robots without a pinned tactic (and not the goalie) run `stop`.
+  std::vector<PinnedTactic> tactics;
+  // false: the team perceives but sends nothing (the "idle" team of scenarios).
+  bool acts = false;
+  nav::NavigatorConfig navigation;
 };
 
 // The team's own summary of its calibration, for the match summary.
@@ -51,7 +67,23 @@ struct CalibrationReport {
   int samples = 0;
 };
 
+// What one robot did in the last frame, for the log and the overlay (world frame).
+struct RobotReport {
+  int id = 0;
+  std::string tactic;  // the tactic line, canonical
+  std::string machine;
+  std::string skill;
+  tactics::TacticStatus status = tactics::TacticStatus::kInProgress;
+  std::optional<sim::wire::Vec2> aim_m;
+  std::optional<sim::wire::Vec2> target_m;
+  std::string note;
+  std::vector<sim::wire::Vec2> path_m;  // the planned path from the robot, when navigating
+  std::string plan_status;              // nav::to_string(PlanStatus), when navigating
+  sim::wire::RadioPacket packet;        // what was sent
+};
+
 struct TeamReport {
+  std::vector<RobotReport> robots;  // of the last frame, by id; empty for a team that does not act
   std::optional<CalibrationReport> calibration;  // after on_setup_frame
   vision::VisionCounts vision;                   // of the last frame
   std::int64_t frames = 0;                       // frames processed

@@ -1,0 +1,102 @@
+// Skill command to radio packet; see navigator.h.
+#include "stp/nav/navigator.h"
+
+#include <algorithm>
+
+namespace stp::nav {
+
+namespace {
+
+// A forbidden zone the robot is already inside is left out of its obstacles: the planner could
+// not start from inside it, and the command's target (outside it) leads the robot out.
+void add_circle_unless_inside(ObstacleSet& set, const Circle& c, Vec2 robot) {
+  if ((robot - c.centre_m).norm() < c.radius_m) return;
+  set.circles.push_back(c);
+}
+
+void add_box_unless_inside(ObstacleSet& set, const Box& b, Vec2 robot) {
+  const bool inside =
+      robot.x > b.min_m.x && robot.x < b.max_m.x && robot.y > b.min_m.y && robot.y < b.max_m.y;
+  if (!inside) set.boxes.push_back(b);
+}
+
+// The motion target for a way-point: the goal itself, or a point past an intermediate way-point
+// along the path so that the robot drives through it instead of braking for it.
+Vec2 motion_target(const PlanResult& plan, double lookahead_m) {
+  const Vec2 wp = plan.next_waypoint_m;
+  if (plan.path.size() < 3) return wp;
+  double remaining = 0.0;
+  for (std::size_t i = 1; i + 1 < plan.path.size(); ++i)
+    remaining += (plan.path[i + 1] - plan.path[i]).norm();
+  const Vec2 d = plan.path[1] - plan.path[0];
+  const double len = d.norm();
+  if (len <= 1e-9) return wp;
+  return wp + d * (std::min(lookahead_m, remaining) / len);
+}
+
+}  // namespace
+
+ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
+                          const skills::RobotCommand& command, const NavigatorConfig& config) {
+  const double r = belief.robot_radius_m;
+  ObstacleSet set;
+  set.bounds = field_bounds(belief.field, r, config.wall_margin_m);
+  const world::OwnRobot* self = belief.robot(robot_id);
+  const Vec2 at = self != nullptr ? self->pos_m : Vec2{};
+  for (const world::OwnRobot& o : belief.own) {
+    if (o.id == robot_id) continue;
+    set.circles.push_back(inflated_circle(o.pos_m, r, r, config.robot_margin_m));
+  }
+  for (const world::Opponent& o : belief.opponents)
+    set.circles.push_back(inflated_circle(o.pos_m, r, r, config.robot_margin_m));
+  if (belief.ball.valid) {
+    if (command.avoid_ball) {
+      add_circle_unless_inside(
+          set, inflated_circle(belief.ball.pos_m, belief.ball_radius_m, r, command.ball_margin_m),
+          at);
+    }
+    if (command.ball_keep_out_m > 0.0)
+      add_circle_unless_inside(set, {belief.ball.pos_m, command.ball_keep_out_m}, at);
+  }
+  if (command.avoid_our_defense_area)
+    add_box_unless_inside(set, defense_area(belief.field, -1, r, config.defense_margin_m), at);
+  if (command.avoid_their_defense_area)
+    add_box_unless_inside(set, defense_area(belief.field, +1, r, config.defense_margin_m), at);
+  return set;
+}
+
+Navigator::Navigator(int robot_id, const NavigatorConfig& config, sim::wire::RandomStream stream)
+    : robot_id_(robot_id), config_(config), planner_(config.errt, stream) {}
+
+NavigationResult Navigator::drive(const skills::RobotCommand& command,
+                                  const world::Belief& belief) {
+  NavigationResult out;
+  out.packet.robot_id = robot_id_;
+  const world::OwnRobot* self = belief.robot(robot_id_);
+  if (self == nullptr || command.mode == skills::CommandMode::kStop) return out;
+  out.packet.kick_speed_mps = command.kick_speed_mps;
+  out.packet.dribble = command.dribble;
+  if (command.mode == skills::CommandMode::kVelocity) {
+    out.packet.vx_mps = command.vx_mps;
+    out.packet.vy_mps = command.vy_mps;
+    out.packet.omega_radps = command.omega_radps;
+    return out;
+  }
+  Vec2 target = command.target_m;
+  if (command.mode == skills::CommandMode::kNavigate) {
+    const ObstacleSet obstacles = obstacles_for(belief, robot_id_, command, config_);
+    out.plan = planner_.plan(self->pos_m, command.target_m, obstacles);
+    target = motion_target(*out.plan, config_.waypoint_lookahead_m);
+  }
+  MotionLimits limits = config_.limits;
+  if (command.max_speed_mps > 0.0)
+    limits.max_speed_mps = std::min(limits.max_speed_mps, command.max_speed_mps);
+  const MotionState state{self->pos_m, self->vel_mps, self->theta_rad, self->omega_radps};
+  out.motion = motion_command(state, {target, command.theta_rad}, limits, belief.dt_s);
+  out.packet.vx_mps = out.motion.vx_mps;
+  out.packet.vy_mps = out.motion.vy_mps;
+  out.packet.omega_radps = out.motion.omega_radps;
+  return out;
+}
+
+}  // namespace stp::nav

@@ -1,0 +1,463 @@
+// The tactic-line parser and printer; see tactic_spec.h. Each tactic of Table 2 has a
+// signature (a list of parameter kinds, trailing ones optional); a line is tokenised (words,
+// numbers, braces), matched against its tactic's signature, and converted to SI. Errors carry the
+// 1-based column of the offending token and say what was found and what was expected.
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "stp/tactics/tactic_spec.h"
+
+namespace stp::tactics {
+
+namespace {
+
+enum class Kind {
+  kDistance,      // millimetres -> metres
+  kAngle,         // degrees -> radians
+  kSpeed,         // mm/s -> m/s
+  kAngularSpeed,  // deg/s -> rad/s
+  kSide,          // an integer -1, 0 or 1
+  kCoordinate,
+  kRegion,
+  kRole,
+  kOpponentRole,
+  kShootMode,  // A | N | D <role>
+  kMarkMode,   // ball | our_goal | their_goal | shot
+};
+
+struct Signature {
+  std::string_view name;
+  std::vector<Kind> kinds;
+  int required = 0;  // leading kinds that must be present
+};
+
+// Table 2, in its order: the active tactics, then the non-active ones.
+const std::vector<Signature>& signatures() {
+  static const std::vector<Signature> table = {
+      {"shoot", {Kind::kShootMode}, 1},
+      {"steal", {Kind::kCoordinate}, 0},
+      {"clear", {}, 0},
+      {"active_def", {Kind::kCoordinate}, 0},
+      {"pass", {Kind::kRole}, 1},
+      {"dribble_to_shoot", {Kind::kRegion}, 1},
+      {"dribble_to_region", {Kind::kRegion}, 1},
+      {"spin_to_region", {Kind::kRegion}, 1},
+      {"receive_pass", {}, 0},
+      {"receive_deflection", {}, 0},
+      {"dribble_to_position", {Kind::kCoordinate, Kind::kAngle}, 2},
+      {"position_for_start", {Kind::kCoordinate, Kind::kAngle}, 2},
+      {"position_for_kick", {}, 0},
+      {"position_for_penalty", {}, 0},
+      {"charge_ball", {}, 0},
+      {"position_for_loose_ball", {Kind::kRegion}, 1},
+      {"position_for_rebound", {Kind::kRegion}, 1},
+      {"position_for_pass", {Kind::kRegion}, 1},
+      {"position_for_deflection", {Kind::kRegion}, 1},
+      {"defend_line", {Kind::kCoordinate, Kind::kCoordinate, Kind::kDistance, Kind::kDistance}, 4},
+      {"defend_point", {Kind::kCoordinate, Kind::kDistance, Kind::kDistance}, 3},
+      {"defend_lane", {Kind::kCoordinate, Kind::kCoordinate}, 2},
+      {"block", {Kind::kDistance, Kind::kDistance, Kind::kSide}, 3},
+      {"mark", {Kind::kOpponentRole, Kind::kMarkMode}, 2},
+      {"goalie", {}, 0},
+      {"stop", {}, 0},
+      {"velocity", {Kind::kSpeed, Kind::kSpeed, Kind::kAngularSpeed}, 3},
+      {"position", {Kind::kCoordinate, Kind::kAngle}, 2},
+  };
+  return table;
+}
+
+const char* describe(Kind k) {
+  switch (k) {
+    case Kind::kDistance:
+      return "a distance in millimetres";
+    case Kind::kAngle:
+      return "an angle in degrees";
+    case Kind::kSpeed:
+      return "a speed in mm/s";
+    case Kind::kAngularSpeed:
+      return "an angular speed in deg/s";
+    case Kind::kSide:
+      return "a side preference (-1, 0 or 1)";
+    case Kind::kCoordinate:
+      return "a coordinate ({x y} or {B x y})";
+    case Kind::kRegion:
+      return "a region ({R c1 c2 width} or {C c radius})";
+    case Kind::kRole:
+      return "a role number";
+    case Kind::kOpponentRole:
+      return "an opponent role number";
+    case Kind::kShootMode:
+      return "A, N or D <role> (Aim, Noaim, Deflect)";
+    case Kind::kMarkMode:
+      return "ball, our_goal, their_goal or shot";
+  }
+  return "a parameter";
+}
+
+struct Token {
+  std::string text;
+  int column = 1;
+};
+
+std::vector<Token> tokenise(std::string_view line) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '{' || c == '}') {
+      out.push_back({std::string(1, c), static_cast<int>(i) + 1});
+      ++i;
+    } else {
+      const std::size_t start = i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
+             line[i] != '{' && line[i] != '}')
+        ++i;
+      out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
+    }
+  }
+  return out;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// Reads tokens left to right; every failure is a TacticParseError at the token's column.
+class Reader {
+ public:
+  Reader(std::vector<Token> tokens, int end_column)
+      : tokens_(std::move(tokens)), end_column_(end_column) {}
+
+  bool done() const { return next_ >= tokens_.size(); }
+  const Token* peek() const { return done() ? nullptr : &tokens_[next_]; }
+  int column() const { return done() ? end_column_ : tokens_[next_].column; }
+  Token take() { return tokens_[next_++]; }
+
+  std::optional<TacticParseError> number(double& out, const char* what) {
+    if (done()) return error("expected " + std::string(what) + ", found the end of the line");
+    const Token t = take();
+    const char* first = t.text.data();
+    const char* last = first + t.text.size();
+    if (!t.text.empty() && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, last, out);
+    if (ec != std::errc() || ptr != last || !std::isfinite(out)) {
+      return TacticParseError{t.column,
+                              "expected " + std::string(what) + ", found '" + t.text + "'"};
+    }
+    return std::nullopt;
+  }
+  std::optional<TacticParseError> integer(int& out, const char* what) {
+    const int col = column();
+    double v = 0.0;
+    if (auto e = number(v, what)) return e;
+    if (v != std::floor(v) || std::abs(v) > 1e6) {
+      return TacticParseError{col, "expected " + std::string(what) + ", found a non-integer"};
+    }
+    out = static_cast<int>(v);
+    return std::nullopt;
+  }
+  std::optional<TacticParseError> expect(std::string_view text, const std::string& what) {
+    if (done())
+      return error("expected '" + std::string(text) + "' " + what + ", found the end of the line");
+    const Token t = take();
+    if (t.text != text) {
+      return TacticParseError{
+          t.column, "expected '" + std::string(text) + "' " + what + ", found '" + t.text + "'"};
+    }
+    return std::nullopt;
+  }
+  TacticParseError error(std::string message) const { return {column(), std::move(message)}; }
+
+ private:
+  std::vector<Token> tokens_;
+  std::size_t next_ = 0;
+  int end_column_;
+};
+
+std::optional<TacticParseError> read_coordinate(Reader& r, Coordinate& out) {
+  if (auto e = r.expect("{", "to open a coordinate")) return e;
+  if (r.peek() != nullptr && lower(r.peek()->text) == "b") {
+    r.take();
+    out.origin = Coordinate::Origin::kBall;
+  } else {
+    out.origin = Coordinate::Origin::kAbsolute;
+  }
+  double x = 0.0;
+  double y = 0.0;
+  if (auto e = r.number(x, "the coordinate's x in millimetres")) return e;
+  if (auto e = r.number(y, "the coordinate's y in millimetres")) return e;
+  if (auto e = r.expect("}", "to close the coordinate")) return e;
+  out.offset_m = {x / 1000.0, y / 1000.0};
+  return std::nullopt;
+}
+
+std::optional<TacticParseError> read_region(Reader& r, Region& out) {
+  if (auto e = r.expect("{", "to open a region")) return e;
+  if (r.done()) return r.error("expected R or C after '{', found the end of the line");
+  const Token kind = r.take();
+  const std::string k = lower(kind.text);
+  if (k == "r") {
+    RectArea rect;
+    double width = 0.0;
+    if (auto e = read_coordinate(r, rect.a)) return e;
+    if (auto e = read_coordinate(r, rect.b)) return e;
+    const int col = r.column();
+    if (auto e = r.number(width, "the rectangle's width in millimetres")) return e;
+    if (width <= 0.0) return TacticParseError{col, "expected a positive rectangle width"};
+    rect.width_m = width / 1000.0;
+    out.shape = rect;
+  } else if (k == "c") {
+    CircleArea circle;
+    double radius = 0.0;
+    if (auto e = read_coordinate(r, circle.centre)) return e;
+    const int col = r.column();
+    if (auto e = r.number(radius, "the circle's radius in millimetres")) return e;
+    if (radius <= 0.0) return TacticParseError{col, "expected a positive circle radius"};
+    circle.radius_m = radius / 1000.0;
+    out.shape = circle;
+  } else {
+    return TacticParseError{
+        kind.column, "expected R (rectangle) or C (circle) after '{', found '" + kind.text + "'"};
+  }
+  return r.expect("}", "to close the region");
+}
+
+std::optional<TacticParseError> read_role(Reader& r, int& out, const char* what) {
+  const int col = r.column();
+  if (auto e = r.integer(out, what)) return e;
+  if (out < 0)
+    return TacticParseError{col, std::string("expected ") + what + ", found a negative number"};
+  return std::nullopt;
+}
+
+std::optional<TacticParseError> read_shoot_mode(Reader& r, std::vector<TacticParam>& params) {
+  if (r.done())
+    return r.error(std::string("expected ") + describe(Kind::kShootMode) +
+                   ", found the end of the line");
+  const Token t = r.take();
+  const std::string w = lower(t.text);
+  if (w == "a" || w == "aim") {
+    params.push_back(Keyword{"aim"});
+  } else if (w == "n" || w == "noaim") {
+    params.push_back(Keyword{"noaim"});
+  } else if (w == "d" || w == "deflect") {
+    params.push_back(Keyword{"deflect"});
+    int role = 0;
+    if (auto e = read_role(r, role, "the role to deflect to")) return e;
+    params.push_back(RoleRef{role});
+  } else {
+    return TacticParseError{t.column, std::string("expected ") + describe(Kind::kShootMode) +
+                                          ", found '" + t.text + "'"};
+  }
+  return std::nullopt;
+}
+
+std::optional<TacticParseError> read_mark_mode(Reader& r, std::vector<TacticParam>& params) {
+  if (r.done())
+    return r.error(std::string("expected ") + describe(Kind::kMarkMode) +
+                   ", found the end of the line");
+  const Token t = r.take();
+  std::string w = lower(t.text);
+  // Table 8 writes `mark 0 from_shot` where Table 2 lists `shot`: accept a from_ prefix.
+  if (w.starts_with("from_")) w = w.substr(5);
+  for (const char* m : {"ball", "our_goal", "their_goal", "shot"}) {
+    if (w == m) {
+      params.push_back(Keyword{m});
+      return std::nullopt;
+    }
+  }
+  return TacticParseError{
+      t.column, std::string("expected ") + describe(Kind::kMarkMode) + ", found '" + t.text + "'"};
+}
+
+std::optional<TacticParseError> read_param(Reader& r, Kind kind, std::vector<TacticParam>& params) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  double v = 0.0;
+  switch (kind) {
+    case Kind::kDistance:
+    case Kind::kSpeed:
+      if (auto e = r.number(v, describe(kind))) return e;
+      params.push_back(v / 1000.0);
+      return std::nullopt;
+    case Kind::kAngle:
+    case Kind::kAngularSpeed:
+      if (auto e = r.number(v, describe(kind))) return e;
+      params.push_back(v * kDeg);
+      return std::nullopt;
+    case Kind::kSide: {
+      const int col = r.column();
+      int side = 0;
+      if (auto e = r.integer(side, describe(kind))) return e;
+      if (side < -1 || side > 1)
+        return TacticParseError{col, "expected a side preference of -1, 0 or 1"};
+      params.push_back(static_cast<double>(side));
+      return std::nullopt;
+    }
+    case Kind::kCoordinate: {
+      Coordinate c;
+      if (auto e = read_coordinate(r, c)) return e;
+      params.push_back(c);
+      return std::nullopt;
+    }
+    case Kind::kRegion: {
+      Region region;
+      if (auto e = read_region(r, region)) return e;
+      params.push_back(region);
+      return std::nullopt;
+    }
+    case Kind::kRole: {
+      int role = 0;
+      if (auto e = read_role(r, role, describe(kind))) return e;
+      params.push_back(RoleRef{role});
+      return std::nullopt;
+    }
+    case Kind::kOpponentRole: {
+      int role = 0;
+      if (auto e = read_role(r, role, describe(kind))) return e;
+      params.push_back(OpponentRoleRef{role});
+      return std::nullopt;
+    }
+    case Kind::kShootMode:
+      return read_shoot_mode(r, params);
+    case Kind::kMarkMode:
+      return read_mark_mode(r, params);
+  }
+  return std::nullopt;
+}
+
+const Signature* find_signature(std::string_view name) {
+  for (const Signature& s : signatures())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::string nearest_name(std::string_view name) {
+  std::string_view best;
+  std::size_t best_d = 1000;
+  for (const Signature& s : signatures()) {
+    const std::size_t d = edit_distance(name, s.name);
+    if (d < best_d) {
+      best_d = d;
+      best = s.name;
+    }
+  }
+  return std::string(best);
+}
+
+std::string format_number(double v) {
+  if (v == 0.0) v = 0.0;  // no "-0"
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string format_coordinate(const Coordinate& c) {
+  std::string out = "{";
+  if (c.origin == Coordinate::Origin::kBall) out += "B ";
+  out += format_number(c.offset_m.x * 1000.0) + " " + format_number(c.offset_m.y * 1000.0) + "}";
+  return out;
+}
+
+std::string format_param(const TacticParam& p, Kind kind) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  if (const auto* d = std::get_if<double>(&p)) {
+    if (kind == Kind::kAngle || kind == Kind::kAngularSpeed) return format_number(*d * kDeg);
+    if (kind == Kind::kSide) return format_number(*d);
+    return format_number(*d * 1000.0);
+  }
+  if (const auto* c = std::get_if<Coordinate>(&p)) return format_coordinate(*c);
+  if (const auto* r = std::get_if<Region>(&p)) {
+    if (const auto* rect = std::get_if<RectArea>(&r->shape)) {
+      return "{R " + format_coordinate(rect->a) + " " + format_coordinate(rect->b) + " " +
+             format_number(rect->width_m * 1000.0) + "}";
+    }
+    const CircleArea& c = std::get<CircleArea>(r->shape);
+    return "{C " + format_coordinate(c.centre) + " " + format_number(c.radius_m * 1000.0) + "}";
+  }
+  if (const auto* role = std::get_if<RoleRef>(&p)) return std::to_string(role->role);
+  if (const auto* o = std::get_if<OpponentRoleRef>(&p)) return std::to_string(o->orole);
+  const std::string& w = std::get<Keyword>(p).word;
+  if (w == "aim") return "A";
+  if (w == "noaim") return "N";
+  if (w == "deflect") return "D";
+  return w;
+}
+
+}  // namespace
+
+TacticParse parse_tactic_line(std::string_view line) {
+  std::vector<Token> tokens = tokenise(line);
+  const int end_column = static_cast<int>(line.size()) + 1;
+  if (tokens.empty())
+    return {std::nullopt, TacticParseError{1, "expected a tactic, found nothing"}};
+  const Token head = tokens.front();
+  const std::string name = lower(head.text);
+  const Signature* sig = find_signature(name);
+  if (sig == nullptr) {
+    return {std::nullopt,
+            TacticParseError{head.column, "unknown tactic '" + head.text + "' (did you mean '" +
+                                              nearest_name(name) + "'?)"}};
+  }
+  tokens.erase(tokens.begin());
+  Reader r(std::move(tokens), end_column);
+  TacticSpec spec{std::string(sig->name), {}};
+  for (std::size_t i = 0; i < sig->kinds.size(); ++i) {
+    if (r.done() && static_cast<int>(i) >= sig->required) break;
+    if (r.done()) {
+      return {std::nullopt, r.error("'" + spec.name + "' expects " + std::to_string(sig->required) +
+                                    " parameter(s); missing " + describe(sig->kinds[i]))};
+    }
+    if (auto e = read_param(r, sig->kinds[i], spec.params)) return {std::nullopt, e};
+  }
+  if (!r.done()) {
+    return {std::nullopt, r.error("unexpected '" + r.peek()->text + "' after the parameters of '" +
+                                  spec.name + "'")};
+  }
+  return {std::move(spec), std::nullopt};
+}
+
+std::string to_string(const TacticSpec& spec) {
+  const Signature* sig = find_signature(spec.name);
+  std::string out = spec.name;
+  std::size_t k = 0;
+  for (const TacticParam& p : spec.params) {
+    // The shoot mode's role follows its keyword; it prints as a plain number.
+    const Kind kind = sig != nullptr && k < sig->kinds.size() ? sig->kinds[k] : Kind::kRole;
+    out += ' ';
+    out += format_param(p, kind);
+    if (!std::holds_alternative<RoleRef>(p) || kind == Kind::kRole) ++k;
+  }
+  return out;
+}
+
+std::vector<std::string_view> tactic_names() {
+  std::vector<std::string_view> names;
+  for (const Signature& s : signatures()) names.push_back(s.name);
+  return names;
+}
+
+}  // namespace stp::tactics

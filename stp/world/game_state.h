@@ -1,0 +1,79 @@
+// The game state a team keeps from its RefBox characters (paper, section 2.2.2: "the game
+// state, as received from the referee"; section 2.1 for the 2003-04 protocol): whether play is
+// halted, stopped, being set up for a restart, waiting for the restart kick, or running; which
+// restart it is and whose; the score; the half. Everything is seen from the team: "ours" and
+// "theirs", never yellow and blue, so plays and predicates read the same for either colour.
+//
+// A restart ends, and the game runs, when the ball is put in play: after the ready signal
+// (' ') the team watches the ball, and once it has moved `kick_detect_m` from where it lay when
+// the ready signal came the restart is over (the RefBox of 2004 sent nothing more; robots had to
+// see the kick, as the referee's own rule of 50 mm does). A force start ('s') runs the game at
+// once.
+#pragma once
+
+#include <optional>
+
+#include "sim/wire/referee_command.h"
+#include "sim/wire/team_colour.h"
+#include "sim/wire/time.h"
+#include "sim/wire/vec2.h"
+
+namespace stp::world {
+
+enum class RunState {
+  kHalted,        // 'H', and before the first command
+  kStopped,       // 'S': keep 500 mm from the ball
+  kRestartSetup,  // a restart was called (k K f F i I p P): take positions
+  kRestartReady,  // ' ' after a restart: the kicker may kick; ends when the ball moves
+  kRunning,       // the ball is in play
+};
+
+enum class Restart { kNone, kKickoff, kDirectFreeKick, kIndirectFreeKick, kPenalty };
+
+const char* to_string(RunState s);
+const char* to_string(Restart r);
+
+struct GameState {
+  RunState run = RunState::kHalted;
+  Restart restart = Restart::kNone;  // kNone unless run is kRestartSetup or kRestartReady
+  bool restart_ours = false;         // the restart is awarded to us
+  int our_goals = 0;
+  int their_goals = 0;
+  int half = 1;           // 1 or 2
+  bool timeout = false;   // either team's timeout, until 'z'
+  sim::wire::Time since;  // when `run` last changed
+  // Where the ball was when the ready signal came (team frame), for detecting the kick.
+  std::optional<sim::wire::Vec2> ready_ball_m;
+  bool operator==(const GameState&) const = default;
+
+  bool restart_pending() const {
+    return run == RunState::kRestartSetup || run == RunState::kRestartReady;
+  }
+  bool is(Restart r, bool ours) const {
+    return restart_pending() && restart == r && restart_ours == ours;
+  }
+};
+
+struct GameStateConfig {
+  double kick_detect_m = 0.05;  // ball displacement that ends a restart (SSL 2004 rule)
+  bool operator==(const GameStateConfig&) const = default;
+};
+
+// Folds RefBox characters and ball observations into a GameState.
+class GameStateTracker {
+ public:
+  GameStateTracker(sim::wire::TeamColour us, const GameStateConfig& config = {});
+
+  void on_referee(sim::wire::RefereeCommand command, sim::wire::Time now);
+  // Called every frame with the team's ball estimate (team frame), when it has one.
+  void on_ball(std::optional<sim::wire::Vec2> ball_m, sim::wire::Time now);
+  const GameState& state() const { return state_; }
+
+ private:
+  sim::wire::TeamColour us_;
+  GameStateConfig config_;
+  GameState state_;
+  bool ready_pending_ball_ = false;  // ' ' came; ready_ball_m is set by the next on_ball
+};
+
+}  // namespace stp::world
