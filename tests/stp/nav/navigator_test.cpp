@@ -1,0 +1,126 @@
+// Tests for the navigator (stp/nav/navigator.cpp): the obstacles a command implies, the packet
+// for each command mode, and determinism of the planned packet.
+#include "stp/nav/navigator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace stp::nav {
+namespace {
+
+using skills::CommandMode;
+using skills::RobotCommand;
+
+world::Belief belief_with(Vec2 robot, double theta = 0.0) {
+  world::Belief b;
+  b.own.push_back({.id = 1, .pos_m = robot, .theta_rad = theta});
+  b.ball.valid = true;
+  b.ball.pos_m = {0.5, 0.0};
+  return b;
+}
+
+sim::wire::RandomStream stream() { return sim::wire::RandomStream(7, "test/nav"); }
+
+TEST(NavigatorTest, OtherRobotsAreObstaclesAndTheRobotItselfIsNot) {
+  world::Belief b = belief_with({-1.0, 0.0});
+  b.own.push_back({.id = 2, .pos_m = {0.0, 0.3}});
+  b.opponents.push_back({.track_id = 5, .pos_m = {0.2, -0.4}});
+  RobotCommand c{.mode = CommandMode::kNavigate, .avoid_our_defense_area = false,
+                 .avoid_their_defense_area = false};
+  const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
+  ASSERT_EQ(set.circles.size(), 2u);
+  EXPECT_DOUBLE_EQ(set.circles[0].centre_m.y, 0.3);
+  EXPECT_DOUBLE_EQ(set.circles[0].radius_m, 0.09 + 0.09 + 0.03);
+  EXPECT_DOUBLE_EQ(set.circles[1].centre_m.x, 0.2);
+  EXPECT_TRUE(set.boxes.empty());
+}
+
+TEST(NavigatorTest, BallDefenseAreasAndKeepOutFollowTheCommand) {
+  const world::Belief b = belief_with({-1.0, 0.6});
+  RobotCommand c{.mode = CommandMode::kNavigate, .avoid_ball = true, .ball_margin_m = 0.01,
+                 .ball_keep_out_m = 0.5};
+  const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
+  ASSERT_EQ(set.circles.size(), 2u);  // the ball, and the keep-out circle
+  EXPECT_DOUBLE_EQ(set.circles[0].radius_m, 0.0215 + 0.09 + 0.01);
+  EXPECT_DOUBLE_EQ(set.circles[1].radius_m, 0.5);
+  EXPECT_EQ(set.boxes.size(), 2u);
+}
+
+TEST(NavigatorTest, AZoneTheRobotIsInsideIsLeftOutSoItCanLeave) {
+  // In our defense area and within the keep-out circle of a ball at (-1.2, 0).
+  world::Belief b = belief_with({-1.3, 0.0});
+  b.ball.pos_m = {-1.0, 0.0};
+  RobotCommand c{.mode = CommandMode::kNavigate, .ball_keep_out_m = 0.5};
+  const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
+  EXPECT_TRUE(set.circles.empty());
+  ASSERT_EQ(set.boxes.size(), 1u);  // only theirs
+  EXPECT_GT(set.boxes[0].min_m.x, 0.0);
+}
+
+TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
+  world::Belief b = belief_with({-1.0, 0.0});
+  b.ball.valid = false;
+  b.opponents.push_back({.track_id = 1, .pos_m = {-0.5, 0.0}});
+  Navigator nav(1, NavigatorConfig{}, stream());
+  const RobotCommand c{.mode = CommandMode::kNavigate, .target_m = {0.0, 0.0}};
+  const NavigationResult r = nav.drive(c, b);
+  ASSERT_TRUE(r.plan.has_value());
+  EXPECT_TRUE(r.plan->reached());
+  EXPECT_EQ(r.plan->status, PlanStatus::kPlanned);
+  const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
+  for (std::size_t i = 0; i + 1 < r.plan->path.size(); ++i)
+    EXPECT_TRUE(set.segment_free(r.plan->path[i], r.plan->path[i + 1]));
+  // The first way-point leads off the straight line, and the robot starts toward it.
+  const Vec2 wp = r.plan->next_waypoint_m;
+  EXPECT_GT(std::abs(wp.y), 0.05);
+  EXPECT_GT(r.packet.vx_mps, 0.0);
+  EXPECT_GT(r.packet.vy_mps * wp.y, 0.0);  // heading 0: robot frame = team frame
+}
+
+TEST(NavigatorTest, SameSeedSamePacket) {
+  world::Belief b = belief_with({-1.0, 0.0});
+  b.opponents.push_back({.track_id = 1, .pos_m = {-0.5, 0.02}});
+  b.opponents.push_back({.track_id = 2, .pos_m = {-0.3, -0.25}});
+  const RobotCommand c{.mode = CommandMode::kNavigate, .target_m = {0.3, -0.1}};
+  Navigator n1(1, NavigatorConfig{}, stream());
+  Navigator n2(1, NavigatorConfig{}, stream());
+  for (int i = 0; i < 5; ++i) {
+    const NavigationResult a = n1.drive(c, b);
+    const NavigationResult d = n2.drive(c, b);
+    EXPECT_EQ(a.packet, d.packet);
+    EXPECT_EQ(a.plan->path, d.plan->path);
+  }
+}
+
+TEST(NavigatorTest, VelocityKickAndDribblePassThrough) {
+  const world::Belief b = belief_with({0.0, 0.0});
+  Navigator nav(1, NavigatorConfig{}, stream());
+  const RobotCommand c{.mode = CommandMode::kVelocity, .vx_mps = 0.4, .vy_mps = -0.2,
+                       .omega_radps = 1.0, .kick_speed_mps = 3.0, .dribble = true};
+  const NavigationResult r = nav.drive(c, b);
+  EXPECT_EQ(r.packet, (sim::wire::RadioPacket{1, 0.4, -0.2, 1.0, 3.0, true}));
+  EXPECT_FALSE(r.plan.has_value());
+}
+
+TEST(NavigatorTest, MoveRespectsTheSpeedCapAndStopIsZero) {
+  world::Belief b = belief_with({-1.0, 0.0});
+  b.own[0].vel_mps = {0.5, 0.0};
+  Navigator nav(1, NavigatorConfig{}, stream());
+  RobotCommand c{.mode = CommandMode::kMove, .target_m = {1.0, 0.0}, .max_speed_mps = 0.5};
+  const NavigationResult r = nav.drive(c, b);
+  EXPECT_LE(std::hypot(r.packet.vx_mps, r.packet.vy_mps), 0.5 + 1e-9);
+  EXPECT_GT(r.packet.vx_mps, 0.4);
+  c.mode = CommandMode::kStop;
+  EXPECT_EQ(nav.drive(c, b).packet, (sim::wire::RadioPacket{.robot_id = 1}));
+}
+
+TEST(NavigatorTest, ARobotTrackingLostIsStopped) {
+  const world::Belief b = belief_with({0.0, 0.0});
+  Navigator nav(3, NavigatorConfig{}, stream());
+  const RobotCommand c{.mode = CommandMode::kMove, .target_m = {1.0, 0.0}, .kick_speed_mps = 4.0};
+  EXPECT_EQ(nav.drive(c, b).packet, (sim::wire::RadioPacket{.robot_id = 3}));
+}
+
+}  // namespace
+}  // namespace stp::nav
