@@ -28,6 +28,15 @@ class RandomStream {
     return r;
   }
 
+  // A child of this stream as it is now, e.g. a team's "decisions" -> one robot's planner.
+  // Draws from either never shift the other; the child depends only on this stream's state at
+  // the call (so derive children before drawing, as a team does at construction).
+  RandomStream child(std::string_view name) const {
+    RandomStream r = *this;
+    r.mix(fnv1a(name));
+    return r;
+  }
+
   std::uint64_t next_u64() {
     const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
     const std::uint64_t t = state_[1] << 17;

@@ -91,6 +91,8 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   MotionLimits limits = config_.limits;
   if (command.max_speed_mps > 0.0)
     limits.max_speed_mps = std::min(limits.max_speed_mps, command.max_speed_mps);
+  if (command.max_omega_radps > 0.0)
+    limits.max_omega_radps = std::min(limits.max_omega_radps, command.max_omega_radps);
   const MotionState state{self->pos_m, self->vel_mps, self->theta_rad, self->omega_radps};
   out.motion = motion_command(state, {target, command.theta_rad}, limits, belief.dt_s);
   out.packet.vx_mps = out.motion.vx_mps;

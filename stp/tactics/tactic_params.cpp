@@ -3,9 +3,63 @@
 
 namespace stp::tactics {
 
+namespace {
+
+int sign_of(double v) {
+  return v >= 0.0 ? 1 : -1;
+}
+
+int opponents_side(const world::Belief& belief) {
+  int sum = 0;
+  for (const world::Opponent& o : belief.opponents) sum += sign_of(o.pos_m.y);
+  return sum == 0 ? 0 : sign_of(sum);
+}
+
+}  // namespace
+
+int Coordinate::side(const world::Belief& belief) const {
+  const int ball = sign_of(belief.ball.pos_m.y);
+  switch (axis) {
+    case YAxis::kFixed:
+      return 1;
+    case YAxis::kBallSide:
+      return ball;
+    case YAxis::kOpponentSide: {
+      const int o = opponents_side(belief);
+      return o == 0 ? ball : o;
+    }
+    case YAxis::kCombined: {
+      const int sum = ball + opponents_side(belief);
+      return sum == 0 ? ball : sign_of(sum);
+    }
+  }
+  return 1;
+}
+
 Vec2 Coordinate::resolve(const world::Belief& belief) const {
-  if (origin == Origin::kBall) return belief.ball.pos_m + offset_m;
-  return offset_m;
+  const Vec2 offset{offset_m.x, offset_m.y * side(belief)};
+  if (origin == Origin::kBall) return belief.ball.pos_m + offset;
+  return offset;
+}
+
+Coordinate Coordinate::bound(const world::Belief& belief) const {
+  if (dynamic || axis == YAxis::kFixed) return *this;
+  Coordinate c = *this;
+  c.offset_m.y *= side(belief);
+  c.axis = YAxis::kFixed;
+  return c;
+}
+
+Region Region::bound(const world::Belief& belief) const {
+  Region r = *this;
+  if (auto* rect = std::get_if<RectArea>(&r.shape)) {
+    rect->a = rect->a.bound(belief);
+    rect->b = rect->b.bound(belief);
+  } else {
+    auto& c = std::get<CircleArea>(r.shape);
+    c.centre = c.centre.bound(belief);
+  }
+  return r;
 }
 
 eval::Region Region::resolve(const world::Belief& belief) const {

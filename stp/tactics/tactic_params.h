@@ -16,13 +16,31 @@ namespace stp::tactics {
 
 using sim::wire::Vec2;
 
+// Section 5.2.3: "the positive y-axis can also be specified to depend on the side of the field
+// that the ball is on, the side of field that the majority of the opponents are on, or even a
+// combination of these two factors". The letters, written after `{` in any order:
+//   A  absolute origin (the default)        B  origin at the ball
+//   S  +y toward the ball's side             O  +y toward the side with most opponents
+//   S O together: the sign of the sum (ball side + opponents' side), the ball's side on a tie
+//   D  dynamic: the side is recomputed every frame; without it the side is fixed when the tactic
+//      starts (bind_sides), so a robot does not swap sides each time the ball crosses y = 0.
+// A side is +1 for y >= 0 (the ball on the line counts as the + side).
+enum class YAxis { kFixed, kBallSide, kOpponentSide, kCombined };
+
 struct Coordinate {
   enum class Origin { kAbsolute, kBall };
   Origin origin = Origin::kAbsolute;
   Vec2 offset_m;
+  YAxis axis = YAxis::kFixed;
+  bool dynamic = false;
   bool operator==(const Coordinate&) const = default;
 
   Vec2 resolve(const world::Belief& belief) const;
+  // The side sign the axis gives now (+1 or -1; +1 for kFixed).
+  int side(const world::Belief& belief) const;
+  // A non-dynamic side-dependent coordinate with its side fixed from this belief: the y offset
+  // multiplied by the side, and the axis made kFixed. Others are returned unchanged.
+  Coordinate bound(const world::Belief& belief) const;
 };
 
 struct RectArea {
@@ -42,6 +60,7 @@ struct Region {
   bool operator==(const Region&) const = default;
 
   eval::Region resolve(const world::Belief& belief) const;
+  Region bound(const world::Belief& belief) const;
   // The region's centre, resolved (a rectangle's axis midpoint, a disc's centre).
   Vec2 centre(const world::Belief& belief) const;
 };

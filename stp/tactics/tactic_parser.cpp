@@ -84,7 +84,7 @@ const char* describe(Kind k) {
     case Kind::kSide:
       return "a side preference (-1, 0 or 1)";
     case Kind::kCoordinate:
-      return "a coordinate ({x y} or {B x y})";
+      return "a coordinate ({x y}, {B x y}; letters A B S O D)";
     case Kind::kRegion:
       return "a region ({R c1 c2 width} or {C c radius})";
     case Kind::kRole:
@@ -200,12 +200,33 @@ class Reader {
 
 std::optional<TacticParseError> read_coordinate(Reader& r, Coordinate& out) {
   if (auto e = r.expect("{", "to open a coordinate")) return e;
-  if (r.peek() != nullptr && lower(r.peek()->text) == "b") {
-    r.take();
-    out.origin = Coordinate::Origin::kBall;
-  } else {
-    out.origin = Coordinate::Origin::kAbsolute;
+  out = Coordinate{};
+  bool ball_side = false;
+  bool opponent_side = false;
+  // Letters (tactic_params.h): A B S O D, each at most once, in any order.
+  std::string seen;
+  while (r.peek() != nullptr && r.peek()->text.size() == 1 &&
+         std::string_view("abBsSoOdDA").find(r.peek()->text[0]) != std::string_view::npos) {
+    const Token t = r.take();
+    const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(t.text[0])));
+    if (seen.find(letter) != std::string::npos) {
+      return TacticParseError{t.column,
+                              std::string("coordinate letter '") + letter + "' given twice"};
+    }
+    if ((letter == 'A' && seen.find('B') != std::string::npos) ||
+        (letter == 'B' && seen.find('A') != std::string::npos)) {
+      return TacticParseError{t.column, "a coordinate is either absolute (A) or ball-relative (B)"};
+    }
+    seen += letter;
+    if (letter == 'B') out.origin = Coordinate::Origin::kBall;
+    if (letter == 'S') ball_side = true;
+    if (letter == 'O') opponent_side = true;
+    if (letter == 'D') out.dynamic = true;
   }
+  out.axis = ball_side && opponent_side ? YAxis::kCombined
+             : ball_side                ? YAxis::kBallSide
+             : opponent_side            ? YAxis::kOpponentSide
+                                        : YAxis::kFixed;
   double x = 0.0;
   double y = 0.0;
   if (auto e = r.number(x, "the coordinate's x in millimetres")) return e;
@@ -378,6 +399,9 @@ std::string format_number(double v) {
 std::string format_coordinate(const Coordinate& c) {
   std::string out = "{";
   if (c.origin == Coordinate::Origin::kBall) out += "B ";
+  if (c.axis == YAxis::kBallSide || c.axis == YAxis::kCombined) out += "S ";
+  if (c.axis == YAxis::kOpponentSide || c.axis == YAxis::kCombined) out += "O ";
+  if (c.dynamic) out += "D ";
   out += format_number(c.offset_m.x * 1000.0) + " " + format_number(c.offset_m.y * 1000.0) + "}";
   return out;
 }

@@ -61,5 +61,18 @@ TEST(RandomStreamTest, BelowIsUniformOverItsRange) {
   for (int c : counts) EXPECT_NEAR(c, 10000, 500);
 }
 
+TEST(RandomStreamTest, ChildrenAreIndependentOfTheParentsLaterDraws) {
+  RandomStream parent(42, "yellow/decisions");
+  RandomStream a = parent.child("errt/0");
+  RandomStream b = parent.child("errt/1");
+  const RandomStream a_again = parent.child("errt/0");
+  EXPECT_NE(a.next_u64(), b.next_u64());
+  for (int i = 0; i < 10; ++i) parent.next_u64();
+  RandomStream a_copy = a_again;
+  RandomStream fresh = RandomStream(42, "yellow/decisions").child("errt/0");
+  EXPECT_EQ(a_copy.next_u64(), fresh.next_u64());
+  EXPECT_NE(RandomStream(42, "yellow/decisions").next_u64(), fresh.next_u64());
+}
+
 }  // namespace
 }  // namespace sim::wire

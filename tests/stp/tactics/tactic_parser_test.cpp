@@ -142,5 +142,41 @@ TEST(TacticParserTest, TableTwoNamesInOrder) {
   EXPECT_EQ(names.back(), "position");
 }
 
+TEST(TacticParserTest, SideLettersOfSection523) {
+  const Coordinate s = std::get<Coordinate>(parse_ok("position {S 0 300} 0").params[0]);
+  EXPECT_EQ(s.axis, YAxis::kBallSide);
+  EXPECT_FALSE(s.dynamic);
+  const Coordinate c = std::get<Coordinate>(parse_ok("position {B o s D 0 300} 0").params[0]);
+  EXPECT_EQ(c.origin, Coordinate::Origin::kBall);
+  EXPECT_EQ(c.axis, YAxis::kCombined);
+  EXPECT_TRUE(c.dynamic);
+  EXPECT_EQ(to_string(parse_ok("position {B o s D 0 300} 0")), "position {B S O D 0 300} 0");
+  EXPECT_EQ(parse_error("position {S S 0 0} 0").message, "coordinate letter 'S' given twice");
+  EXPECT_EQ(parse_error("position {A B 0 0} 0").message,
+            "a coordinate is either absolute (A) or ball-relative (B)");
+}
+
+TEST(TacticParserTest, SideDependentCoordinatesResolveAndBind) {
+  world::Belief b;
+  b.ball.pos_m = {0.2, -0.5};
+  b.opponents.push_back({.track_id = 1, .pos_m = {0.0, 0.4}});
+  b.opponents.push_back({.track_id = 2, .pos_m = {0.5, 0.6}});
+  const Coordinate ball_side{.offset_m = {1.0, 0.3}, .axis = YAxis::kBallSide};
+  EXPECT_DOUBLE_EQ(ball_side.resolve(b).y, -0.3);
+  const Coordinate opp_side{.offset_m = {1.0, 0.3}, .axis = YAxis::kOpponentSide};
+  EXPECT_DOUBLE_EQ(opp_side.resolve(b).y, 0.3);
+  // Ball side -1 plus opponents' side +1: a tie, the ball's side wins.
+  const Coordinate combined{.offset_m = {1.0, 0.3}, .axis = YAxis::kCombined};
+  EXPECT_DOUBLE_EQ(combined.resolve(b).y, -0.3);
+  // Bound once, the side no longer follows the ball; a dynamic one does.
+  const Coordinate fixed = ball_side.bound(b);
+  Coordinate dynamic = ball_side;
+  dynamic.dynamic = true;
+  const Coordinate still_dynamic = dynamic.bound(b);
+  b.ball.pos_m.y = 0.5;
+  EXPECT_DOUBLE_EQ(fixed.resolve(b).y, -0.3);
+  EXPECT_DOUBLE_EQ(still_dynamic.resolve(b).y, 0.3);
+}
+
 }  // namespace
 }  // namespace stp::tactics
