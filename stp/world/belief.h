@@ -74,6 +74,8 @@ struct Belief {
   std::vector<Opponent> opponents;  // by track id
   GameState game;
   BallProximity proximity;
+  // The match's tick rate, to turn `time` and other Times into seconds (hold times, ages).
+  sim::wire::TickRate rate;
 
   const OwnRobot* robot(int id) const {
     for (const OwnRobot& r : own)
@@ -85,6 +87,8 @@ struct Belief {
       if (o.track_id == track_id) return &o;
     return nullptr;
   }
+  double time_s() const { return rate.seconds(time); }
+  double seconds_since(sim::wire::Time t) const { return rate.seconds(time - t); }
   Vec2 our_goal() const { return {-field.half_length(), 0.0}; }
   Vec2 their_goal() const { return {field.half_length(), 0.0}; }
   bool operator==(const Belief&) const = default;

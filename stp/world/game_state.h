@@ -9,6 +9,17 @@
 // the ready signal came the restart is over (the RefBox of 2004 sent nothing more; robots had to
 // see the kick, as the referee's own rule of 50 mm does). A force start ('s') runs the game at
 // once.
+//
+// The sequences the referee (sim/referee.h) actually sends, and the states they give:
+//   kickoff:   S (stopped), k/K (setup), ' ' (ready), the kick (running)
+//   penalty:   S, p/P (setup), ' ' (ready), the kick (running)
+//   free kick: S, f/F (ready at once: no ' ' follows a free kick), the kick (running)
+//   not taken: ... 's' after the referee's restart timeout (running)
+//   goal:      g/G (counted; stopped), then the kickoff sequence for the other team
+//   halves:    1, S, k...; h (halted, half time); 2 (half = 2), S, K...; H at the end
+// Other characters: H halts; t/T start a timeout (halted) until z (stopped); c cancels whatever
+// was going on (stopped); ' ' with no restart pending runs the game; cards change nothing.
+// Halt, stop, cancel and timeouts drop a pending restart: the referee calls it again afterwards.
 #pragma once
 
 #include <optional>
@@ -21,10 +32,11 @@
 namespace stp::world {
 
 enum class RunState {
-  kHalted,        // 'H', and before the first command
+  kHalted,        // 'H', half time, timeouts, and before the first command
   kStopped,       // 'S': keep 500 mm from the ball
-  kRestartSetup,  // a restart was called (k K f F i I p P): take positions
-  kRestartReady,  // ' ' after a restart: the kicker may kick; ends when the ball moves
+  kRestartSetup,  // a kickoff or penalty was called (k K p P): take positions
+  kRestartReady,  // ' ' after a restart, or a free kick (f F i I): the kicker may kick;
+                  // ends when the ball moves
   kRunning,       // the ball is in play
 };
 
@@ -39,11 +51,14 @@ struct GameState {
   bool restart_ours = false;         // the restart is awarded to us
   int our_goals = 0;
   int their_goals = 0;
-  int half = 1;           // 1 or 2
-  bool timeout = false;   // either team's timeout, until 'z'
-  sim::wire::Time since;  // when `run` last changed
+  int half = 1;            // 1 or 2
+  bool half_time = false;  // between 'h' and the next half ('1' or '2')
+  bool timeout = false;    // either team's timeout, until 'z'
+  sim::wire::Time since;   // when `run` last changed
   // Where the ball was when the ready signal came (team frame), for detecting the kick.
   std::optional<sim::wire::Vec2> ready_ball_m;
+  // The last character received, for those who react to events (a goal, a card).
+  std::optional<sim::wire::RefereeCommand> last_command;
   bool operator==(const GameState&) const = default;
 
   bool restart_pending() const {
@@ -70,6 +85,9 @@ class GameStateTracker {
   const GameState& state() const { return state_; }
 
  private:
+  void set_run(RunState run, sim::wire::Time now);
+  void call_restart(Restart restart, bool ours, RunState run, sim::wire::Time now);
+
   sim::wire::TeamColour us_;
   GameStateConfig config_;
   GameState state_;
