@@ -1,0 +1,556 @@
+// The play-language parser; see play_parser.h. The file is read line by line; a line outside a
+// role is a directive, a line inside a role is a tactic (tactic_parser.cpp) or `none`. Errors
+// are collected (up to kMaxErrors) and parsing goes on at the next line, so one run reports
+// most of a file's mistakes.
+#include "stp/plays/play_parser.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace stp::plays {
+
+namespace {
+
+constexpr std::size_t kMaxLine = 4096;
+constexpr std::size_t kMaxErrors = 20;
+
+constexpr std::array<std::string_view, 7> kKeywords = {
+    "PLAY", "APPLICABLE", "DONE", "TIMEOUT", "FIXEDROLES", "OROLE", "ROLE"};
+
+struct Token {
+  std::string text;
+  int column = 1;
+};
+
+// Words, with `{`, `}` and a leading `!` as tokens of their own.
+std::vector<Token> tokenise(std::string_view line, std::size_t from) {
+  std::vector<Token> out;
+  std::size_t i = from;
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '{' || c == '}' || c == '!') {
+      out.push_back({std::string(1, c), static_cast<int>(i) + 1});
+      ++i;
+    } else {
+      const std::size_t start = i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
+             line[i] != '{' && line[i] != '}')
+        ++i;
+      out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
+    }
+  }
+  return out;
+}
+
+std::string upper(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+template <typename Names>
+std::string nearest(std::string_view word, const Names& names) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (std::string_view n : names) {
+    const std::size_t d = edit_distance(word, n);
+    if (d < best_d) {
+      best_d = d;
+      best = std::string(n);
+    }
+  }
+  return best;
+}
+
+bool parse_number(std::string_view text, double& out) {
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, out);
+  return ec == std::errc() && ptr == last && std::isfinite(out);
+}
+
+bool parse_int(std::string_view text, int& out) {
+  double v = 0.0;
+  if (!parse_number(text, v) || v != std::floor(v) || std::abs(v) > 1e6) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+std::string format_number(double v) {
+  if (v == 0.0) v = 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// The state of one parse: the play being built, the role being read, the errors so far.
+class Parser {
+ public:
+  explicit Parser(std::string_view file) : file_(file) {}
+
+  void line(std::string_view text, int number);
+  PlayParse finish(int last_line);
+
+ private:
+  void error(int line, int column, std::string message) {
+    if (errors_.size() < kMaxErrors) errors_.push_back({file_, line, column, std::move(message)});
+  }
+  void directive(const std::vector<Token>& tokens, std::string_view text, int line);
+  void tactic(std::string_view text, std::size_t start, int line);
+  std::optional<Conjunction> literals(const std::vector<Token>& tokens, std::size_t from,
+                                      int line, int end_column);
+  std::optional<Literal> literal(const std::vector<Token>& tokens, std::size_t& i, int line,
+                                 int end_column);
+  bool argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens,
+                std::size_t& i, int line, int end_column, Literal& out);
+  void close_role_if_open(int line, const char* before);
+
+  std::string file_;
+  Play play_;
+  bool have_name_ = false;
+  bool have_timeout_ = false;
+  std::optional<std::size_t> open_role_;  // index into play_.roles
+  int open_role_line_ = 0;
+  std::vector<ParseError> errors_;
+};
+
+void Parser::close_role_if_open(int line, const char* before) {
+  if (!open_role_) return;
+  error(line, 1,
+        "ROLE " + std::to_string(play_.roles[*open_role_].number) + " (line " +
+            std::to_string(open_role_line_) + ") is not ended by 'none' before " + before);
+  open_role_.reset();
+}
+
+void Parser::line(std::string_view raw, int number) {
+  // Bytes: a play file is ASCII text; a comment may hold anything but NUL.
+  std::string_view text = raw;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(raw[i]);
+    if (c == '#') {
+      text = raw.substr(0, i);
+      break;
+    }
+    if (c == 0 || c >= 0x80 || (c < 0x20 && c != '\t' && c != '\r')) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      error(number, static_cast<int>(i) + 1,
+            std::string("unexpected byte ") + hex + " (a play file is ASCII text)");
+      return;
+    }
+  }
+  if (raw.find('\0') != std::string_view::npos) {
+    error(number, static_cast<int>(raw.find('\0')) + 1, "unexpected byte 0x00 in a comment");
+    return;
+  }
+  const std::vector<Token> tokens = tokenise(text, 0);
+  if (tokens.empty()) return;
+  const std::string head = upper(tokens.front().text);
+  if (open_role_) {
+    if (lower(tokens.front().text) == "none") {
+      if (tokens.size() > 1)
+        error(number, tokens[1].column, "unexpected '" + tokens[1].text + "' after 'none'");
+      if (play_.roles[*open_role_].tactics.empty())
+        error(number, tokens.front().column,
+              "ROLE " + std::to_string(play_.roles[*open_role_].number) + " has no tactic");
+      open_role_.reset();
+      return;
+    }
+    if (std::find(kKeywords.begin(), kKeywords.end(), head) == kKeywords.end()) {
+      tactic(text, static_cast<std::size_t>(tokens.front().column - 1), number);
+      return;
+    }
+    close_role_if_open(number, head.c_str());
+  }
+  directive(tokens, text, number);
+}
+
+void Parser::tactic(std::string_view text, std::size_t start, int line) {
+  std::string_view body = text.substr(start);
+  while (!body.empty() && (body.back() == ' ' || body.back() == '\t' || body.back() == '\r'))
+    body.remove_suffix(1);
+  const tactics::TacticParse p = tactics::parse_tactic_line(body);
+  if (p.error) {
+    error(line, static_cast<int>(start) + p.error->column, p.error->message);
+    return;
+  }
+  play_.roles[*open_role_].tactics.push_back(*p.spec);
+}
+
+bool Parser::argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens,
+                      std::size_t& i, int line, int end_column, Literal& out) {
+  if (spec.arity == 0) return true;
+  const char* what = spec.param == world::ParamKind::kCount ? "a whole number"
+                                                            : "a distance in millimetres";
+  if (i >= tokens.size() || tokens[i].text == "}" || tokens[i].text == "{" ||
+      tokens[i].text == "!") {
+    const int col = i < tokens.size() ? tokens[i].column : end_column;
+    const std::string found = i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
+    error(line, col,
+          "predicate '" + std::string(spec.name) + "' expects " + what + ", found " + found);
+    return false;
+  }
+  const Token& t = tokens[i++];
+  if (spec.param == world::ParamKind::kCount) {
+    int n = 0;
+    if (!parse_int(t.text, n) || n < 0) {
+      error(line, t.column,
+            "predicate '" + std::string(spec.name) + "' expects a whole number, found '" +
+                t.text + "'");
+      return false;
+    }
+    out.call.arg = n;
+    return true;
+  }
+  double mm = 0.0;
+  if (!parse_number(t.text, mm)) {
+    error(line, t.column,
+          "predicate '" + std::string(spec.name) + "' expects a distance in millimetres, found '" +
+              t.text + "'");
+    return false;
+  }
+  out.call.arg = mm / 1000.0;
+  return true;
+}
+
+std::optional<Literal> Parser::literal(const std::vector<Token>& tokens, std::size_t& i, int line,
+                                       int end_column) {
+  Literal lit;
+  if (tokens[i].text == "!") {
+    lit.negated = true;
+    ++i;
+  }
+  bool braced = false;
+  if (i < tokens.size() && tokens[i].text == "{") {
+    braced = true;
+    ++i;
+    if (i < tokens.size() && tokens[i].text == "!") {
+      lit.negated = !lit.negated;
+      ++i;
+    }
+  }
+  if (i >= tokens.size() || tokens[i].text == "}" || tokens[i].text == "{" ||
+      tokens[i].text == "!") {
+    const int col = i < tokens.size() ? tokens[i].column : end_column;
+    const std::string found = i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
+    error(line, col, "expected a predicate, found " + found);
+    return std::nullopt;
+  }
+  const Token& name = tokens[i++];
+  const std::optional<world::PredicateSpec> spec = world::find_predicate(name.text);
+  if (!spec) {
+    error(line, name.column,
+          "unknown predicate '" + name.text + "' (did you mean '" +
+              nearest(lower(name.text), world::predicate_names()) + "'?)");
+    return std::nullopt;
+  }
+  lit.call.id = spec->id;
+  if (!argument(*spec, tokens, i, line, end_column, lit)) return std::nullopt;
+  if (braced) {
+    if (i >= tokens.size() || tokens[i].text != "}") {
+      const int col = i < tokens.size() ? tokens[i].column : end_column;
+      const std::string found =
+          i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
+      error(line, col, "expected '}' to close the predicate, found " + found);
+      return std::nullopt;
+    }
+    ++i;
+  }
+  return lit;
+}
+
+std::optional<Conjunction> Parser::literals(const std::vector<Token>& tokens, std::size_t from,
+                                            int line, int end_column) {
+  Conjunction out;
+  std::size_t i = from;
+  while (i < tokens.size()) {
+    std::optional<Literal> lit = literal(tokens, i, line, end_column);
+    if (!lit) return std::nullopt;
+    out.push_back(*lit);
+  }
+  if (out.empty()) {
+    error(line, end_column, "expected at least one predicate, found the end of the line");
+    return std::nullopt;
+  }
+  return out;
+}
+
+void Parser::directive(const std::vector<Token>& tokens, std::string_view text, int line) {
+  const Token& head = tokens.front();
+  const std::string kw = upper(head.text);
+  const int end_column = static_cast<int>(text.size()) + 1;
+  if (std::find(kKeywords.begin(), kKeywords.end(), kw) == kKeywords.end()) {
+    error(line, head.column,
+          "unknown keyword '" + head.text + "' (did you mean '" + nearest(kw, kKeywords) +
+              "'? tactics go inside a ROLE)");
+    return;
+  }
+  if (kw != "PLAY" && !have_name_) {
+    error(line, head.column, "expected PLAY <name> first, found '" + head.text + "'");
+    have_name_ = true;  // report this once
+    return;
+  }
+  const auto arg_count = [&](std::size_t n) {
+    if (tokens.size() == n + 1) return true;
+    if (tokens.size() < n + 1) {
+      error(line, end_column, kw + " expects " + std::to_string(n) + " argument(s), found " +
+                                  std::to_string(tokens.size() - 1));
+    } else {
+      error(line, tokens[n + 1].column, "unexpected '" + tokens[n + 1].text + "' after " + kw);
+    }
+    return false;
+  };
+  if (kw == "PLAY") {
+    if (have_name_ && !play_.name.empty()) {
+      error(line, head.column, "a play file holds one play: second PLAY");
+      return;
+    }
+    std::string_view name = text.substr(static_cast<std::size_t>(head.column - 1) + head.text.size());
+    while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.remove_prefix(1);
+    while (!name.empty() && (name.back() == ' ' || name.back() == '\t' || name.back() == '\r'))
+      name.remove_suffix(1);
+    if (name.empty()) {
+      error(line, end_column, "PLAY expects a name, found the end of the line");
+      return;
+    }
+    play_.name = std::string(name);
+    have_name_ = true;
+  } else if (kw == "APPLICABLE") {
+    if (auto c = literals(tokens, 1, line, end_column)) play_.applicable.push_back(*c);
+  } else if (kw == "DONE") {
+    if (tokens.size() < 2) {
+      error(line, end_column, "DONE expects a result (succeeded, completed, aborted or failed)");
+      return;
+    }
+    const std::optional<PlayResult> result = play_result_from(lower(tokens[1].text));
+    if (!result) {
+      error(line, tokens[1].column,
+            "unknown result '" + tokens[1].text +
+                "' (expected succeeded, completed, aborted or failed)");
+      return;
+    }
+    if (auto c = literals(tokens, 2, line, end_column)) play_.done.push_back({*result, *c});
+  } else if (kw == "TIMEOUT") {
+    if (!arg_count(1)) return;
+    double s = 0.0;
+    if (!parse_number(tokens[1].text, s) || s <= 0.0) {
+      error(line, tokens[1].column,
+            "TIMEOUT expects a positive number of seconds, found '" + tokens[1].text + "'");
+      return;
+    }
+    if (have_timeout_) error(line, head.column, "second TIMEOUT");
+    have_timeout_ = true;
+    play_.timeout_s = s;
+  } else if (kw == "FIXEDROLES") {
+    if (!arg_count(0)) return;
+    play_.fixed_roles = true;
+  } else if (kw == "OROLE") {
+    if (!arg_count(2)) return;
+    int n = 0;
+    if (!parse_int(tokens[1].text, n) || n < 0 || n > 9) {
+      error(line, tokens[1].column,
+            "OROLE expects an opponent role number 0-9, found '" + tokens[1].text + "'");
+      return;
+    }
+    const std::string c = lower(tokens[2].text);
+    OpponentCriterion criterion{};
+    if (c == "closest_to_ball") {
+      criterion = OpponentCriterion::kClosestToBall;
+    } else if (c == "closest_to_our_goal") {
+      criterion = OpponentCriterion::kClosestToOurGoal;
+    } else if (c == "closest_to_their_goal") {
+      criterion = OpponentCriterion::kClosestToTheirGoal;
+    } else {
+      error(line, tokens[2].column,
+            "unknown opponent criterion '" + tokens[2].text +
+                "' (expected closest_to_ball, closest_to_our_goal or closest_to_their_goal)");
+      return;
+    }
+    for (const OpponentRole& o : play_.oroles) {
+      if (o.index == n) {
+        error(line, tokens[1].column, "OROLE " + std::to_string(n) + " given twice");
+        return;
+      }
+    }
+    play_.oroles.push_back({n, criterion});
+  } else if (kw == "ROLE") {
+    if (!arg_count(1)) return;
+    int n = 0;
+    if (!parse_int(tokens[1].text, n) || n < 1 || n > 9) {
+      error(line, tokens[1].column, "ROLE expects a role number 1-9, found '" + tokens[1].text + "'");
+      return;
+    }
+    for (const Role& r : play_.roles) {
+      if (r.number == n) {
+        error(line, tokens[1].column, "ROLE " + std::to_string(n) + " given twice");
+        return;
+      }
+    }
+    play_.roles.push_back({n, {}});
+    open_role_ = play_.roles.size() - 1;
+    open_role_line_ = line;
+  }
+}
+
+PlayParse Parser::finish(int last_line) {
+  close_role_if_open(last_line, "the end of the file");
+  if (play_.name.empty() && errors_.empty()) error(0, 0, "no PLAY line (a play file starts with PLAY <name>)");
+  if (!play_.name.empty()) {
+    if (play_.applicable.empty() && errors_.empty())
+      error(0, 0, "play '" + play_.name + "' has no APPLICABLE line");
+    if (play_.roles.empty() && errors_.empty())
+      error(0, 0, "play '" + play_.name + "' has no ROLE");
+  }
+  if (!errors_.empty()) return {std::nullopt, std::move(errors_)};
+  std::sort(play_.roles.begin(), play_.roles.end(),
+            [](const Role& a, const Role& b) { return a.number < b.number; });
+  return {std::move(play_), {}};
+}
+
+std::string literal_arg(const Literal& l) {
+  const world::PredicateSpec& spec = world::predicate_spec(l.call.id);
+  if (spec.arity == 0) return "";
+  if (spec.param == world::ParamKind::kCount) return " " + format_number(l.call.arg);
+  return " " + format_number(l.call.arg * 1000.0);
+}
+
+}  // namespace
+
+const char* to_string(PlayResult r) {
+  switch (r) {
+    case PlayResult::kSucceeded:
+      return "succeeded";
+    case PlayResult::kCompleted:
+      return "completed";
+    case PlayResult::kAborted:
+      return "aborted";
+    case PlayResult::kFailed:
+      return "failed";
+  }
+  return "aborted";
+}
+
+std::optional<PlayResult> play_result_from(std::string_view word) {
+  for (PlayResult r :
+       {PlayResult::kSucceeded, PlayResult::kCompleted, PlayResult::kAborted, PlayResult::kFailed})
+    if (word == to_string(r)) return r;
+  return std::nullopt;
+}
+
+const char* to_string(OpponentCriterion c) {
+  switch (c) {
+    case OpponentCriterion::kClosestToBall:
+      return "closest_to_ball";
+    case OpponentCriterion::kClosestToOurGoal:
+      return "closest_to_our_goal";
+    case OpponentCriterion::kClosestToTheirGoal:
+      return "closest_to_their_goal";
+  }
+  return "closest_to_ball";
+}
+
+std::string ParseError::what() const {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line);
+  if (line > 0 && column > 0) out += ":" + std::to_string(column);
+  return out + ": " + message;
+}
+
+PlayParse parse_play(std::string_view text, std::string_view file) {
+  Parser parser(file);
+  int number = 0;
+  int last_content = 1;  // where "the end of the file" is reported
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    ++number;
+    std::string_view line = text.substr(pos, end - pos);
+    if (line.size() > kMaxLine) {
+      PlayParse p;
+      p.errors.push_back({std::string(file), number, static_cast<int>(kMaxLine) + 1,
+                          "line longer than " + std::to_string(kMaxLine) + " characters"});
+      return p;
+    }
+    parser.line(line, number);
+    if (line.find_first_not_of(" \t\r") != std::string_view::npos) last_content = number;
+    if (end == text.size()) break;
+    pos = end + 1;
+  }
+  return parser.finish(last_content);
+}
+
+PlayParse load_play(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    PlayParse p;
+    p.errors.push_back({path.string(), 0, 0, "cannot read the file"});
+    return p;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_play(text.str(), path.string());
+}
+
+std::string to_text(const Literal& literal) {
+  return (literal.negated ? "!" : "") + std::string(world::predicate_spec(literal.call.id).name) +
+         literal_arg(literal);
+}
+
+std::string to_text(const Play& play) {
+  std::string out = "PLAY " + play.name + "\n\n";
+  const auto conj = [](const Conjunction& c) {
+    std::string s;
+    for (const Literal& l : c) {
+      s += ' ';
+      s += to_text(l);
+    }
+    return s;
+  };
+  for (const Conjunction& c : play.applicable) out += "APPLICABLE" + conj(c) + "\n";
+  for (const DoneCondition& d : play.done)
+    out += std::string("DONE ") + to_string(d.result) + conj(d.when) + "\n";
+  if (play.timeout_s) out += "TIMEOUT " + format_number(*play.timeout_s) + "\n";
+  if (play.fixed_roles) out += "FIXEDROLES\n";
+  if (!play.oroles.empty()) out += "\n";
+  for (const OpponentRole& o : play.oroles)
+    out += "OROLE " + std::to_string(o.index) + " " + to_string(o.criterion) + "\n";
+  out += "\n";
+  for (const Role& r : play.roles) {
+    out += "ROLE " + std::to_string(r.number) + "\n";
+    for (const tactics::TacticSpec& t : r.tactics) out += "  " + tactics::to_string(t) + "\n";
+    out += "  none\n";
+  }
+  return out;
+}
+
+}  // namespace stp::plays

@@ -1,0 +1,41 @@
+// Playbooks (paper, section 5.4; DESIGN.md section 6): the plays a team may choose from, each with
+// its starting weight. A playbook file (`*.playbook`) has one entry per line,
+//
+//   <weight> <play>
+//
+// where <play> is a play file relative to the playbook's folder (`naive_offense.play`,
+// `offense/deep.play`) or the name of a play (`Two Attackers, Pass`: the rest of the line),
+// looked up among the `*.play` files of the playbook's folder. `#` starts a comment. Weights are
+// positive numbers. Every error names the playbook (or the play file) with its line and column.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "stp/plays/play.h"
+#include "stp/plays/play_parser.h"
+
+namespace stp::plays {
+
+struct PlaybookEntry {
+  double weight = 1.0;
+  Play play;
+  std::string source;  // the play file it came from
+  bool operator==(const PlaybookEntry&) const = default;
+};
+
+struct Playbook {
+  std::string name;  // the file's stem
+  std::vector<PlaybookEntry> entries;
+  bool operator==(const Playbook&) const = default;
+};
+
+struct PlaybookParse {
+  std::optional<Playbook> playbook;
+  std::vector<ParseError> errors;  // empty exactly when playbook is set
+};
+
+PlaybookParse load_playbook(const std::filesystem::path& path);
+
+}  // namespace stp::plays
