@@ -31,6 +31,9 @@ struct RobotCommand {
   double omega_radps = 0.0;
   // Speed cap for this command (0: the robot's own limit), e.g. while dribbling.
   double max_speed_mps = 0.0;
+  // Turn-rate cap for this command (0: the robot's own limit): a ball on the dribbler is lost
+  // when the robot turns hard (the dribbler's grip is bounded, sim/robot.h).
+  double max_omega_radps = 0.0;
   double kick_speed_mps = 0.0;  // 0: no kick; the robot kicks when the ball is on the plate
   bool dribble = false;
   // Navigation obstacles beyond the other robots (which are always obstacles).

@@ -36,9 +36,13 @@ enum class KickMode {
   kKickAnywhere,  // clear: kick as soon as the ball is on the front and roughly toward target
 };
 
+const char* to_string(KickMode k);
+
 // The tactic the skill runs for, which transitions may condition on (Table 4, "conditioning on
 // the active tactic"). Only the distinctions skills actually make are named.
 enum class TacticKind { kOther, kShoot, kPass, kClear, kSteal, kDribble, kSpin, kCharge, kGoalie };
+
+const char* to_string(TacticKind t);
 
 struct SkillParams {
   TacticKind tactic = TacticKind::kOther;

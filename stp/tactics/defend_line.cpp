@@ -1,0 +1,56 @@
+// The defend_line tactic; see defend_line.h.
+#include "stp/tactics/defend_line.h"
+
+#include <cstdio>
+#include <vector>
+
+namespace stp::tactics {
+
+DefendLine::DefendLine(Coordinate c1, Coordinate c2, double min_m, double max_m,
+                       DefendLineConfig config)
+    : c1_(c1), c2_(c2), min_m_(min_m), max_m_(max_m), config_(config) {}
+
+DefendLine::Choice DefendLine::choose(const world::Belief& belief, int robot_id) const {
+  const eval::Segment defended{c1_.resolve(belief), c2_.resolve(belief)};
+  const eval::BallState ball = ball_state(belief);
+  eval::LineDefenseConfig line = config_.line;
+  line.robot_radius_m = belief.robot_radius_m;
+  line.ball_radius_m = belief.ball_radius_m;
+  Choice c;
+  c.distance_m = eval::defense_distance(defended, ball.pos_m, min_m_, max_m_,
+                                        belief.robot_radius_m + belief.ball_radius_m);
+  const std::vector<eval::Circle> obstacles = other_robots(belief, robot_id);
+  const std::optional<eval::LineDefense> d =
+      eval::defend_line(defended, c.distance_m, ball, obstacles, line);
+  // A segment with no length (c1 = c2) is a point: stand min..max out toward the ball.
+  if (d) {
+    c.defense_m = d->target_m;
+    c.intercept_weight = d->blend.intercept_weight;
+  } else {
+    const Vec2 v = ball.pos_m - defended.a;
+    const double n = v.norm();
+    c.defense_m = n > 0.0 ? defended.a + v * (c.distance_m / n) : defended.a;
+  }
+  c.target_m = legal_position(belief, c.defense_m, Placement::kFieldPlayer, config_.rules);
+  return c;
+}
+
+TacticOutput DefendLine::run(const TacticContext& ctx) {
+  const Choice c = choose(ctx.belief, ctx.robot_id);
+  TacticOutput out;
+  out.request = position_request(ctx.belief, c.target_m, std::nullopt, Placement::kFieldPlayer,
+                                 config_.rules);
+  out.request.machine = skills::Machine::kBlock;
+  out.debug.target_m = c.target_m;
+  char note[64];
+  std::snprintf(note, sizeof note, "defend line d=%.2f intercept=%.2f", c.distance_m,
+                c.intercept_weight);
+  out.debug.note = note;
+  return out;
+}
+
+double DefendLine::estimated_time_s(const TacticContext& ctx) const {
+  return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief, ctx.robot_id).target_m);
+}
+
+}  // namespace stp::tactics
