@@ -1,0 +1,28 @@
+// Block; see block.h.
+#include "stp/skills/block.h"
+
+#include "stp/skills/position.h"
+
+namespace stp::skills {
+
+std::optional<Transition> block_transition(const SkillContext& ctx) {
+  const BallSensors& s = ctx.sensors;
+  if (ctx.machine != Machine::kGoalie) return std::nullopt;
+  if (ctx.belief.game.run == world::RunState::kRunning && s.ball_valid &&
+      (s.ball_is_visible || s.ball_held) && s.ball_in_our_defense_area &&
+      s.ball_speed_mps < ctx.config.goalie_clear_enter_mps)
+    return Transition{Skill::kGotoBall, Cause::kBallInDefenseArea};
+  return std::nullopt;
+}
+
+RobotCommand block_command(const SkillContext& ctx) {
+  RobotCommand c = base_command(ctx);
+  c.target_m = ctx.params.target_m;
+  c.theta_rad = holding_heading(ctx);
+  c.mode = (c.target_m - ctx.robot.pos_m).norm() <= ctx.config.block_move_m
+               ? CommandMode::kMove
+               : CommandMode::kNavigate;
+  return c;
+}
+
+}  // namespace stp::skills

@@ -1,0 +1,39 @@
+// PullOffWall; see pull_off_wall.h.
+#include "stp/skills/pull_off_wall.h"
+
+#include "stp/skills/ball_approach.h"
+#include "stp/skills/skill_geometry.h"
+
+namespace stp::skills {
+
+std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx) {
+  const BallSensors& s = ctx.sensors;
+  const SkillConfig& cfg = ctx.config;
+  if (!s.ball_on_front && (s.ball_is_visible || !s.ball_valid))
+    return Transition{Skill::kGotoBall, Cause::kBallNotOnFront};
+  if (!s.ball_on_front && s.ball_lost) return Transition{Skill::kGotoBall, Cause::kBallLost};
+  if (ball_approach(ctx).line_behind_wall_m >= cfg.wall_clearance_m + cfg.pull_clear_margin_m)
+    return Transition{Skill::kGotoBall, Cause::kBallOffWall};
+  if (ctx.time_in_skill_s > cfg.pull_timeout_s)
+    return Transition{Skill::kGotoBall, Cause::kTimeout};
+  return std::nullopt;
+}
+
+RobotCommand pull_off_wall_command(const SkillContext& ctx) {
+  const SkillConfig& cfg = ctx.config;
+  RobotCommand c = base_command(ctx);
+  // Straight away from the wall(s) by the ball; straight back if no wall is near any more.
+  const Vec2 out = wall_normal(ctx.belief.field, ctx.sensors.ball_m, 0.5);
+  const Vec2 away = out.norm() > 0.5 ? -out : -unit_vector(ctx.robot.theta_rad);
+  c.mode = CommandMode::kMove;
+  c.target_m = ctx.robot.pos_m + away * cfg.pull_step_m;
+  c.theta_rad = ctx.entry.robot_theta_rad;
+  c.avoid_ball = false;
+  c.ball_margin_m = 0.0;
+  c.dribble = true;
+  cap_speed(c, cfg.pull_speed_mps);
+  cap_omega(c, cfg.dribble_max_omega_radps);
+  return c;
+}
+
+}  // namespace stp::skills

@@ -1,0 +1,46 @@
+// Helpers shared by the skills' command generation; see skill_context.h.
+#include "stp/skills/skill_context.h"
+
+#include <algorithm>
+
+#include "stp/skills/skill_geometry.h"
+
+namespace stp::skills {
+
+RobotCommand base_command(const SkillContext& ctx) {
+  RobotCommand c;
+  c.mode = CommandMode::kStop;
+  c.target_m = ctx.robot.pos_m;
+  c.theta_rad = ctx.robot.theta_rad;
+  c.max_speed_mps = ctx.params.max_speed_mps;
+  c.avoid_ball = ctx.params.avoid_ball;
+  c.ball_margin_m = ctx.params.avoid_ball ? ctx.config.ball_avoid_margin_m : 0.0;
+  c.avoid_our_defense_area = ctx.params.avoid_our_defense_area;
+  c.avoid_their_defense_area = ctx.params.avoid_their_defense_area;
+  c.ball_keep_out_m = ctx.params.ball_keep_out_m;
+  return c;
+}
+
+void cap_speed(RobotCommand& command, double cap_mps) {
+  if (cap_mps <= 0.0) return;
+  command.max_speed_mps =
+      command.max_speed_mps > 0.0 ? std::min(command.max_speed_mps, cap_mps) : cap_mps;
+}
+
+void cap_omega(RobotCommand& command, double cap_radps) {
+  if (cap_radps <= 0.0) return;
+  command.max_omega_radps =
+      command.max_omega_radps > 0.0 ? std::min(command.max_omega_radps, cap_radps) : cap_radps;
+}
+
+double touch_distance(const SkillContext& ctx) {
+  return ctx.config.front_distance_m + ctx.belief.ball_radius_m;
+}
+
+double aim_heading(const SkillContext& ctx, double fallback_rad) {
+  const std::optional<Vec2>& aim = ctx.sensors.aim_target_m;
+  if (!aim || (*aim - ctx.sensors.ball_m).norm() < 1e-6) return fallback_rad;
+  return heading_of(*aim - ctx.sensors.ball_m);
+}
+
+}  // namespace stp::skills

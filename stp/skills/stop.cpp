@@ -1,0 +1,16 @@
+// Stop; see stop.h.
+#include "stp/skills/stop.h"
+
+namespace stp::skills {
+
+std::optional<Transition> stop_transition(const SkillContext&) {
+  return std::nullopt;
+}
+
+RobotCommand stop_command(const SkillContext& ctx) {
+  RobotCommand c = base_command(ctx);
+  c.mode = CommandMode::kStop;
+  return c;
+}
+
+}  // namespace stp::skills

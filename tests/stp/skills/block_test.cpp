@@ -1,0 +1,106 @@
+// Block and the Goalie machine (stp/skills/block.cpp, goto_ball.cpp, kick.cpp): hold the
+// evaluated point facing the ball; the goalie clears a ball lying still in the defense area
+// (Block -> GotoBall -> Kick) and goes back to blocking when the ball leaves it.
+#include "stp/skills/block.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "skill_test_world.h"
+#include "stp/skills/skill_machine.h"
+
+namespace stp::skills {
+namespace {
+
+using namespace stp::skills::test;
+
+constexpr double kTol = 1e-9;
+
+SkillRequest goalie(Vec2 block_at) {
+  SkillRequest r;
+  r.machine = Machine::kGoalie;
+  r.params.tactic = TacticKind::kGoalie;
+  r.params.target_m = block_at;
+  r.params.face_ball = true;
+  r.params.avoid_our_defense_area = false;
+  return r;
+}
+
+TEST(BlockTest, HoldsThePointFacingTheBall) {
+  auto b = belief_with({-1.0, 0.2}, 0.0, Vec2{0.0, 0.5});
+  SkillMachine m;
+  SkillRequest r;
+  r.machine = Machine::kBlock;
+  r.params.target_m = {-0.9, 0.1};
+  r.params.face_ball = true;
+  const RobotCommand c = m.execute(r, b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);
+  EXPECT_EQ(c.mode, CommandMode::kMove);  // 0.14 m away: straight there
+  EXPECT_EQ(c.target_m, (Vec2{-0.9, 0.1}));
+  EXPECT_NEAR(c.theta_rad, std::atan2(0.3, 1.0), kTol);
+  r.params.target_m = {-0.5, 0.1};
+  EXPECT_EQ(m.execute(r, b, kId).mode, CommandMode::kNavigate);
+}
+
+TEST(BlockTest, TheGoalieClearsABallLyingInTheDefenseArea) {
+  auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.25, 0.2});
+  SkillMachine m;
+  const SkillRequest r = goalie({-1.3, 0.0});
+  RobotCommand c = m.execute(r, b, kId);
+  ASSERT_EQ(m.skill(), Skill::kGotoBall);
+  EXPECT_EQ(m.stats().count(Skill::kBlock, Cause::kBallInDefenseArea, Skill::kGotoBall), 1);
+  // Clearing along goal -> ball, unit (0.6, 0.8): staged 0.1965 m behind the ball on that line,
+  // inside our own defense area.
+  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_NEAR(c.target_m.x, -1.25 - 0.6 * (kTouch + 0.1), kTol);
+  EXPECT_NEAR(c.target_m.y, 0.2 - 0.8 * (kTouch + 0.1), kTol);
+  EXPECT_NEAR(c.theta_rad, std::atan2(0.8, 0.6), kTol);
+  EXPECT_FALSE(c.avoid_our_defense_area);
+  // On the ball and roughly aimed (0.3 rad off the clear line is within 0.6): kick.
+  next_frame(b);
+  const double h = std::atan2(0.8, 0.6) - 0.3;
+  robot_of(b).theta_rad = h;
+  robot_of(b).pos_m = b.ball.pos_m - Vec2{std::cos(h), std::sin(h)} * (kTouch + 0.005);
+  c = m.execute(r, b, kId);
+  EXPECT_EQ(m.skill(), Skill::kKick);
+  EXPECT_GT(c.kick_speed_mps, 0.0);
+  // Kicked out: the ball leaves the front and the area; back to blocking in the same frame.
+  next_frame(b);
+  b.ball.pos_m = {-0.9, 0.6};
+  b.ball.vel_mps = {1.5, 2.0};
+  m.execute(r, b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);
+  ASSERT_EQ(m.frame_transitions().size(), 2u);
+  EXPECT_EQ(m.frame_transitions()[0].cause, Cause::kBallNotOnFront);
+  EXPECT_EQ(m.frame_transitions()[1].cause, Cause::kBallLeftDefenseArea);
+}
+
+TEST(BlockTest, TheGoalieLeavesAMovingBallAlone) {
+  auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.25, 0.2}, Vec2{0.0, 0.4});
+  SkillMachine m;
+  const SkillRequest r = goalie({-1.3, 0.0});
+  m.execute(r, b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);  // 0.4 m/s: not lying still
+  // Stopped: clear it; then shot at speed: block again.
+  next_frame(b);
+  b.ball.vel_mps = {};
+  m.execute(r, b, kId);
+  ASSERT_EQ(m.skill(), Skill::kGotoBall);
+  next_frame(b);
+  b.ball.vel_mps = {-1.0, 0.0};
+  m.execute(r, b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);
+  EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kBallMoving, Skill::kBlock), 1);
+}
+
+TEST(BlockTest, TheGoalieDoesNotClearWhileTheGameIsStopped) {
+  auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.25, 0.2});
+  b.game.run = world::RunState::kStopped;
+  SkillMachine m;
+  m.execute(goalie({-1.3, 0.0}), b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);
+}
+
+}  // namespace
+}  // namespace stp::skills
