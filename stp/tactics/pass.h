@@ -1,0 +1,73 @@
+// The `pass <role>` tactic (paper, Table 2, active; section 4.1: "The shooting and passing
+// tactics are good examples. The skills executed by the two are very similar, but the resulting
+// behavior can be quite different due to the different parameter assignments"): the MoveBall
+// machine, as shoot, but aimed at the teammate holding the role and kicked only as hard as the
+// pass needs.
+//  - target: eval::aim from the ball through a reception segment at the receiver (a robot
+//    width, across the pass; eval::reception_segment) past every other robot, with the aim's
+//    hysteresis toward last frame's point;
+//  - kick speed: the ball should reach the receiver's front at arrival_speed_mps (1.25 m/s, slow
+//    enough to trap on the dribbler, fast enough not to be cut out), by the two-phase ball model
+//    (DESIGN.md section 7: it slides at 3.6 m/s^2 until 5/7 of its speed, then rolls at
+//    0.35 m/s^2), capped by the kicker's 4 m/s;
+//  - a blocked lane: keep the ball (DribbleToPoint where it lies, facing the receiver) until a
+//    lane opens (the receiver's position_for_pass keeps moving to open one);
+//  - no receiver bound to the role: wait behind the ball facing it;
+//  - succeeded once the ball leaves the robot toward the receiver (ball_handling.h's KickWatch).
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "stp/eval/aim.h"
+#include "stp/tactics/ball_handling.h"
+#include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_params.h"
+
+namespace stp::tactics {
+
+// The two-phase ball model (DESIGN.md section 7; sim/ball.h simulates the same).
+struct BallModel {
+  double slide_decel_mps2 = 3.6;
+  double roll_decel_mps2 = 0.35;
+  double roll_ratio = 5.0 / 7.0;  // rolling starts at this fraction of the kick speed
+  bool operator==(const BallModel&) const = default;
+};
+
+// The speed of a ball kicked at `kick_mps` after it has travelled `distance_m`; 0 when it stops
+// before.
+double ball_speed_after(double kick_mps, double distance_m, const BallModel& model = {});
+
+// The kick speed that makes the ball arrive at `arrival_mps` after `distance_m`, capped at
+// `max_kick_mps`. The inverse of ball_speed_after: with the arrival in the rolling phase
+// v0^2 = (va^2 + 2 a_r d) / (k^2 + (1 - k^2) a_r / a_s) (k the roll ratio), else (still
+// sliding) v0^2 = va^2 + 2 a_s d.
+double kick_speed_for_arrival(double distance_m, double arrival_mps, double max_kick_mps,
+                              const BallModel& model = {});
+
+struct PassConfig {
+  double arrival_speed_mps = 1.25;
+  BallModel ball;
+  BallHandlingConfig handling;
+  eval::AimConfig aim;
+  KickWatchConfig kick_watch;
+  bool operator==(const PassConfig&) const = default;
+};
+
+class Pass : public Tactic {
+ public:
+  explicit Pass(RoleRef receiver, PassConfig config = {});
+  std::string_view name() const override { return "pass"; }
+  bool active() const override { return true; }
+  TacticOutput run(const TacticContext& ctx) override;
+  double estimated_time_s(const TacticContext& ctx) const override;
+
+ private:
+  RoleRef receiver_;
+  PassConfig config_;
+  std::optional<Vec2> last_aim_;     // for the aim's hysteresis
+  double last_tolerance_rad_ = 0.0;  // of last_aim_, for the kick watch
+  KickWatch watch_;
+};
+
+}  // namespace stp::tactics

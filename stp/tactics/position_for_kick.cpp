@@ -1,0 +1,53 @@
+// The position_for_kick tactic; see position_for_kick.h.
+#include "stp/tactics/position_for_kick.h"
+
+#include "stp/tactics/tactic_geometry.h"
+
+namespace stp::tactics {
+
+TacticOutput run_kick_setup(const TacticContext& ctx, Vec2 ball, Vec2 aim,
+                            const KickSetupConfig& config, const char* note) {
+  const world::Belief& b = ctx.belief;
+  TacticOutput out;
+  const KickerPose pose = kicker_pose(b, ball, aim, config.back_m, config.handling.placement);
+  out.request = kicker_request(b, pose, config.handling.placement);
+  out.debug.target_m = pose.pos_m;
+  out.debug.aim_m = aim;
+  out.debug.note = note;
+  const world::OwnRobot* me = b.robot(ctx.robot_id);
+  if (me != nullptr &&
+      (b.game.run == world::RunState::kRunning ||
+       (restart_ready(b.game) && at_pose(*me, pose, config.arrived_m, config.arrived_rad)))) {
+    out.status = TacticStatus::kSucceeded;
+    out.debug.note = "ready";
+  }
+  return out;
+}
+
+PositionForKick::PositionForKick(KickSetupConfig config) : config_(config) {}
+
+TacticOutput PositionForKick::run(const TacticContext& ctx) {
+  const world::Belief& b = ctx.belief;
+  const world::OwnRobot* me = b.robot(ctx.robot_id);
+  if (me == nullptr || !b.ball.valid) {
+    TacticOutput out;
+    out.debug.note = "no ball";
+    return out;
+  }
+  const eval::Segment goal = their_goal_mouth(b);
+  const auto aim = eval::aim(b.ball.pos_m, goal, kick_obstacles(b, me->id), config_.aim, last_aim_);
+  const Vec2 to = aim ? aim->target_m : goal.midpoint();
+  last_aim_ = aim ? std::optional<Vec2>(to) : std::nullopt;
+  return run_kick_setup(ctx, b.ball.pos_m, to, config_, "position for kick");
+}
+
+double PositionForKick::estimated_time_s(const TacticContext& ctx) const {
+  const world::Belief& b = ctx.belief;
+  if (!b.ball.valid) return kUnreachable_s;
+  const Vec2 aim = last_aim_ ? *last_aim_ : b.their_goal();
+  const KickerPose pose =
+      kicker_pose(b, b.ball.pos_m, aim, config_.back_m, config_.handling.placement);
+  return time_to_reach(b, ctx.robot_id, pose.pos_m);
+}
+
+}  // namespace stp::tactics

@@ -1,0 +1,47 @@
+// The `position_for_kick` tactic (paper, Table 2, active): the kicker's setup for our restart
+// (free kick, kickoff): stand back_m behind the ball on the line from the aim through the ball,
+// facing the aim, without touching the ball. The aim is eval::aim from the ball through their
+// goal mouth past every other robot (with its hysteresis), the goal's centre when it is shut.
+// The Position machine with avoid_ball. While the 500 mm rule is in force (a stop, their
+// restart) the pose is moved out of the circle (position.h's rules). Succeeded when the robot
+// is in its pose and the restart is ours to take (ball_handling.h's restart_ready), or once the
+// game runs: the play steps on to the kick.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "stp/eval/aim.h"
+#include "stp/tactics/ball_handling.h"
+#include "stp/tactics/tactic.h"
+
+namespace stp::tactics {
+
+struct KickSetupConfig {
+  double back_m = 0.15;  // robot centre to ball centre: 5 cm of air in front of the kicker
+  double arrived_m = 0.06;
+  double arrived_rad = 0.15;
+  BallHandlingConfig handling;
+  eval::AimConfig aim;
+  bool operator==(const KickSetupConfig&) const = default;
+};
+
+class PositionForKick : public Tactic {
+ public:
+  explicit PositionForKick(KickSetupConfig config = {});
+  std::string_view name() const override { return "position_for_kick"; }
+  bool active() const override { return true; }
+  TacticOutput run(const TacticContext& ctx) override;
+  double estimated_time_s(const TacticContext& ctx) const override;
+
+ private:
+  KickSetupConfig config_;
+  std::optional<Vec2> last_aim_;
+};
+
+// The shared run of the kicker setups (position_for_kick, position_for_penalty): the pose behind
+// `ball` facing `aim`, its request, and the success rule.
+TacticOutput run_kick_setup(const TacticContext& ctx, Vec2 ball, Vec2 aim,
+                            const KickSetupConfig& config, const char* note);
+
+}  // namespace stp::tactics
