@@ -18,6 +18,7 @@ std::optional<Vec2> aim_target(Machine machine, const SkillParams& params,
     case Machine::kReceive:
       return params.deflect_to_m;
     case Machine::kGoalie: {
+      if (params.clear_to_m) return *params.clear_to_m;
       const Vec2 ball = belief.ball.pos_m;
       const Vec2 away = normalized_or(ball - belief.our_goal(), Vec2{1.0, 0.0});
       return ball + away * config.goalie_clear_distance_m;

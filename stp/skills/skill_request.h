@@ -57,6 +57,9 @@ struct SkillParams {
   // Half-width of the open interval around target_m (radians seen from the ball): Kick fires
   // when the robot's aim error is inside it (a shot at a wide open goal may be less precise).
   double aim_tolerance_rad = 0.05;
+  // Goalie: where a clearing kick should go (the tactic's aim evaluation); nullopt: straight
+  // away from our goal.
+  std::optional<Vec2> clear_to_m;
   // Receive: where the pass goes next (one-touch deflection at the goal), if anywhere.
   std::optional<Vec2> deflect_to_m;
   // Velocity machine: robot-frame velocity.

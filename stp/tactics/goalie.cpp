@@ -74,6 +74,7 @@ TacticOutput Goalie::run(const TacticContext& ctx) {
     last_clear_aim_m_ = clear_aim(b, ctx.robot_id);
     p.kick = skills::KickMode::kKickAnywhere;
     out.debug.aim_m = last_clear_aim_m_;
+    p.clear_to_m = last_clear_aim_m_;
     out.debug.note = "goalie clear";
   } else {
     last_clear_aim_m_.reset();

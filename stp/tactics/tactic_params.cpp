@@ -1,6 +1,8 @@
 // Resolving tactic parameters against a belief; see tactic_params.h.
 #include "stp/tactics/tactic_params.h"
 
+#include "stp/tactics/tactic_spec.h"
+
 namespace stp::tactics {
 
 namespace {
@@ -75,6 +77,15 @@ Vec2 Region::centre(const world::Belief& belief) const {
     return (r->a.resolve(belief) + r->b.resolve(belief)) * 0.5;
   }
   return std::get<CircleArea>(shape).centre.resolve(belief);
+}
+
+TacticSpec bind_sides(const TacticSpec& spec, const world::Belief& belief) {
+  TacticSpec out = spec;
+  for (TacticParam& p : out.params) {
+    if (auto* c = std::get_if<Coordinate>(&p)) *c = c->bound(belief);
+    if (auto* r = std::get_if<Region>(&p)) *r = r->bound(belief);
+  }
+  return out;
 }
 
 }  // namespace stp::tactics

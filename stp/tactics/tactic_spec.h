@@ -53,5 +53,8 @@ std::string to_string(const TacticSpec& spec);
 // The tactic names of Table 2, in the table's order.
 std::vector<std::string_view> tactic_names();
 std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec);
+// The spec with its non-dynamic side-dependent coordinates bound to the sides `belief` gives
+// (Coordinate::bound): what a play does when a tactic starts.
+TacticSpec bind_sides(const TacticSpec& spec, const world::Belief& belief);
 
 }  // namespace stp::tactics
