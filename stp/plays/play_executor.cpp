@@ -1,0 +1,201 @@
+// Play execution; see play_executor.h.
+#include "stp/plays/play_executor.h"
+
+#include <algorithm>
+
+#include "stp/tactics/tactic_spec.h"
+
+namespace stp::plays {
+
+const char* to_string(EndCause c) {
+  switch (c) {
+    case EndCause::kDone:
+      return "done";
+    case EndCause::kSequenceFinished:
+      return "sequence_finished";
+    case EndCause::kActiveFailed:
+      return "active_failed";
+    case EndCause::kTimeout:
+      return "timeout";
+  }
+  return "done";
+}
+
+bool holds(const Conjunction& c, world::Predicates& predicates) {
+  for (const Literal& l : c)
+    if (predicates.value(l.call) == l.negated) return false;
+  return true;
+}
+
+bool applicable(const Play& play, world::Predicates& predicates) {
+  for (const Conjunction& c : play.applicable)
+    if (holds(c, predicates)) return true;
+  return false;
+}
+
+namespace {
+
+tactics::TacticSpec parse_fixed(const char* line) {
+  return *tactics::parse_tactic_line(line).spec;
+}
+
+double criterion_distance(OpponentCriterion c, const world::Opponent& o,
+                          const world::Belief& belief) {
+  switch (c) {
+    case OpponentCriterion::kClosestToBall:
+      return (o.pos_m - belief.ball.pos_m).norm();
+    case OpponentCriterion::kClosestToOurGoal:
+      return (o.pos_m - belief.our_goal()).norm();
+    case OpponentCriterion::kClosestToTheirGoal:
+      return (o.pos_m - belief.their_goal()).norm();
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+PlayExecutor::PlayExecutor(const Play& play, const world::Belief& start,
+                           const PlayExecutorConfig& config)
+    : play_(play),
+      config_(config),
+      started_s_(start.time_s()),
+      roles_(play.roles.size()),
+      assignment_(play.roles.size()),
+      opportunity_(config.opportunism) {
+  int max_role = 0;
+  for (const Role& r : play_.roles) max_role = std::max(max_role, r.number);
+  bindings_.role_robot.resize(static_cast<std::size_t>(max_role) + 1);
+  start_step(start);
+}
+
+void PlayExecutor::start_step(const world::Belief& belief) {
+  for (std::size_t r = 0; r < play_.roles.size(); ++r) {
+    const std::vector<tactics::TacticSpec>& seq = play_.roles[r].tactics;
+    const std::size_t index = std::min(step_, seq.size() - 1);
+    // A role whose sequence has ended keeps its last tactic running, with its state.
+    if (roles_[r].tactic && step_ > 0 && index == std::min(step_ - 1, seq.size() - 1)) continue;
+    const tactics::TacticSpec spec = tactics::bind_sides(seq[index], belief);
+    roles_[r] = {tactics::make_tactic(spec), tactics::to_string(seq[index])};
+  }
+}
+
+std::optional<PlayEnd> PlayExecutor::check_done(world::Predicates& predicates,
+                                                const world::Belief& belief) {
+  for (const DoneCondition& d : play_.done)
+    if (holds(d.when, predicates)) return PlayEnd{d.result, EndCause::kDone};
+  const double timeout = play_.timeout_s.value_or(config_.default_timeout_s);
+  if (belief.time_s() - started_s_ >= timeout) return PlayEnd{PlayResult::kAborted, EndCause::kTimeout};
+  return std::nullopt;
+}
+
+void PlayExecutor::bind_opponents(const world::Belief& belief) {
+  std::vector<bool> taken(belief.opponents.size(), false);
+  const auto pick = [&](OpponentCriterion criterion, std::optional<int> holder) -> std::optional<int> {
+    std::optional<std::size_t> best;
+    std::optional<std::size_t> held;
+    for (std::size_t k = 0; k < belief.opponents.size(); ++k) {
+      if (taken[k]) continue;
+      if (holder && belief.opponents[k].track_id == *holder) held = k;
+      if (!best || criterion_distance(criterion, belief.opponents[k], belief) <
+                       criterion_distance(criterion, belief.opponents[*best], belief))
+        best = k;
+    }
+    if (!best) return std::nullopt;
+    if (held && criterion_distance(criterion, belief.opponents[*held], belief) <=
+                    criterion_distance(criterion, belief.opponents[*best], belief) +
+                        config_.orole_switch_m)
+      best = held;
+    taken[*best] = true;
+    return belief.opponents[*best].track_id;
+  };
+  if (play_.oroles.empty()) {
+    // Without OROLE lines a `mark n` still has an opponent: n-th closest to the ball.
+    std::vector<std::optional<int>> out;
+    for (std::size_t n = 0; n < belief.opponents.size(); ++n) {
+      const std::optional<int> holder = bindings_.opponent_of_role(static_cast<int>(n));
+      out.push_back(pick(OpponentCriterion::kClosestToBall, holder));
+    }
+    bindings_.opponent_track = out;
+    return;
+  }
+  int max_index = 0;
+  for (const OpponentRole& o : play_.oroles) max_index = std::max(max_index, o.index);
+  std::vector<std::optional<int>> out(static_cast<std::size_t>(max_index) + 1);
+  for (const OpponentRole& o : play_.oroles)
+    out[static_cast<std::size_t>(o.index)] = pick(o.criterion, bindings_.opponent_of_role(o.index));
+  bindings_.opponent_track = out;
+}
+
+std::optional<std::size_t> PlayExecutor::active_role() const {
+  for (std::size_t r = 0; r < roles_.size(); ++r)
+    if (roles_[r].tactic && roles_[r].tactic->active()) return r;
+  return std::nullopt;
+}
+
+ExecutionFrame PlayExecutor::step(const world::Belief& belief, world::Predicates& predicates,
+                                  std::span<const int> robots, sim::wire::RandomStream& decisions) {
+  ExecutionFrame out;
+  if (!ended_) ended_ = check_done(predicates, belief);
+  bind_opponents(belief);
+
+  // Role assignment, in priority order, by each role's tactic cost for each robot.
+  std::vector<std::vector<double>> cost(roles_.size(), std::vector<double>(robots.size()));
+  for (std::size_t r = 0; r < roles_.size(); ++r) {
+    for (std::size_t k = 0; k < robots.size(); ++k) {
+      const tactics::TacticContext ctx{belief, robots[k], bindings_, decisions};
+      cost[r][k] = roles_[r].tactic->estimated_time_s(ctx);
+    }
+  }
+  assignment_ = assign_roles(cost, robots, assignment_, config_.roles, play_.fixed_roles);
+  std::fill(bindings_.role_robot.begin(), bindings_.role_robot.end(), std::nullopt);
+  for (std::size_t r = 0; r < roles_.size(); ++r)
+    bindings_.role_robot[static_cast<std::size_t>(play_.roles[r].number)] = assignment_[r];
+
+  // Opportunism: a robot with a chance takes it instead of its role's tactic.
+  const std::optional<OpportunityChance> chance = opportunity_.update(belief, robots);
+  if (chance != chance_ && (!chance || !chance_ || chance->robot_id != chance_->robot_id ||
+                            chance->action != chance_->action)) {
+    opportunist_ = chance ? tactics::make_tactic(parse_fixed(
+                                chance->action == Opportunity::kShoot ? "shoot A" : "clear"))
+                          : nullptr;
+  }
+  chance_ = chance;
+
+  std::optional<tactics::TacticStatus> active_status;
+  const std::optional<std::size_t> active = active_role();
+  for (std::size_t r = 0; r < roles_.size(); ++r) {
+    if (!assignment_[r]) continue;
+    const int robot = *assignment_[r];
+    const tactics::TacticContext ctx{belief, robot, bindings_, decisions};
+    RobotTask task{robot, play_.roles[r].number, roles_[r].line, {}, false};
+    if (chance_ && chance_->robot_id == robot && opportunist_) {
+      task.output = opportunist_->run(ctx);
+      task.tactic_line = std::string(opportunist_->name()) + (chance_->action == Opportunity::kShoot ? " A" : "");
+      task.opportunistic = true;
+    } else {
+      task.output = roles_[r].tactic->run(ctx);
+      if (active && *active == r) active_status = task.output.status;
+    }
+    out.tasks.push_back(std::move(task));
+  }
+
+  // Sequencing: every role steps together when the active tactic succeeds.
+  if (!ended_ && active && active_status) {
+    if (*active_status == tactics::TacticStatus::kFailed) {
+      ended_ = PlayEnd{PlayResult::kAborted, EndCause::kActiveFailed};
+    } else if (*active_status == tactics::TacticStatus::kSucceeded) {
+      if (step_ + 1 < play_.roles[*active].tactics.size()) {
+        ++step_;
+        start_step(belief);
+      } else {
+        ended_ = PlayEnd{PlayResult::kCompleted, EndCause::kSequenceFinished};
+      }
+    }
+  }
+  out.ended = ended_;
+  std::sort(out.tasks.begin(), out.tasks.end(),
+            [](const RobotTask& a, const RobotTask& b) { return a.robot_id < b.robot_id; });
+  return out;
+}
+
+}  // namespace stp::plays

@@ -1,0 +1,57 @@
+// Every playbook and play shipped in playbooks/ parses, and the CMDragons-style playbook has a
+// play for every game state a match goes through (section 5.4: "some play is applicable").
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "stp/plays/playbook.h"
+
+namespace stp::plays {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path root() { return fs::path(STP_ARENA_SOURCE_DIR) / "playbooks"; }
+
+TEST(ShippedPlaybooksTest, EveryPlayAndPlaybookParses) {
+  int plays = 0;
+  int books = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root())) {
+    if (e.path().extension() == ".play") {
+      const PlayParse p = load_play(e.path());
+      for (const ParseError& err : p.errors) ADD_FAILURE() << err.what();
+      ++plays;
+    } else if (e.path().extension() == ".playbook") {
+      const PlaybookParse p = load_playbook(e.path());
+      for (const ParseError& err : p.errors) ADD_FAILURE() << err.what();
+      ++books;
+    }
+  }
+  EXPECT_GE(plays, 20);
+  EXPECT_GE(books, 4);
+}
+
+TEST(ShippedPlaybooksTest, CmdragonsPlaybookCoversEveryRestartAndBothPhases) {
+  const PlaybookParse p = load_playbook(root() / "cmdragons" / "cmdragons.playbook");
+  ASSERT_TRUE(p.playbook.has_value());
+  std::set<world::PredicateId> first_literals;
+  for (const PlaybookEntry& e : p.playbook->entries)
+    for (const Conjunction& c : e.play.applicable)
+      if (!c.empty() && !c.front().negated) first_literals.insert(c.front().call.id);
+  using world::PredicateId;
+  for (PredicateId id : {PredicateId::kOffense, PredicateId::kDefense, PredicateId::kOurKickoff,
+                         PredicateId::kTheirKickoff, PredicateId::kOurFreekick,
+                         PredicateId::kTheirFreekick, PredicateId::kOurPenalty,
+                         PredicateId::kTheirPenalty})
+    EXPECT_TRUE(first_literals.contains(id)) << world::predicate_spec(id).name;
+  // Tables 9 and 10's plays are there by name.
+  std::set<std::string> names;
+  for (const PlaybookEntry& e : p.playbook->entries) names.insert(e.play.name);
+  for (const char* n : {"o1_deep_stagger", "o1_points_deep", "o2_deflection_deep",
+                        "o1_points_deep_deflections"})
+    EXPECT_TRUE(names.contains(n)) << n;
+}
+
+}  // namespace
+}  // namespace stp::plays
