@@ -1,12 +1,33 @@
 // One team's execution per frame; see team.h.
 #include "stp/team.h"
 
+#include <algorithm>
+
 namespace stp {
 
 namespace {
 
 sim::wire::CameraModel setup_guess(const CameraGuess& g) {
   return vision::initial_guess(g.height_m, g.focal_px);
+}
+
+world::WorldModelConfig world_config(const TeamConfig& c, sim::wire::TickRate rate) {
+  world::WorldModelConfig w;
+  w.robot_radius_m = c.tracking.body.robot_radius_m;
+  w.ball_radius_m = c.tracking.body.ball_radius_m;
+  w.goalie_id = c.goalie_id;
+  w.rate = rate;
+  return w;
+}
+
+// Table 1: a goalie runs `goalie` always; the others their pinned tactic; without a playbook
+// the rest run `stop`; with one, they play its roles (nullopt).
+std::optional<tactics::TacticSpec> tactic_for(const TeamConfig& config, int id) {
+  if (config.goalie_id == id) return tactics::TacticSpec{"goalie", {}};
+  for (const PinnedTactic& p : config.tactics)
+    if (p.robot_id == id) return p.spec;
+  if (config.playbook) return std::nullopt;
+  return tactics::TacticSpec{"stop", {}};
 }
 
 }  // namespace
@@ -20,7 +41,24 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
       decisions_(decisions),
       frame_(TeamFrame::first_half(colour)),
       vision_(config.vision, colour, setup_guess(config.camera_guess)),
-      tracker_(config.tracking, rate) {}
+      tracker_(config.tracking, rate),
+      rate_(rate),
+      world_(colour, field, world_config(config, rate)) {
+  if (!config_.acts) return;
+  for (int id = 0; id < config_.robots; ++id) {
+    const std::optional<tactics::TacticSpec> spec = tactic_for(config_, id);
+    // Each robot's planner draws from its own stream, so one robot's replanning never shifts
+    // another's (DESIGN.md section 4).
+    const sim::wire::RandomStream nav_stream = decisions_.child("errt/" + std::to_string(id));
+    controls_.push_back(RobotControl{id, spec ? tactics::to_string(*spec) : "",
+                                     spec ? tactics::make_tactic(*spec) : nullptr,
+                                     skills::SkillMachine(config_.skills),
+                                     nav::Navigator(id, config_.navigation, nav_stream), "", -1});
+  }
+  if (config_.playbook) engine_.emplace(*config_.playbook, config_.plays);
+  roles_.role_robot.resize(static_cast<std::size_t>(config_.robots));
+  for (int id = 0; id < config_.robots; ++id) roles_.role_robot[static_cast<std::size_t>(id)] = id;
+}
 
 const CalibrationReport& Team::on_setup_frame(const sim::wire::CameraFrame& frame) {
   const vision::CalibrationResult r = vision::calibrate_camera(
@@ -37,8 +75,11 @@ void Team::on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets,
   for (const sim::wire::RadioPacket& p : packets) tracker_.record_command(p, sent);
 }
 
+// The RefBox stream carries no times; a command is dated by the last frame the team processed,
+// which is when the team first acts on it.
 void Team::on_referee(sim::wire::RefereeCommand command) {
   frame_.on_referee(command);
+  world_.on_referee(command, last_think_.value_or(sim::wire::Time{}));
 }
 
 std::vector<sim::wire::RadioPacket> Team::on_frame(const sim::wire::CameraFrame& frame,
@@ -56,14 +97,114 @@ std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::Detecti
                                                         sim::wire::Time now) {
   ++report_.frames;
   if (tracker_.update(frame) == tracking::UpdateStatus::kStale) ++report_.stale_frames;
-  return think(now);
+  std::vector<sim::wire::RadioPacket> packets = think(now);
+  // Tracking predicts the team's robots with the commands it sent (command_history.h).
+  on_commands_sent(packets, now);
+  return packets;
 }
 
-// The decision layers (world model, plays, tactics, skills, navigation) come in later issues;
-// until then a team perceives and sends nothing, so its robots stay stopped by their
-// watchdogs.
-std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time /*now*/) {
-  return {};
+// Table 1 after perception: the world model, then for each robot its tactic, its skill state
+// machine, navigation and motion control, and the radio packet. (Plays come with the play
+// executor; until then tactics are pinned by the team config.)
+std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
+  if (!config_.acts) return {};
+  const double dt =
+      last_think_ ? std::clamp(rate_.seconds(now - *last_think_), 1.0 / 240, 0.1) : 1.0 / 30;
+  last_think_ = now;
+  const sim::wire::Time ahead = now + rate_.ticks(config_.control_lookahead_s);
+  const world::Belief& belief = world_.update(tracker_.belief(ahead), frame_, dt);
+  predicates_.update(belief);
+  bind_opponent_roles(belief);
+  std::vector<plays::RobotTask> tasks;
+  const std::vector<const plays::RobotTask*> task_of = play_tasks(belief, tasks);
+  std::vector<sim::wire::RadioPacket> packets;
+  report_.robots.clear();
+  for (std::size_t i = 0; i < controls_.size(); ++i) {
+    RobotControl& robot = controls_[i];
+    RobotReport r;
+    if (robot.tactic) {
+      const tactics::TacticContext ctx{belief, robot.id, roles_, decisions_};
+      packets.push_back(control(robot, belief, robot.tactic->run(ctx), robot.tactic_line, -1, r));
+    } else if (task_of[i] != nullptr) {
+      const plays::RobotTask& t = *task_of[i];
+      packets.push_back(control(robot, belief, t.output, t.tactic_line, t.role, r));
+    } else {
+      // A field robot the play has no role for (more robots than roles, or no play): it stands.
+      packets.push_back(control(robot, belief, {}, "stop", -1, r));
+    }
+    report_.robots.push_back(std::move(r));
+  }
+  return packets;
+}
+
+// The play engine's tasks for this frame, by control index (nullptr: no task). The robots the
+// play may use are the field robots tracking sees that are neither the goalie nor pinned.
+std::vector<const plays::RobotTask*> Team::play_tasks(const world::Belief& belief,
+                                                      std::vector<plays::RobotTask>& storage) {
+  std::vector<const plays::RobotTask*> out(controls_.size(), nullptr);
+  report_.play.reset();
+  if (!engine_) return out;
+  std::vector<int> free;
+  for (const RobotControl& c : controls_)
+    if (!c.tactic && belief.robot(c.id) != nullptr) free.push_back(c.id);
+  plays::EngineFrame frame = engine_->step(belief, predicates_, free, decisions_);
+  storage = std::move(frame.tasks);
+  for (const plays::RobotTask& t : storage) {
+    for (std::size_t i = 0; i < controls_.size(); ++i)
+      if (controls_[i].id == t.robot_id) out[i] = &t;
+  }
+  if (const plays::PlayExecutor* running = engine_->running()) {
+    report_.play = PlayReport{running->play().name, running->step_index(), running->assignment(),
+                              frame.started, frame.ended};
+  } else if (frame.started || frame.ended) {
+    report_.play = PlayReport{"", 0, {}, frame.started, frame.ended};
+  }
+  return out;
+}
+
+std::vector<RobotSkillStats> Team::skill_stats() const {
+  std::vector<RobotSkillStats> out;
+  for (const RobotControl& robot : controls_)
+    out.push_back({robot.id, robot.machine.stats(), robot.machine.loops().reports()});
+  return out;
+}
+
+sim::wire::RadioPacket Team::control(RobotControl& robot, const world::Belief& belief,
+                                     tactics::TacticOutput out, const std::string& line, int role,
+                                     RobotReport& report) {
+  // Table 1: a new tactic starts its skill state machine afresh, even the same machine.
+  if (line != robot.last_line || role != robot.last_role) robot.machine.restart();
+  robot.last_line = line;
+  robot.last_role = role;
+  // Halt: every robot stands still (SSL rules), whatever its tactic wants.
+  if (belief.game.run == world::RunState::kHalted) out.request = skills::SkillRequest{};
+  const skills::RobotCommand command = robot.machine.execute(out.request, belief, robot.id);
+  const nav::NavigationResult nav = robot.navigator.drive(command, belief);
+  report.id = robot.id;
+  report.tactic = line;
+  report.machine = skills::to_string(out.request.machine);
+  report.skill = skills::to_string(robot.machine.skill());
+  report.status = out.status;
+  if (out.debug.aim_m) report.aim_m = frame_.to_world(*out.debug.aim_m);
+  if (out.debug.target_m) report.target_m = frame_.to_world(*out.debug.target_m);
+  report.note = out.debug.note;
+  if (nav.plan) {
+    for (const sim::wire::Vec2 p : nav.plan->path) report.path_m.push_back(frame_.to_world(p));
+    report.plan_status = nav::to_string(nav.plan->status);
+  }
+  report.packet = nav.packet;
+  return nav.packet;
+}
+
+// Without a play's OROLE lines, opponent role n is the n-th closest opponent to the ball
+// (the paper's `closest_to_ball` criterion, Table 8), ties broken by track id.
+void Team::bind_opponent_roles(const world::Belief& belief) {
+  std::vector<std::pair<double, int>> order;
+  for (const world::Opponent& o : belief.opponents)
+    order.emplace_back((o.pos_m - belief.ball.pos_m).norm(), o.track_id);
+  std::sort(order.begin(), order.end());
+  roles_.opponent_track.clear();
+  for (const auto& [d, track] : order) roles_.opponent_track.push_back(track);
 }
 
 }  // namespace stp

@@ -8,7 +8,9 @@
 // perception mode, that camera's detections) and its own RefBox stream.
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sim/wire/camera_frame.h"
@@ -20,6 +22,10 @@
 #include "sim/wire/team_colour.h"
 #include "sim/wire/time.h"
 #include "stp/nav/navigator.h"
+#include "stp/plays/play_engine.h"
+#include "stp/plays/playbook.h"
+#include "stp/skills/skill_machine.h"
+#include "stp/skills/transition_stats.h"
 #include "stp/tactics/tactic_spec.h"
 #include "stp/team_frame.h"
 #include "stp/tracking/tracked_world.h"
@@ -27,6 +33,8 @@
 #include "stp/tracking/tracking_config.h"
 #include "stp/vision/calibration.h"
 #include "stp/vision/vision.h"
+#include "stp/world/predicates.h"
+#include "stp/world/world_model.h"
 
 namespace stp {
 
@@ -51,11 +59,20 @@ struct TeamConfig {
   tracking::TrackerConfig tracking;
   // The goalie runs `goalie` always (Table 1); nullopt: no goalie.
   std::optional<int> goalie_id = 0;
-  // Robots without a pinned tactic (and not the goalie) run `stop`.
+  // Robots pinned here run their tactic always; the others (not the goalie) play the
+  // playbook's roles, or run `stop` when there is no playbook.
   std::vector<PinnedTactic> tactics;
+  std::optional<plays::Playbook> playbook;
+  plays::PlayEngineConfig plays;
   // false: the team perceives but sends nothing (the "idle" team of scenarios).
   bool acts = false;
   nav::NavigatorConfig navigation;
+  skills::SkillConfig skills;
+  // The team's robots are ids 0 .. robots - 1 (DESIGN.md section 7: five).
+  int robots = 5;
+  // Control acts on the belief predicted this far past the present: the radio latency, after
+  // which a packet sent now takes effect (DESIGN.md section 3; paper, section 2.1).
+  double control_lookahead_s = 0.015;
 };
 
 // The team's own summary of its calibration, for the match summary.
@@ -82,7 +99,25 @@ struct RobotReport {
   sim::wire::RadioPacket packet;        // what was sent
 };
 
+// One robot's skill statistics over the match so far (Table 11 and the loop monitor, section
+// 6.2 of the paper).
+struct RobotSkillStats {
+  int id = 0;
+  skills::TransitionStats transitions;
+  std::vector<skills::LoopReport> loops;
+};
+
+// The play of the last frame, for the log.
+struct PlayReport {
+  std::string name;
+  std::size_t step = 0;                   // the sequence step all roles are at
+  std::vector<std::optional<int>> roles;  // robot per role, in priority order
+  std::optional<std::size_t> started;     // index into history: a play started this frame
+  std::optional<std::size_t> ended;       // index into history: a play ended this frame
+};
+
 struct TeamReport {
+  std::optional<PlayReport> play;   // a team with a playbook, when a play runs
   std::vector<RobotReport> robots;  // of the last frame, by id; empty for a team that does not act
   std::optional<CalibrationReport> calibration;  // after on_setup_frame
   vision::VisionCounts vision;                   // of the last frame
@@ -121,9 +156,36 @@ class Team {
   const TeamReport& report() const { return report_; }
   const TeamFrame& frame() const { return frame_; }
   const vision::Vision& vision() const { return vision_; }
+  // Each robot's skill transition statistics and loops so far (empty for a team that does not
+  // act), for the match summary.
+  std::vector<RobotSkillStats> skill_stats() const;
+  // The team-frame belief of the last frame the team acted on.
+  const world::Belief& world_belief() const { return world_.belief(); }
+  const world::Predicates& predicates() const { return predicates_; }
+  // The play engine (history, weights, usage), for a team with a playbook.
+  const plays::PlayEngine* plays() const { return engine_ ? &*engine_ : nullptr; }
 
  private:
+  // Everything one robot's control keeps between frames (Table 1, per robot). A pinned robot
+  // (and the goalie) owns its tactic; a robot playing a role runs the play's tactic, and has
+  // tactic == nullptr.
+  struct RobotControl {
+    int id = 0;
+    std::string tactic_line;
+    std::unique_ptr<tactics::Tactic> tactic;
+    skills::SkillMachine machine;
+    nav::Navigator navigator;
+    std::string last_line;  // the tactic of the previous frame: a change restarts the SSM
+    int last_role = -1;
+  };
+
   std::vector<sim::wire::RadioPacket> think(sim::wire::Time now);
+  sim::wire::RadioPacket control(RobotControl& robot, const world::Belief& belief,
+                                 tactics::TacticOutput out, const std::string& line, int role,
+                                 RobotReport& report);
+  std::vector<const plays::RobotTask*> play_tasks(const world::Belief& belief,
+                                                  std::vector<plays::RobotTask>& storage);
+  void bind_opponent_roles(const world::Belief& belief);
 
   TeamConfig config_;
   sim::wire::TeamColour colour_;
@@ -132,6 +194,13 @@ class Team {
   TeamFrame frame_;
   vision::Vision vision_;
   tracking::Tracker tracker_;
+  sim::wire::TickRate rate_;
+  world::WorldModel world_;
+  std::vector<RobotControl> controls_;
+  world::Predicates predicates_;
+  std::optional<plays::PlayEngine> engine_;
+  tactics::RoleBindings roles_;
+  std::optional<sim::wire::Time> last_think_;
   TeamReport report_;
 };
 
