@@ -1,13 +1,16 @@
 # arena: the harness around the world (DESIGN.md section 1): strict JSON input, scenarios,
-# perceiving teams and their error reports, the match log with its SHA-256 digest, camera
-# views as PNG, and the `arena` command line program.
+# team configs, perceiving and acting teams and their error reports, the match log with its
+# SHA-256 digest, camera views as PNG, field pictures from logs as SVG, and the `arena` command
+# line program.
 add_library(arena STATIC
   json_reader.cpp
   config_json.cpp
   scenario.cpp
   sha256.cpp
+  bandit.cpp
   log.cpp
   png_writer.cpp
+  team_config_json.cpp
   team_setup.cpp
   perception_config.cpp
   perception_report.cpp
@@ -15,6 +18,8 @@ add_library(arena STATIC
   scenario_run.cpp
   overlay.cpp
   team_view.cpp
+  field_svg.cpp
+  log_frame.cpp
 )
 target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)

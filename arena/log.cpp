@@ -83,6 +83,21 @@ Json counts_json(const stp::vision::VisionCounts& c) {
       {"regions", c.regions}, {"balls", c.balls}, {"own", c.own}, {"opponents", c.opponents}};
 }
 
+// [x, y], rounded like every float of a frame line.
+Json point_json(sim::wire::Vec2 p) {
+  return Json::array({round_for_log(p.x), round_for_log(p.y)});
+}
+
+Json packet_json(const sim::wire::RadioPacket& p) {
+  Json j = Json::object();
+  j["vx"] = round_for_log(p.vx_mps);
+  j["vy"] = round_for_log(p.vy_mps);
+  j["omega"] = round_for_log(p.omega_radps);
+  j["kick"] = round_for_log(p.kick_speed_mps);
+  j["dribble"] = p.dribble;
+  return j;
+}
+
 Json teams_json(const TeamSetups& teams) {
   Json j = Json::object();
   for (TeamColour team : sim::wire::kBothTeams) {
@@ -177,6 +192,30 @@ Json to_json(const TeamBelief& b) {
   Json j = Json::object();
   j["belief"] = std::move(belief);
   j["vision"] = counts_json(b.counts);
+  if (!b.robots.empty()) {
+    j["robots"] = Json::array();
+    for (const stp::RobotReport& r : b.robots) j["robots"].push_back(to_json(r));
+  }
+  return j;
+}
+
+Json to_json(const stp::RobotReport& r) {
+  Json j = Json::object();
+  j["id"] = r.id;
+  j["tactic"] = r.tactic;
+  j["machine"] = r.machine;
+  j["skill"] = r.skill;
+  j["status"] = stp::tactics::to_string(r.status);
+  if (r.aim_m) j["aim"] = point_json(*r.aim_m);
+  if (r.target_m) j["target"] = point_json(*r.target_m);
+  j["note"] = r.note;
+  if (!r.path_m.empty()) {
+    Json path = Json::array();
+    for (const sim::wire::Vec2& p : r.path_m) path.push_back(point_json(p));
+    j["path"] = std::move(path);
+  }
+  if (!r.plan_status.empty()) j["plan"] = r.plan_status;
+  j["packet"] = packet_json(r.packet);
   return j;
 }
 

@@ -4,7 +4,8 @@
 // The log is JSON Lines: a header line, then one frame line per camera period with the true
 // ball and robots, the referee's last command, phase and score, what happened since the
 // previous frame (RefBox characters delivered to the teams, judged referee events), and for
-// each team that perceives its belief at the frame's time and its vision's counts. Floats are
+// each team that perceives its belief at the frame's time and its vision's counts (and, for a
+// team that acts, each robot's tactic, skill, targets, path and packet). Floats are
 // rounded to 1e-6 so the lines stay readable. Lines go to a LogSink that the caller passes in
 // (a file, or a string in tests) and through a streaming SHA-256 at the same time: the digest
 // is that of the exact bytes written. The log holds nothing that depends on the machine or the
@@ -27,6 +28,7 @@
 #include "arena/sha256.h"
 #include "arena/team_setup.h"
 #include "sim/world.h"
+#include "stp/team.h"
 #include "stp/tracking/tracked_world.h"
 #include "stp/vision/vision.h"
 
@@ -36,9 +38,12 @@ inline constexpr std::string_view kLogFormat = "stp-arena-log";
 // Version 2: the header's config gains "perception" and the header "teams"; frame lines gain
 // "teams" (each perceiving team's belief and vision counts). Summary version 2: "teams",
 // "perception" (the error report per perceiving team) and "profile".
-inline constexpr int kLogVersion = 2;
+// Version 3 (issue 4): a team's value in "teams" (header and summary) may be its team config
+// object; an acting team's entry in a frame line gains "robots" (tactic, skill, debug targets,
+// path and packet of each robot).
+inline constexpr int kLogVersion = 3;
 inline constexpr std::string_view kSummaryFormat = "stp-arena-summary";
-inline constexpr int kSummaryVersion = 2;
+inline constexpr int kSummaryVersion = 3;
 
 // Where the lines of a log go.
 class LogSink {
@@ -83,12 +88,13 @@ class NullLogSink : public LogSink {
 // Who drives each team, by wire::index(team).
 using TeamSetups = std::array<TeamSetup, 2>;
 
-// A perceiving team's belief at a frame line's time (world frame) and its vision's raw counts
-// of the last frame it processed.
+// A perceiving team's belief at a frame line's time (world frame), its vision's raw counts of
+// the last frame it processed, and what its robots did on that frame (empty unless it acts).
 struct TeamBelief {
   sim::wire::TeamColour team = sim::wire::TeamColour::kYellow;
   stp::tracking::TrackedWorld belief;
   stp::vision::VisionCounts counts;
+  std::vector<stp::RobotReport> robots;
 };
 
 class MatchLog {
@@ -101,6 +107,9 @@ class MatchLog {
                     const PerceptionConfig& perception, const TeamSetups& teams);
   // Remembers what a tick delivered, for the next frame line.
   void add_tick(const sim::TickEvents& events);
+  // A RefBox character the arena gave the teams itself (the force start of a scenario that
+  // starts running), for the next frame line's "delivered".
+  void add_delivered(sim::wire::RefereeCommand command) { delivered_.push_back(command); }
   // One frame line: the world now (`truth` is world.truth()), what happened since the previous
   // frame line, and the perceiving teams' beliefs (yellow first; "teams" is left out when there
   // are none).
@@ -145,7 +154,11 @@ struct MatchSummary {
 
 // The config as the log header writes it: sim::WorldConfig's fields and "perception".
 Json to_json(const sim::WorldConfig& config, const PerceptionConfig& perception);
+// "belief", "vision", and "robots" only when there are robot reports (an acting team).
 Json to_json(const TeamBelief& belief);
+// One robot of an acting team: id, tactic, machine, skill, status, aim and target when present,
+// note, path and plan when navigating, and the packet sent (docs/log-format.md).
+Json to_json(const stp::RobotReport& robot);
 Json to_json(const RunProfile& profile);
 Json to_json(const MatchSummary& summary);
 Json to_json(const sim::RefereeEvent& event, sim::wire::TickRate rate);

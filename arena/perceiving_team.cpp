@@ -19,20 +19,27 @@ stp::vision::VisionCounts counts_of(const sim::wire::DetectionFrame& d) {
 
 }  // namespace
 
-stp::TeamConfig idle_team_config(const sim::WorldConfig& world, sim::wire::TeamColour team) {
-  stp::TeamConfig config;
+stp::TeamConfig team_config_for(const TeamSetup& setup, const sim::WorldConfig& world,
+                                sim::wire::TeamColour team) {
+  stp::TeamConfig config = setup.kind == TeamSetup::Kind::kStp ? setup.config : stp::TeamConfig{};
   config.vision.pattern = world.camera.patterns[sim::wire::index(team)];
+  config.robots = world.robots_per_team;
   return config;
 }
 
-PerceivingTeam::PerceivingTeam(sim::wire::TeamColour colour, const sim::WorldConfig& world,
-                               const PerceptionConfig& perception, std::uint64_t seed)
+stp::TeamConfig idle_team_config(const sim::WorldConfig& world, sim::wire::TeamColour team) {
+  return team_config_for(TeamSetup{TeamSetup::Kind::kIdle, {}, ""}, world, team);
+}
+
+PerceivingTeam::PerceivingTeam(sim::wire::TeamColour colour, const stp::TeamConfig& config,
+                               const sim::WorldConfig& world, const PerceptionConfig& perception,
+                               std::uint64_t seed)
     : colour_(colour),
       world_(world),
       perception_(perception),
       latency_ticks_(sim::wire::TickRate{world.physics.physics_hz}.ticks(world.camera.latency_s)),
-      team_(idle_team_config(world, colour), colour, world.field,
-            sim::wire::TickRate{world.physics.physics_hz}, stream(seed, colour, "decisions")),
+      team_(config, colour, world.field, sim::wire::TickRate{world.physics.physics_hz},
+            stream(seed, colour, "decisions")),
       scorer_(colour, perception.mode, world.robot.radius_m) {
   Stopwatch watch;
   if (perception.mode == PerceptionMode::kPixels) {
@@ -116,7 +123,7 @@ std::vector<sim::wire::RadioPacket> PerceivingTeam::deliver(InFlight& in_flight,
 
 TeamBelief PerceivingTeam::observe(const sim::WorldTruth& truth, sim::wire::Time now) {
   Stopwatch watch;
-  TeamBelief b{colour_, team_.belief(now), counts_};
+  TeamBelief b{colour_, team_.belief(now), counts_, team_.report().robots};
   timing_.tracking_s += watch.lap_s();
   scorer_.add_frame_line(truth, b.belief);
   return b;

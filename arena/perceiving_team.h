@@ -1,4 +1,5 @@
-// One perceiving team in a run (issue 3, sections 4 and 5): a stp::Team with its own camera,
+// One perceiving team in a run (issue 3, sections 4 and 5; issue 4 for teams that act): a
+// stp::Team with its own camera,
 // the frames in flight between capture and delivery, and the scorer that judges its belief.
 // The scenario run (scenario_run.h) calls it in a fixed order, on one thread:
 //
@@ -11,7 +12,8 @@
 //                          given to the team (on_frame; on_detections in the detections mode);
 //                          the team's radio packets are returned, to be sent now
 //   observe(truth, now)    at every frame line: the team's belief at now, scored against the
-//                          truth, for the log
+//                          truth, and (an acting team) what each of its robots did in the
+//                          last frame it processed, for the log
 //   on_commands_sent(p)    the scripted packets sent to the team's robots this tick
 //   on_referee(c)          each RefBox character a tick delivered
 //
@@ -29,6 +31,7 @@
 #include "arena/perception_config.h"
 #include "arena/perception_report.h"
 #include "arena/profile.h"
+#include "arena/team_setup.h"
 #include "sim/camera.h"
 #include "sim/detection_camera.h"
 #include "sim/truth.h"
@@ -37,14 +40,21 @@
 
 namespace arena {
 
-// The config an idle team plays with: stp::TeamConfig's defaults, with the team's own marker
-// pattern set from the match config (a team knows its own robots' markers).
+// The config a team set up as `setup` plays with: the setup's team config (an idle team's is
+// stp::TeamConfig's defaults), with the team's own hardware from the match config: its marker
+// pattern set (a team knows its own robots' markers) and its number of robots.
+stp::TeamConfig team_config_for(const TeamSetup& setup, const sim::WorldConfig& world,
+                                sim::wire::TeamColour team);
+// The same for an idle team.
 stp::TeamConfig idle_team_config(const sim::WorldConfig& world, sim::wire::TeamColour team);
 
 class PerceivingTeam {
  public:
-  PerceivingTeam(sim::wire::TeamColour colour, const sim::WorldConfig& world,
-                 const PerceptionConfig& perception, std::uint64_t seed);
+  // `config` is what the team plays with (team_config_for); an acting team (config.acts)
+  // returns radio packets from deliver_due and reports its robots in observe().
+  PerceivingTeam(sim::wire::TeamColour colour, const stp::TeamConfig& config,
+                 const sim::WorldConfig& world, const PerceptionConfig& perception,
+                 std::uint64_t seed);
 
   sim::wire::TeamColour colour() const { return colour_; }
   void set_up(sim::wire::Time now);

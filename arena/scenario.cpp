@@ -120,10 +120,11 @@ std::vector<RobotStart> read_robots(JsonReader& root, const sim::WorldConfig& co
   return robots;
 }
 
-ScenarioTeams read_teams(JsonReader reader) {
+// After the config: a team config is checked against robots_per_team and the referee's goalies.
+ScenarioTeams read_teams(JsonReader reader, const sim::WorldConfig& config) {
   ScenarioTeams teams;
-  teams.yellow = read_team_setup(reader, "yellow");
-  teams.blue = read_team_setup(reader, "blue");
+  teams.yellow = read_team_setup(reader, "yellow", config, TeamColour::kYellow);
+  teams.blue = read_team_setup(reader, "blue", config, TeamColour::kBlue);
   reader.finish();
   return teams;
 }
@@ -227,7 +228,7 @@ Scenario read_scenario(JsonReader& root) {
   from_json(config, s.config);
   s.ball = read_ball(root.object("ball"), s.config);
   s.robots = read_robots(root, s.config);
-  s.teams = read_teams(root.object("teams"));
+  s.teams = read_teams(root.object("teams"), s.config);
   for (JsonReader& event : root.object_array("events")) s.events.push_back(read_event(event, s));
   root.finish();
   return s;

@@ -5,7 +5,7 @@
 //    "config": {"radio": {"loss_rate": 0}, "perception": "pixels"},   the match config
 //    "ball": {"x": 0, "y": 0, "vx": 0, "vy": 0},       world frame, m and m/s
 //    "robots": [{"team": "yellow", "id": 0, "x": -0.3, "y": 0, "theta": 0}],
-//    "teams": {"yellow": "idle", "blue": "none"},
+//    "teams": {"yellow": "idle", "blue": "../playbooks/teams/example_tactics.json"},
 //    "events": [{"t": 0.5, "robot": "yellow/0", "command": {"vx": 1, "kick": 3.5}},
 //               {"t": 1, "referee": "S"}, {"t": 2, "place_ball": {"x": 0, "y": 0}}]}
 //
@@ -15,16 +15,18 @@
 // lie wholly inside the field, ids in [0, robots_per_team), none listed twice, none overlapping;
 // the ball inside the field or a goal.
 //
-// Running: robots and ball are placed, then the game runs as after a force start, unless an
-// event at t = 0 is a referee command, in which case that command sets the game state. Event
-// times are seconds rounded to ticks; the events of a tick are applied in file order before
-// the frame line of that tick is written and before the physics step that follows. A robot
-// command is a radio packet sent through the team's radio (latency and loss apply), re-sent
-// every control period (one camera period) until that robot's next command, as a team program
-// would, so the watchdog never stops it. The run ends at the last camera frame at or before
-// duration_s, so the log holds floor(duration_s * frame_hz) + 1 frame lines (tick 0 included);
-// an event later than that last frame is an error. Teams set up as "idle" perceive through
-// their own cameras in a fixed order each tick, described in scenario_run.h.
+// Running: robots and ball are placed, then the game runs as after a force start (and the teams
+// are given that 's'), unless an event at t = 0 is a referee command, in which case that command
+// sets the game state. Event times are seconds rounded to ticks; the events of a tick are
+// applied in file order before the frame line of that tick is written and before the physics
+// step that follows. A robot command is a radio packet sent through the team's radio (latency
+// and loss apply), re-sent every control period (one camera period) until that robot's next
+// command, as a team program would, so the watchdog never stops it. The run ends at the last
+// camera frame at or before duration_s, so the log holds floor(duration_s * frame_hz) + 1 frame
+// lines (tick 0 included); an event later than that last frame is an error. Teams with a program
+// ("idle", or a team config that acts) perceive through their own cameras in a fixed order each
+// tick, described in scenario_run.h; an acting team's packets go through its radio, but for the
+// robots that have a scripted command (the script drives those).
 #pragma once
 
 #include <cstdint>

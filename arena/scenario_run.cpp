@@ -51,6 +51,10 @@ void ScriptedRadio::command(const RobotCommand& c, sim::wire::Time now) {
   current_[{sim::wire::index(c.team), c.packet.robot_id}] = {c.packet, now};
 }
 
+bool ScriptedRadio::drives(TeamColour team, int robot_id) const {
+  return current_.find({sim::wire::index(team), robot_id}) != current_.end();
+}
+
 std::array<std::vector<sim::wire::RadioPacket>, 2> ScriptedRadio::send_due(sim::World& world) {
   std::array<std::vector<sim::wire::RadioPacket>, 2> sent;
   for (TeamColour team : sim::wire::kBothTeams) {
@@ -80,8 +84,17 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
   place_everything(s, world_, schedule_);
   for (TeamColour colour : sim::wire::kBothTeams) {
     if (!s.teams.of(colour).has_team()) continue;
-    teams_.push_back(std::make_unique<PerceivingTeam>(colour, s.config, s.perception, seed));
+    teams_.push_back(std::make_unique<PerceivingTeam>(
+        colour, team_config_for(s.teams.of(colour), s.config, colour), s.config, s.perception,
+        seed));
     teams_.back()->set_up(world_.now());
+  }
+  // A scenario that starts running starts as after a force start: the teams are told so, or an
+  // acting team would wait for a RefBox character that never comes (its game state starts
+  // halted, game_state.h). With no team nothing is delivered and the log is as before.
+  if (!schedule_.referee_at_start() && !teams_.empty()) {
+    for (auto& t : teams_) t->on_referee(sim::wire::RefereeCommand::kForceStart);
+    log_.add_delivered(sim::wire::RefereeCommand::kForceStart);
   }
   log_.write_header(seed, s.name, s.config, s.perception, setups_of(s.teams));
 }
@@ -113,7 +126,10 @@ void ScenarioRun::handle_tick() {
     for (auto& t : teams_) t->capture(truth, now.tick / period_);  // 2
   }
   for (auto& t : teams_) {  // 3
-    const std::vector<sim::wire::RadioPacket> packets = t->deliver_due(now);
+    std::vector<sim::wire::RadioPacket> packets = t->deliver_due(now);
+    std::erase_if(packets, [&](const sim::wire::RadioPacket& p) {
+      return radio_.drives(t->colour(), p.robot_id);
+    });
     if (!packets.empty()) world_.send_radio(t->colour(), packets);
   }
   const auto scripted = radio_.send_due(world_);  // 4

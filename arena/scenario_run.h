@@ -1,16 +1,21 @@
-// One run of a scenario, tick by tick, with the perception loop of its idle teams (DESIGN.md
+// One run of a scenario, tick by tick, with the perception loop of its teams (DESIGN.md
 // section 3: the arena owns the clock and the order of events, everything runs on one thread in
 // a fixed order; issue 3, section 4). run_scenario() drives it to the end; `arena frame` stops
 // it at a given instant to look through a team's camera.
 //
 // Before tick 0: robots and ball are placed; each perceiving team's camera is built and renders
-// the empty field, and the team calibrates from it (game setup); the log header is written.
+// the empty field, and the team calibrates from it (game setup); unless an event at t = 0 is a
+// referee command, the game runs as after a force start and the teams are given the force start
+// 's' (listed in the first frame line's "delivered"); the log header is written.
 // Then, for each tick `now`, handle_tick() does, in this order:
 //   1. the scripted events of the tick, in file order (radio commands, referee, ball placement);
 //   2. at a camera tick (now = k * period): the truth is taken once; each perceiving team's
 //      camera captures frame k from it (or drops it) and queues it for now + vision latency;
 //   3. each perceiving team (yellow, then blue) gets every frame due by now, oldest first, and
-//      the radio packets it returns are sent at once;
+//      the radio packets an acting team returns are sent at once through its radio, but for the
+//      robots the script has taken over (a scripted command for a robot of an acting team wins
+//      over the team from that command on, so that the robot does not jitter between two
+//      programs; the team's report still shows what it wanted);
 //   4. the scripted commands due now are (re-)sent, and each perceiving team is told the ones
 //      sent to its robots (the script stands in for its control layer, so its tracking predicts
 //      those robots with their commands, as it would with its own);
@@ -57,6 +62,8 @@ class ScriptedRadio {
  public:
   explicit ScriptedRadio(std::int64_t period_ticks) : period_(period_ticks) {}
   void command(const RobotCommand& c, sim::wire::Time now);
+  // A command has been scripted for this robot: the script drives it from then on.
+  bool drives(sim::wire::TeamColour team, int robot_id) const;
   // Sends, per team in robot id order, the packets whose time has come; returns them by
   // wire::index(team).
   std::array<std::vector<sim::wire::RadioPacket>, 2> send_due(sim::World& world);

@@ -12,6 +12,12 @@
 // runs the scenario up to t and writes what that team's camera sees then as a PNG, with the
 // team's vision drawn over it when --overlay is given (arena/team_view.h).
 //
+//   arena render LOG --frame K [--out FILE.svg]
+//
+// draws frame line K (0-based) of a match log as a top-down SVG of the field (arena/field_svg.h):
+// robots, ball and, for each robot of an acting team, its tactic and skill, its path, its aim and
+// its target. Written to FILE.svg, or to stdout without --out.
+//
 // Exit codes: 0 on success, 2 for bad input (a file that is missing or is not valid JSON, an
 // unknown key, a wrong type, a value out of range, a bad flag value, an output that cannot be
 // written) and for usage errors, with "arena: error: ..." on stderr naming the file and the key
@@ -24,6 +30,7 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -31,6 +38,8 @@
 #include <string>
 
 #include "arena/config_json.h"
+#include "arena/field_svg.h"
+#include "arena/log_frame.h"
 #include "arena/png_writer.h"
 #include "arena/scenario.h"
 #include "arena/team_view.h"
@@ -53,6 +62,12 @@ struct FrameOptions {
   std::string team;
   std::string out;
   bool overlay = false;
+};
+
+struct RenderOptions {
+  std::string log;
+  std::int64_t frame = 0;
+  std::string out;  // empty: stdout
 };
 
 // CLI11 would wrap "-1" around to 2^64 - 1 and saturate overflows; seeds are parsed here.
@@ -120,13 +135,22 @@ void print_profile(const arena::MatchSummary& s) {
             << ", tracking " << seconds(p.tracking_s) << ", log " << seconds(p.log_s) << "\n";
 }
 
+// "stp (playbooks/teams/x.json)", "stp (inline)", "idle", "none".
+std::string team_line(const arena::TeamSetup& t) {
+  std::string text(arena::to_string(t.kind));
+  if (t.kind == arena::TeamSetup::Kind::kStp) {
+    text += " (" + (t.source.empty() ? std::string("inline") : t.source) + ")";
+  }
+  return text;
+}
+
 void print_summary(const arena::MatchSummary& s, const std::filesystem::path& out_dir) {
   std::cout << "scenario  " << s.scenario << " (seed " << s.seed << ")\n";
   if (!s.description.empty()) std::cout << "          " << s.description << "\n";
   std::cout << "duration  " << seconds(s.duration_s) << ", " << s.ticks << " ticks, " << s.frames
             << " frames\n";
-  std::cout << "teams     yellow " << arena::to_string(s.teams[0].kind) << ", blue "
-            << arena::to_string(s.teams[1].kind) << "\n";
+  std::cout << "teams     yellow " << team_line(s.teams[0]) << ", blue " << team_line(s.teams[1])
+            << "\n";
   std::cout << "score     yellow " << s.score.yellow << " : " << s.score.blue << " blue\n";
   std::cout << "events    " << s.referee_events.size() << "\n";
   for (const sim::RefereeEvent& e : s.referee_events) {
@@ -184,6 +208,24 @@ int run_frame_command(const FrameOptions& options) {
   return 0;
 }
 
+int run_render_command(const RenderOptions& options) {
+  const arena::Result<arena::FieldPicture> picture =
+      arena::read_log_frame(options.log, options.frame);
+  if (!picture.ok()) return bad_input(picture.error().what());
+  const std::string svg = arena::field_svg(picture.value());
+  if (options.out.empty()) {
+    std::cout << svg;
+    return 0;
+  }
+  std::ofstream out(options.out, std::ios::binary | std::ios::trunc);
+  out << svg;
+  out.close();
+  if (!out) return bad_input("--out: " + options.out + ": cannot write file");
+  std::cout << "render    " << options.log << " frame " << options.frame << "\n";
+  std::cout << "out       " << options.out << " (SVG)\n";
+  return 0;
+}
+
 // Parses --seed's text into `seed`; false (after printing the error) for a bad value.
 bool read_seed(const CLI::Option* option, const std::string& text,
                std::optional<std::uint64_t>& seed) {
@@ -222,6 +264,13 @@ int run(int argc, char** argv) {
   CLI::Option* frame_seed = frame->add_option(
       "--seed", frame_seed_text, "Match seed, 0 to 2^64-1 (default: the scenario's \"seed\")");
 
+  RenderOptions render_options;
+  CLI::App* render = app.add_subcommand(
+      "render", "Draw frame line K of a match log as a top-down SVG of the field.");
+  render->add_option("log", render_options.log, "Match log (log.jsonl)")->required();
+  render->add_option("--frame", render_options.frame, "Frame line, 0-based")->required();
+  render->add_option("--out", render_options.out, "SVG file to write (default: stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -237,6 +286,7 @@ int run(int argc, char** argv) {
     if (!read_seed(frame_seed, frame_seed_text, frame_options.seed)) return kExitBadInput;
     return run_frame_command(frame_options);
   }
+  if (render->parsed()) return run_render_command(render_options);
   return kExitBadInput;
 }
 

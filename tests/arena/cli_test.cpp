@@ -115,5 +115,56 @@ TEST(CliTest, UnwritableOutputFolderExitsTwo) {
   EXPECT_PRED2(contains, o.output, "arena: error: " + (blocker / "out").string());
 }
 
+TEST(CliTest, ABadTeamConfigExitsTwoNamingItsFileKeyAndColumn) {
+  const TempDir dir;
+  const auto team = dir.write("team.json", R"({"tactics": {"2": "defend_line {0 0} {0 0} 100"}})");
+  const auto file =
+      dir.write("s.json", R"({"name": "x", "duration_s": 1, "teams": {"yellow": "team.json"}})");
+  const Outcome o = run_arena("scenario " + quoted(file) + " --out " + quoted(dir.path() / "out"));
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_PRED2(contains, o.output, "arena: error: " + team.string() + ": key 'tactics.2': column ");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
+}
+
+TEST(CliTest, RenderWritesAnSvgOfAFrameOrPrintsIt) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(run_arena("scenario " + quoted(file) + " --out " + quoted(out)).exit_code, 0);
+  const auto svg = dir.path() / "frame.svg";
+  const Outcome o =
+      run_arena("render " + quoted(out / "log.jsonl") + " --frame 3 --out " + quoted(svg));
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  const std::string text = arena::testing::read_file(svg);
+  EXPECT_EQ(text.rfind("<svg ", 0), 0u);
+  EXPECT_PRED2(contains, text, "cli_good (seed 1) frame 3: tick 24");
+  const Outcome printed = run_arena("render " + quoted(out / "log.jsonl") + " --frame 3");
+  EXPECT_EQ(printed.exit_code, 0);
+  EXPECT_EQ(printed.output, text) << "without --out the SVG goes to stdout";
+}
+
+TEST(CliTest, RenderBadInputExitsTwo) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(run_arena("scenario " + quoted(file) + " --out " + quoted(out)).exit_code, 0);
+  const auto log = out / "log.jsonl";
+  // 0.5 s at 30 Hz: frame lines 0 to 15.
+  const Outcome range = run_arena("render " + quoted(log) + " --frame 16");
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_PRED2(contains, range.output,
+               "arena: error: " + log.string() +
+                   ": --frame 16 is out of range: the log has 16 frame lines, 0 to 15");
+  const Outcome missing = run_arena("render " + quoted(dir.path() / "absent.jsonl") + " --frame 0");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_PRED2(contains, missing.output, "absent.jsonl: cannot open file");
+  EXPECT_EQ(run_arena("render " + quoted(log)).exit_code, 2) << "--frame is required";
+  EXPECT_EQ(run_arena("render " + quoted(log) + " --frame x").exit_code, 2);
+  const Outcome unwritable = run_arena("render " + quoted(log) + " --frame 0 --out " +
+                                       quoted(dir.path() / "no" / "such" / "dir.svg"));
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_PRED2(contains, unwritable.output, "arena: error: --out: ");
+}
+
 }  // namespace
 }  // namespace arena

@@ -36,8 +36,13 @@ constexpr std::string_view kGoldenScenario = R"({
 // of the previous build but for the referee's operator-event detail ("stop" for "operator:
 // stop"), a sim/referee.cpp change that had already moved the old digest, as had the camera
 // config fields added to the header by the perception commits.
+//
+// Updated for log format version 3 (issue 4, acting teams): the only changed byte is the header's
+// "version" (2 -> 3); with that one digit put back, the log hashes to the version 2 digest
+// d2a1e0c4f1548e8af782e30ae8c416c0f8eb488b5c78b00f82455144b22d9d97, so the frame lines (teams
+// "none": no robot records) are byte for byte those of version 2.
 constexpr std::string_view kGoldenDigest =
-    "d2a1e0c4f1548e8af782e30ae8c416c0f8eb488b5c78b00f82455144b22d9d97";
+    "a8ca801f9839497c8b453651627c96243667c393633b81afe797471ff7115d40";
 
 TEST(GoldenDigestTest, FixedScenarioGivesTheCommittedDigest) {
   const Result<Scenario> s = parse_scenario(kGoldenScenario, "golden.json");

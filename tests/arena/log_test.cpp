@@ -1,6 +1,6 @@
-// The match log: its header, rounding, and the determinism contract (DESIGN.md section 4): the
-// same scenario and seed give the same bytes; with radio loss a different seed gives different
-// frames; without loss the seed changes nothing but the header.
+// The match log: its header, rounding, an acting team's robot records, and the determinism
+// contract (DESIGN.md section 4): the same scenario and seed give the same bytes; with radio loss
+// a different seed gives different frames; without loss the seed changes nothing but the header.
 #include "arena/log.h"
 
 #include <gtest/gtest.h>
@@ -65,7 +65,7 @@ TEST(MatchLogTest, HeaderCarriesFormatSeedAndResolvedConfig) {
   const Json header = Json::parse(r.text.substr(0, r.text.find('\n')));
   EXPECT_EQ(header.at("type"), "header");
   EXPECT_EQ(header.at("format"), "stp-arena-log");
-  EXPECT_EQ(header.at("version"), 2);
+  EXPECT_EQ(header.at("version"), 3);
   EXPECT_EQ(header.at("seed"), 77);
   EXPECT_EQ(header.at("scenario"), "lossy");
   EXPECT_EQ(header.at("teams"), Json({{"yellow", "none"}, {"blue", "none"}}));
@@ -123,6 +123,66 @@ TEST(MatchLogTest, WithoutRadioLossTheSeedChangesOnlyTheHeader) {
   Scenario s = scenario(kLossyScenario);
   s.config.radio.loss_rate = 0.0;
   EXPECT_EQ(run_logged(s, 5).frames(), run_logged(s, 6).frames());
+}
+
+stp::RobotReport shooter() {
+  stp::RobotReport r;
+  r.id = 2;
+  r.tactic = "shoot A";
+  r.machine = "move_ball";
+  r.skill = "drive_to_goal";
+  r.status = stp::tactics::TacticStatus::kSucceeded;
+  r.aim_m = sim::wire::Vec2{1.4, 0.1234567};
+  r.note = "aim goal";
+  r.path_m = {{-0.5, 0.2}, {0.1, -0.3333333}};
+  r.plan_status = "planned";
+  r.packet = {2, 1.25, -0.5, 0.3333333, 4.0, true};
+  return r;
+}
+
+TEST(MatchLogTest, RobotRecordHasTacticSkillTargetsPathAndPacketRounded) {
+  EXPECT_EQ(to_json(shooter()).dump(),
+            R"({"id":2,"tactic":"shoot A","machine":"move_ball","skill":"drive_to_goal",)"
+            R"("status":"succeeded","aim":[1.4,0.123457],"note":"aim goal",)"
+            R"("path":[[-0.5,0.2],[0.1,-0.333333]],"plan":"planned",)"
+            R"("packet":{"vx":1.25,"vy":-0.5,"omega":0.333333,"kick":4.0,"dribble":true}})");
+}
+
+TEST(MatchLogTest, RobotRecordLeavesOutWhatIsAbsent) {
+  stp::RobotReport r;
+  r.id = 0;
+  r.tactic = "goalie";
+  r.machine = "goalie";
+  r.skill = "block_shot";
+  r.target_m = sim::wire::Vec2{-1.3, -0.0000004};  // rounds to -0: written as 0
+  EXPECT_EQ(to_json(r).dump(),
+            R"({"id":0,"tactic":"goalie","machine":"goalie","skill":"block_shot",)"
+            R"("status":"in_progress","target":[-1.3,0.0],"note":"",)"
+            R"("packet":{"vx":0.0,"vy":0.0,"omega":0.0,"kick":0.0,"dribble":false}})");
+}
+
+TEST(MatchLogTest, OnlyAnActingTeamsEntryHasRobots) {
+  TeamBelief idle;
+  EXPECT_FALSE(to_json(idle).contains("robots")) << "idle logs stay as they were";
+  TeamBelief acting;
+  acting.robots = {shooter()};
+  const Json j = to_json(acting);
+  ASSERT_TRUE(j.contains("robots"));
+  ASSERT_EQ(j.at("robots").size(), 1u);
+  EXPECT_EQ(j.at("robots")[0], to_json(shooter()));
+  EXPECT_EQ(j.begin().key(), "belief") << "belief and vision first, as in version 2";
+}
+
+TEST(MatchLogTest, HeaderWritesAnActingTeamsConfigCanonically) {
+  const Result<Scenario> acting = parse_scenario(
+      R"({"name": "a", "duration_s": 0.1, "config": {"perception": "detections"},
+          "teams": {"blue": {"tactics": {"1": "shoot a"}}}})",
+      "a.json");
+  ASSERT_TRUE(acting.ok()) << acting.error().what();
+  const LoggedRun r = run_logged(acting.value(), 1);
+  const Json header = Json::parse(r.text.substr(0, r.text.find('\n')));
+  EXPECT_EQ(header.at("teams").dump(),
+            R"({"yellow":"none","blue":{"goalie":0,"tactics":{"1":"shoot A"}}})");
 }
 
 }  // namespace

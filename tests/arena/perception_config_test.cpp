@@ -93,7 +93,8 @@ TEST(PerceptionConfigTest, TeamSetups) {
       parse_scenario(R"({"name": "t", "duration_s": 1, "teams": {"blue": 1}})", "t.json");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(std::string(bad.error().what()),
-            "t.json: key 'teams.blue': expected \"none\" or \"idle\", got integer 1");
+            "t.json: key 'teams.blue': expected \"none\", \"idle\", a team config file or a "
+            "team config object, got integer 1");
 }
 
 }  // namespace

@@ -168,7 +168,9 @@ TEST(PerceptionFrameTest, BadPerceptionConfigExitsTwoNamingTheKey) {
       dir.write("team.json", R"({"name": "x", "duration_s": 1, "teams": {"yellow": "idel"}})");
   o = run_arena("scenario " + quoted(bad_team) + " --out " + quoted(dir.path() / "o"));
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_PRED2(contains, o.output, ": key 'teams.yellow': expected \"none\" or \"idle\"");
+  EXPECT_PRED2(contains, o.output,
+               ": key 'teams.yellow': cannot open team config file '" +
+                   (dir.path() / "idel").string() + "'");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));
 }
 

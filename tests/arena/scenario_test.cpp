@@ -137,10 +137,12 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
                "test.json: key 'robots[1]': overlaps robots[0]");
   EXPECT_PRED2(contains, error_of(R"({"name": "x", "duration_s": 1, "ball": {"x": 2}})"),
                "test.json: key 'ball': the ball at (2, 0) is not inside the field or a goal");
+  // Any other string is a team config file, relative to the scenario's folder ("" here).
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"blue": "busy"}})"),
-            "test.json: key 'teams.blue': expected \"none\" or \"idle\", got string \"busy\"");
+            "test.json: key 'teams.blue': cannot open team config file 'busy' (expected \"none\", "
+            "\"idle\", a team config file or a team config object)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"yellow": {"file": "a.json"}}})"),
-            "test.json: key 'teams.yellow': expected \"none\" or \"idle\", got object");
+            "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics)");
 }
 
 TEST(ScenarioTest, BadEventsNameTheirKey) {
