@@ -12,22 +12,51 @@ namespace {
 using skills::CommandMode;
 using skills::RobotCommand;
 
+using sim::wire::Vec2;
+
+world::OwnRobot own_robot(int id, Vec2 pos, double theta = 0.0) {
+  world::OwnRobot r;
+  r.id = id;
+  r.pos_m = pos;
+  r.theta_rad = theta;
+  r.seen = true;
+  return r;
+}
+
+world::Opponent opponent(int track, Vec2 pos) {
+  world::Opponent o;
+  o.track_id = track;
+  o.pos_m = pos;
+  o.seen = true;
+  return o;
+}
+
+RobotCommand command(CommandMode mode, Vec2 target = {}) {
+  RobotCommand c;
+  c.mode = mode;
+  c.target_m = target;
+  return c;
+}
+
 world::Belief belief_with(Vec2 robot, double theta = 0.0) {
   world::Belief b;
-  b.own.push_back({.id = 1, .pos_m = robot, .theta_rad = theta});
+  b.own.push_back(own_robot(1, robot, theta));
   b.ball.valid = true;
   b.ball.pos_m = {0.5, 0.0};
   return b;
 }
 
-sim::wire::RandomStream stream() { return sim::wire::RandomStream(7, "test/nav"); }
+sim::wire::RandomStream stream() {
+  return sim::wire::RandomStream(7, "test/nav");
+}
 
 TEST(NavigatorTest, OtherRobotsAreObstaclesAndTheRobotItselfIsNot) {
   world::Belief b = belief_with({-1.0, 0.0});
-  b.own.push_back({.id = 2, .pos_m = {0.0, 0.3}});
-  b.opponents.push_back({.track_id = 5, .pos_m = {0.2, -0.4}});
-  RobotCommand c{.mode = CommandMode::kNavigate, .avoid_our_defense_area = false,
-                 .avoid_their_defense_area = false};
+  b.own.push_back(own_robot(2, {0.0, 0.3}));
+  b.opponents.push_back(opponent(5, {0.2, -0.4}));
+  RobotCommand c = command(CommandMode::kNavigate);
+  c.avoid_our_defense_area = false;
+  c.avoid_their_defense_area = false;
   const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
   ASSERT_EQ(set.circles.size(), 2u);
   EXPECT_DOUBLE_EQ(set.circles[0].centre_m.y, 0.3);
@@ -38,8 +67,10 @@ TEST(NavigatorTest, OtherRobotsAreObstaclesAndTheRobotItselfIsNot) {
 
 TEST(NavigatorTest, BallDefenseAreasAndKeepOutFollowTheCommand) {
   const world::Belief b = belief_with({-1.0, 0.6});
-  RobotCommand c{.mode = CommandMode::kNavigate, .avoid_ball = true, .ball_margin_m = 0.01,
-                 .ball_keep_out_m = 0.5};
+  RobotCommand c = command(CommandMode::kNavigate);
+  c.avoid_ball = true;
+  c.ball_margin_m = 0.01;
+  c.ball_keep_out_m = 0.5;
   const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
   ASSERT_EQ(set.circles.size(), 2u);  // the ball, and the keep-out circle
   EXPECT_DOUBLE_EQ(set.circles[0].radius_m, 0.0215 + 0.09 + 0.01);
@@ -51,7 +82,8 @@ TEST(NavigatorTest, AZoneTheRobotIsInsideIsLeftOutSoItCanLeave) {
   // In our defense area and within the keep-out circle of a ball at (-1.2, 0).
   world::Belief b = belief_with({-1.3, 0.0});
   b.ball.pos_m = {-1.0, 0.0};
-  RobotCommand c{.mode = CommandMode::kNavigate, .ball_keep_out_m = 0.5};
+  RobotCommand c = command(CommandMode::kNavigate);
+  c.ball_keep_out_m = 0.5;
   const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
   EXPECT_TRUE(set.circles.empty());
   ASSERT_EQ(set.boxes.size(), 1u);  // only theirs
@@ -61,9 +93,9 @@ TEST(NavigatorTest, AZoneTheRobotIsInsideIsLeftOutSoItCanLeave) {
 TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
   world::Belief b = belief_with({-1.0, 0.0});
   b.ball.valid = false;
-  b.opponents.push_back({.track_id = 1, .pos_m = {-0.5, 0.0}});
+  b.opponents.push_back(opponent(1, {-0.5, 0.0}));
   Navigator nav(1, NavigatorConfig{}, stream());
-  const RobotCommand c{.mode = CommandMode::kNavigate, .target_m = {0.0, 0.0}};
+  const RobotCommand c = command(CommandMode::kNavigate, {0.0, 0.0});
   const NavigationResult r = nav.drive(c, b);
   ASSERT_TRUE(r.plan.has_value());
   EXPECT_TRUE(r.plan->reached());
@@ -80,9 +112,9 @@ TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
 
 TEST(NavigatorTest, SameSeedSamePacket) {
   world::Belief b = belief_with({-1.0, 0.0});
-  b.opponents.push_back({.track_id = 1, .pos_m = {-0.5, 0.02}});
-  b.opponents.push_back({.track_id = 2, .pos_m = {-0.3, -0.25}});
-  const RobotCommand c{.mode = CommandMode::kNavigate, .target_m = {0.3, -0.1}};
+  b.opponents.push_back(opponent(1, {-0.5, 0.02}));
+  b.opponents.push_back(opponent(2, {-0.3, -0.25}));
+  const RobotCommand c = command(CommandMode::kNavigate, {0.3, -0.1});
   Navigator n1(1, NavigatorConfig{}, stream());
   Navigator n2(1, NavigatorConfig{}, stream());
   for (int i = 0; i < 5; ++i) {
@@ -96,8 +128,12 @@ TEST(NavigatorTest, SameSeedSamePacket) {
 TEST(NavigatorTest, VelocityKickAndDribblePassThrough) {
   const world::Belief b = belief_with({0.0, 0.0});
   Navigator nav(1, NavigatorConfig{}, stream());
-  const RobotCommand c{.mode = CommandMode::kVelocity, .vx_mps = 0.4, .vy_mps = -0.2,
-                       .omega_radps = 1.0, .kick_speed_mps = 3.0, .dribble = true};
+  RobotCommand c = command(CommandMode::kVelocity);
+  c.vx_mps = 0.4;
+  c.vy_mps = -0.2;
+  c.omega_radps = 1.0;
+  c.kick_speed_mps = 3.0;
+  c.dribble = true;
   const NavigationResult r = nav.drive(c, b);
   EXPECT_EQ(r.packet, (sim::wire::RadioPacket{1, 0.4, -0.2, 1.0, 3.0, true}));
   EXPECT_FALSE(r.plan.has_value());
@@ -107,19 +143,25 @@ TEST(NavigatorTest, MoveRespectsTheSpeedCapAndStopIsZero) {
   world::Belief b = belief_with({-1.0, 0.0});
   b.own[0].vel_mps = {0.5, 0.0};
   Navigator nav(1, NavigatorConfig{}, stream());
-  RobotCommand c{.mode = CommandMode::kMove, .target_m = {1.0, 0.0}, .max_speed_mps = 0.5};
+  RobotCommand c = command(CommandMode::kMove, {1.0, 0.0});
+  c.max_speed_mps = 0.5;
   const NavigationResult r = nav.drive(c, b);
   EXPECT_LE(std::hypot(r.packet.vx_mps, r.packet.vy_mps), 0.5 + 1e-9);
   EXPECT_GT(r.packet.vx_mps, 0.4);
   c.mode = CommandMode::kStop;
-  EXPECT_EQ(nav.drive(c, b).packet, (sim::wire::RadioPacket{.robot_id = 1}));
+  sim::wire::RadioPacket stopped;
+  stopped.robot_id = 1;
+  EXPECT_EQ(nav.drive(c, b).packet, stopped);
 }
 
 TEST(NavigatorTest, ARobotTrackingLostIsStopped) {
   const world::Belief b = belief_with({0.0, 0.0});
   Navigator nav(3, NavigatorConfig{}, stream());
-  const RobotCommand c{.mode = CommandMode::kMove, .target_m = {1.0, 0.0}, .kick_speed_mps = 4.0};
-  EXPECT_EQ(nav.drive(c, b).packet, (sim::wire::RadioPacket{.robot_id = 3}));
+  RobotCommand c = command(CommandMode::kMove, {1.0, 0.0});
+  c.kick_speed_mps = 4.0;
+  sim::wire::RadioPacket stopped;
+  stopped.robot_id = 3;
+  EXPECT_EQ(nav.drive(c, b).packet, stopped);
 }
 
 }  // namespace

@@ -20,17 +20,25 @@ Play parse(const char* text) {
 // ball crosses to the other side.
 Playbook book() {
   Playbook b;
-  b.entries.push_back({1.0, parse("PLAY Right\nAPPLICABLE ball_x_gt 0\nDONE aborted ball_x_lt -200\n"
-                                  "ROLE 1\n position {0 0} 0\n none\n"), "r.play"});
-  b.entries.push_back({1.0, parse("PLAY Left\nAPPLICABLE ball_x_lt 0\nDONE aborted ball_x_gt 200\n"
-                                  "ROLE 1\n position {0 0} 0\n none\n"), "l.play"});
+  b.entries.push_back({1.0,
+                       parse("PLAY Right\nAPPLICABLE ball_x_gt 0\nDONE aborted ball_x_lt -200\n"
+                             "ROLE 1\n position {0 0} 0\n none\n"),
+                       "r.play"});
+  b.entries.push_back({1.0,
+                       parse("PLAY Left\nAPPLICABLE ball_x_lt 0\nDONE aborted ball_x_gt 200\n"
+                             "ROLE 1\n position {0 0} 0\n none\n"),
+                       "l.play"});
   return b;
 }
 
 class PlayEngineTest : public ::testing::Test {
  protected:
   PlayEngineTest() : engine_(book(), config()) {
-    belief_.own.push_back({.id = 1, .pos_m = {-0.5, 0.0}, .seen = true});
+    world::OwnRobot r;
+    r.id = 1;
+    r.pos_m = {-0.5, 0.0};
+    r.seen = true;
+    belief_.own.push_back(r);
     belief_.ball.valid = true;
     belief_.ball.seen = true;
     belief_.game.run = world::RunState::kRunning;
@@ -93,9 +101,9 @@ TEST_F(PlayEngineTest, AGoalForUsSucceedsTheRunningPlay) {
 }
 
 TEST_F(PlayEngineTest, APlayCutShortIsNotCreditedButThePreviousOneIs) {
-  run(2.0, 0.6);    // Right runs 2 s
-  run(0.5, -0.6);   // ...is aborted; Left starts and runs 0.5 s
-  goal_for_us();    // 0.5 s after Right ended: Right gets the goal, Left is not credited
+  run(2.0, 0.6);   // Right runs 2 s
+  run(0.5, -0.6);  // ...is aborted; Left starts and runs 0.5 s
+  goal_for_us();   // 0.5 s after Right ended: Right gets the goal, Left is not credited
   run(0.1, -0.6);
   const auto& h = engine_.history();
   ASSERT_GE(h.size(), 2u);
@@ -108,7 +116,7 @@ TEST_F(PlayEngineTest, APlayCutShortIsNotCreditedButThePreviousOneIs) {
 
 TEST_F(PlayEngineTest, AFreeKickAgainstOutsideTheBlameWindowBlamesNobodyEarlier) {
   run(2.0, 0.6);
-  run(0.5, -0.6);   // Left starts
+  run(0.5, -0.6);        // Left starts
   run(2.6 - 0.5, -0.6);  // Left has run 2.1 s: it is the one credited
   belief_.game.run = world::RunState::kRestartReady;
   belief_.game.restart = world::Restart::kDirectFreeKick;

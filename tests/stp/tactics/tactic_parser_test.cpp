@@ -159,14 +159,23 @@ TEST(TacticParserTest, SideLettersOfSection523) {
 TEST(TacticParserTest, SideDependentCoordinatesResolveAndBind) {
   world::Belief b;
   b.ball.pos_m = {0.2, -0.5};
-  b.opponents.push_back({.track_id = 1, .pos_m = {0.0, 0.4}});
-  b.opponents.push_back({.track_id = 2, .pos_m = {0.5, 0.6}});
-  const Coordinate ball_side{.offset_m = {1.0, 0.3}, .axis = YAxis::kBallSide};
+  for (const Vec2 p : {Vec2{0.0, 0.4}, Vec2{0.5, 0.6}}) {
+    world::Opponent o;
+    o.pos_m = p;
+    b.opponents.push_back(o);
+  }
+  Coordinate ball_side;
+  ball_side.offset_m = {1.0, 0.3};
+  ball_side.axis = YAxis::kBallSide;
   EXPECT_DOUBLE_EQ(ball_side.resolve(b).y, -0.3);
-  const Coordinate opp_side{.offset_m = {1.0, 0.3}, .axis = YAxis::kOpponentSide};
+  Coordinate opp_side;
+  opp_side.offset_m = {1.0, 0.3};
+  opp_side.axis = YAxis::kOpponentSide;
   EXPECT_DOUBLE_EQ(opp_side.resolve(b).y, 0.3);
   // Ball side -1 plus opponents' side +1: a tie, the ball's side wins.
-  const Coordinate combined{.offset_m = {1.0, 0.3}, .axis = YAxis::kCombined};
+  Coordinate combined;
+  combined.offset_m = {1.0, 0.3};
+  combined.axis = YAxis::kCombined;
   EXPECT_DOUBLE_EQ(combined.resolve(b).y, -0.3);
   // Bound once, the side no longer follows the ball; a dynamic one does.
   const Coordinate fixed = ball_side.bound(b);
