@@ -8,6 +8,7 @@ add_library(arena STATIC
   scenario.cpp
   sha256.cpp
   bandit.cpp
+  playbook_cli.cpp
   log.cpp
   png_writer.cpp
   team_config_json.cpp

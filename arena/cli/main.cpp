@@ -37,6 +37,8 @@
 #include <sstream>
 #include <string>
 
+#include "arena/bandit.h"
+#include "arena/playbook_cli.h"
 #include "arena/config_json.h"
 #include "arena/field_svg.h"
 #include "arena/log_frame.h"
@@ -237,6 +239,25 @@ bool read_seed(const CLI::Option* option, const std::string& text,
   return false;
 }
 
+int run_bandit_command(const arena::BanditFlags& flags, bool json) {
+  const arena::Result<arena::BanditConfig> config = arena::bandit_config_from_flags(flags);
+  if (!config.ok()) return bad_input(config.error().what());
+  const arena::BanditResult result = arena::run_bandit(config.value());
+  if (json) {
+    std::cout << arena::bandit_json(result).dump(2) << "\n";
+  } else {
+    const std::string text = arena::bandit_text(result);
+    std::cout << text << (text.ends_with('\n') ? "" : "\n");
+  }
+  return 0;
+}
+
+int print_playbook_result(const arena::PlaybookCommandResult& r) {
+  std::cout << r.out;
+  std::cerr << r.err;
+  return r.ok ? 0 : kExitBadInput;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"Deterministic, headless RoboCup Small-Size (2004) simulation harness.", "arena"};
   app.require_subcommand(1);
@@ -271,6 +292,39 @@ int run(int argc, char** argv) {
   render->add_option("--frame", render_options.frame, "Frame line, 0-based")->required();
   render->add_option("--out", render_options.out, "SVG file to write (default: stdout)");
 
+  arena::BanditFlags bandit_flags;
+  bool bandit_json = false;
+  CLI::App* bandit = app.add_subcommand(
+      "bandit", "Run a play-weight adaptation rule on synthetic bandits and print its regret.");
+  bandit->add_option("--rule", bandit_flags.rule, "Adaptation rule: none, cmdragons, exp3, rwm")
+      ->required();
+  bandit->add_option("--rule-params", bandit_flags.rule_params,
+                     "Rule parameters as key=value,... (exp3: gamma; rwm: beta; cmdragons: "
+                     "success_factor, completion_factor, min_weight, max_weight); exp3's gamma "
+                     "and rwm's beta are tuned to K and T when not given");
+  bandit->add_option("--arms", bandit_flags.arms,
+                     "Bernoulli arm probabilities, comma-separated (0.2,0.5,0.8)")
+      ->required();
+  bandit->add_option("--adversarial", bandit_flags.adversarial,
+                     "Schedule of the arms' means: stationary (default) or switch:N (the means "
+                     "rotate by one arm every N rounds)");
+  bandit->add_option("--rounds", bandit_flags.rounds, "Rounds T per seed (default 1000)");
+  bandit->add_option("--seeds", bandit_flags.seeds, "Number of seeds N (default 100)");
+  bandit->add_option("--first-seed", bandit_flags.first_seed,
+                     "First seed; seeds run from it upwards (default 1)");
+  bandit->add_flag("--json", bandit_json, "Print the result as JSON instead of text");
+
+  CLI::App* playbook = app.add_subcommand("playbook", "Check or print plays and playbooks.");
+  playbook->require_subcommand(1);
+  std::vector<std::string> check_files;
+  CLI::App* check = playbook->add_subcommand(
+      "check", "Parse and type-check play (.play) and playbook (.playbook) files.");
+  check->add_option("files", check_files, "Play or playbook files")->required();
+  std::string show_file;
+  CLI::App* show =
+      playbook->add_subcommand("show", "Print a play (or a playbook's plays) in canonical form.");
+  show->add_option("file", show_file, "Play or playbook file")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -287,6 +341,11 @@ int run(int argc, char** argv) {
     return run_frame_command(frame_options);
   }
   if (render->parsed()) return run_render_command(render_options);
+  if (bandit->parsed()) return run_bandit_command(bandit_flags, bandit_json);
+  if (check->parsed()) {
+    return print_playbook_result(arena::check_playbook_files({check_files.begin(), check_files.end()}));
+  }
+  if (show->parsed()) return print_playbook_result(arena::show_playbook_file(show_file));
   return kExitBadInput;
 }
 

@@ -141,6 +141,7 @@ class Parser {
   bool have_timeout_ = false;
   std::optional<std::size_t> open_role_;  // index into play_.roles
   int open_role_line_ = 0;
+  bool role_had_error_ = false;  // a bad tactic line: "has no tactic" would only repeat it
   std::vector<ParseError> errors_;
 };
 
@@ -180,7 +181,7 @@ void Parser::line(std::string_view raw, int number) {
     if (lower(tokens.front().text) == "none") {
       if (tokens.size() > 1)
         error(number, tokens[1].column, "unexpected '" + tokens[1].text + "' after 'none'");
-      if (play_.roles[*open_role_].tactics.empty())
+      if (play_.roles[*open_role_].tactics.empty() && !role_had_error_)
         error(number, tokens.front().column,
               "ROLE " + std::to_string(play_.roles[*open_role_].number) + " has no tactic");
       open_role_.reset();
@@ -202,6 +203,7 @@ void Parser::tactic(std::string_view text, std::size_t start, int line) {
   const tactics::TacticParse p = tactics::parse_tactic_line(body);
   if (p.error) {
     error(line, static_cast<int>(start) + p.error->column, p.error->message);
+    role_had_error_ = true;
     return;
   }
   play_.roles[*open_role_].tactics.push_back(*p.spec);
@@ -418,6 +420,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
     }
     play_.roles.push_back({n, {}});
     open_role_ = play_.roles.size() - 1;
+    role_had_error_ = false;
     open_role_line_ = line;
   }
 }

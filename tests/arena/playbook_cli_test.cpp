@@ -1,0 +1,55 @@
+// `arena playbook check` and `arena playbook show` (arena/playbook_cli.cpp): one line per valid
+// play, errors with file, line and column and a failing result, canonical text that parses back.
+#include "arena/playbook_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "stp/plays/play_parser.h"
+#include "temp_dir.h"
+
+namespace arena {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path paper(const char* name) {
+  return fs::path(STP_ARENA_SOURCE_DIR) / "playbooks" / "paper" / name;
+}
+
+TEST(PlaybookCliTest, CheckPrintsOneLinePerPlay) {
+  const PlaybookCommandResult r =
+      check_playbook_files({paper("paper.playbook"), paper("naive_offense.play")});
+  EXPECT_TRUE(r.ok) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("paper.playbook [1]: Two Attackers, Corner Dribble 1 (4 roles) applicable: "
+                       "offense ball_in_their_corner\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("naive_offense.play: Naive Offense (4 roles) applicable: offense\n"),
+            std::string::npos);
+}
+
+TEST(PlaybookCliTest, CheckFailsWithTheErrorsOfEveryBadFile) {
+  const testing::TempDir dir;
+  const fs::path bad = dir.path() / "bad.play";
+  std::ofstream(bad) << "PLAY x\nAPPLICABLE offense\nROLE 1\n  shot A\n  none\n";
+  const PlaybookCommandResult r = check_playbook_files({paper("naive_offense.play"), bad});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.err, "arena: error: " + bad.string() +
+                       ":4:3: unknown tactic 'shot' (did you mean 'shoot'?)\n");
+  EXPECT_FALSE(check_playbook_files({dir.path() / "missing.play"}).ok);
+}
+
+TEST(PlaybookCliTest, ShowPrintsCanonicalTextThatParsesBack) {
+  const PlaybookCommandResult r = show_playbook_file(paper("two_attackers_pass.play"));
+  ASSERT_TRUE(r.ok) << r.err;
+  const stp::plays::PlayParse again = stp::plays::parse_play(r.out, "shown");
+  ASSERT_TRUE(again.play.has_value());
+  EXPECT_EQ(*again.play, *stp::plays::load_play(paper("two_attackers_pass.play")).play);
+  EXPECT_NE(r.out.find("  mark 0 shot\n"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace arena
