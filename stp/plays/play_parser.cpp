@@ -4,6 +4,8 @@
 // most of a file's mistakes.
 #include "stp/plays/play_parser.h"
 
+#include "stp/tactics/spelling.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -50,47 +52,6 @@ std::vector<Token> tokenise(std::string_view line, std::size_t from) {
   return out;
 }
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-template <typename Names>
-std::string nearest(std::string_view word, const Names& names) {
-  std::string best;
-  std::size_t best_d = 1000;
-  for (std::string_view n : names) {
-    const std::size_t d = edit_distance(word, n);
-    if (d < best_d) {
-      best_d = d;
-      best = std::string(n);
-    }
-  }
-  return best;
-}
-
 bool parse_number(std::string_view text, double& out) {
   const char* first = text.data();
   const char* last = first + text.size();
@@ -104,13 +65,6 @@ bool parse_int(std::string_view text, int& out) {
   if (!parse_number(text, v) || v != std::floor(v) || std::abs(v) > 1e6) return false;
   out = static_cast<int>(v);
   return true;
-}
-
-std::string format_number(double v) {
-  if (v == 0.0) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
 }
 
 // The state of one parse: the play being built, the role being read, the errors so far.
@@ -127,12 +81,12 @@ class Parser {
   }
   void directive(const std::vector<Token>& tokens, std::string_view text, int line);
   void tactic(std::string_view text, std::size_t start, int line);
-  std::optional<Conjunction> literals(const std::vector<Token>& tokens, std::size_t from,
-                                      int line, int end_column);
+  std::optional<Conjunction> literals(const std::vector<Token>& tokens, std::size_t from, int line,
+                                      int end_column);
   std::optional<Literal> literal(const std::vector<Token>& tokens, std::size_t& i, int line,
                                  int end_column);
-  bool argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens,
-                std::size_t& i, int line, int end_column, Literal& out);
+  bool argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens, std::size_t& i,
+                int line, int end_column, Literal& out);
   void close_role_if_open(int line, const char* before);
 
   std::string file_;
@@ -176,9 +130,9 @@ void Parser::line(std::string_view raw, int number) {
   }
   const std::vector<Token> tokens = tokenise(text, 0);
   if (tokens.empty()) return;
-  const std::string head = upper(tokens.front().text);
+  const std::string head = tactics::to_upper(tokens.front().text);
   if (open_role_) {
-    if (lower(tokens.front().text) == "none") {
+    if (tactics::to_lower(tokens.front().text) == "none") {
       if (tokens.size() > 1)
         error(number, tokens[1].column, "unexpected '" + tokens[1].text + "' after 'none'");
       if (play_.roles[*open_role_].tactics.empty() && !role_had_error_)
@@ -212,12 +166,13 @@ void Parser::tactic(std::string_view text, std::size_t start, int line) {
 bool Parser::argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens,
                       std::size_t& i, int line, int end_column, Literal& out) {
   if (spec.arity == 0) return true;
-  const char* what = spec.param == world::ParamKind::kCount ? "a whole number"
-                                                            : "a distance in millimetres";
+  const char* what =
+      spec.param == world::ParamKind::kCount ? "a whole number" : "a distance in millimetres";
   if (i >= tokens.size() || tokens[i].text == "}" || tokens[i].text == "{" ||
       tokens[i].text == "!") {
     const int col = i < tokens.size() ? tokens[i].column : end_column;
-    const std::string found = i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
+    const std::string found =
+        i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
     error(line, col,
           "predicate '" + std::string(spec.name) + "' expects " + what + ", found " + found);
     return false;
@@ -227,8 +182,8 @@ bool Parser::argument(const world::PredicateSpec& spec, const std::vector<Token>
     int n = 0;
     if (!parse_int(t.text, n) || n < 0) {
       error(line, t.column,
-            "predicate '" + std::string(spec.name) + "' expects a whole number, found '" +
-                t.text + "'");
+            "predicate '" + std::string(spec.name) + "' expects a whole number, found '" + t.text +
+                "'");
       return false;
     }
     out.call.arg = n;
@@ -264,7 +219,8 @@ std::optional<Literal> Parser::literal(const std::vector<Token>& tokens, std::si
   if (i >= tokens.size() || tokens[i].text == "}" || tokens[i].text == "{" ||
       tokens[i].text == "!") {
     const int col = i < tokens.size() ? tokens[i].column : end_column;
-    const std::string found = i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
+    const std::string found =
+        i < tokens.size() ? "'" + tokens[i].text + "'" : "the end of the line";
     error(line, col, "expected a predicate, found " + found);
     return std::nullopt;
   }
@@ -273,7 +229,8 @@ std::optional<Literal> Parser::literal(const std::vector<Token>& tokens, std::si
   if (!spec) {
     error(line, name.column,
           "unknown predicate '" + name.text + "' (did you mean '" +
-              nearest(lower(name.text), world::predicate_names()) + "'?)");
+              tactics::nearest_name(tactics::to_lower(name.text), world::predicate_names()) +
+              "'?)");
     return std::nullopt;
   }
   lit.call.id = spec->id;
@@ -309,12 +266,12 @@ std::optional<Conjunction> Parser::literals(const std::vector<Token>& tokens, st
 
 void Parser::directive(const std::vector<Token>& tokens, std::string_view text, int line) {
   const Token& head = tokens.front();
-  const std::string kw = upper(head.text);
+  const std::string kw = tactics::to_upper(head.text);
   const int end_column = static_cast<int>(text.size()) + 1;
   if (std::find(kKeywords.begin(), kKeywords.end(), kw) == kKeywords.end()) {
     error(line, head.column,
-          "unknown keyword '" + head.text + "' (did you mean '" + nearest(kw, kKeywords) +
-              "'? tactics go inside a ROLE)");
+          "unknown keyword '" + head.text + "' (did you mean '" +
+              tactics::nearest_name(kw, kKeywords) + "'? tactics go inside a ROLE)");
     return;
   }
   if (kw != "PLAY" && !have_name_) {
@@ -325,8 +282,9 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
   const auto arg_count = [&](std::size_t n) {
     if (tokens.size() == n + 1) return true;
     if (tokens.size() < n + 1) {
-      error(line, end_column, kw + " expects " + std::to_string(n) + " argument(s), found " +
-                                  std::to_string(tokens.size() - 1));
+      error(line, end_column,
+            kw + " expects " + std::to_string(n) + " argument(s), found " +
+                std::to_string(tokens.size() - 1));
     } else {
       error(line, tokens[n + 1].column, "unexpected '" + tokens[n + 1].text + "' after " + kw);
     }
@@ -337,7 +295,8 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
       error(line, head.column, "a play file holds one play: second PLAY");
       return;
     }
-    std::string_view name = text.substr(static_cast<std::size_t>(head.column - 1) + head.text.size());
+    std::string_view name =
+        text.substr(static_cast<std::size_t>(head.column - 1) + head.text.size());
     while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.remove_prefix(1);
     while (!name.empty() && (name.back() == ' ' || name.back() == '\t' || name.back() == '\r'))
       name.remove_suffix(1);
@@ -354,7 +313,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
       error(line, end_column, "DONE expects a result (succeeded, completed, aborted or failed)");
       return;
     }
-    const std::optional<PlayResult> result = play_result_from(lower(tokens[1].text));
+    const std::optional<PlayResult> result = play_result_from(tactics::to_lower(tokens[1].text));
     if (!result) {
       error(line, tokens[1].column,
             "unknown result '" + tokens[1].text +
@@ -384,7 +343,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
             "OROLE expects an opponent role number 0-9, found '" + tokens[1].text + "'");
       return;
     }
-    const std::string c = lower(tokens[2].text);
+    const std::string c = tactics::to_lower(tokens[2].text);
     OpponentCriterion criterion{};
     if (c == "closest_to_ball") {
       criterion = OpponentCriterion::kClosestToBall;
@@ -409,7 +368,8 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
     if (!arg_count(1)) return;
     int n = 0;
     if (!parse_int(tokens[1].text, n) || n < 1 || n > 9) {
-      error(line, tokens[1].column, "ROLE expects a role number 1-9, found '" + tokens[1].text + "'");
+      error(line, tokens[1].column,
+            "ROLE expects a role number 1-9, found '" + tokens[1].text + "'");
       return;
     }
     for (const Role& r : play_.roles) {
@@ -427,7 +387,8 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
 
 PlayParse Parser::finish(int last_line) {
   close_role_if_open(last_line, "the end of the file");
-  if (play_.name.empty() && errors_.empty()) error(0, 0, "no PLAY line (a play file starts with PLAY <name>)");
+  if (play_.name.empty() && errors_.empty())
+    error(0, 0, "no PLAY line (a play file starts with PLAY <name>)");
   if (!play_.name.empty()) {
     if (play_.applicable.empty() && errors_.empty())
       error(0, 0, "play '" + play_.name + "' has no APPLICABLE line");
@@ -443,8 +404,8 @@ PlayParse Parser::finish(int last_line) {
 std::string literal_arg(const Literal& l) {
   const world::PredicateSpec& spec = world::predicate_spec(l.call.id);
   if (spec.arity == 0) return "";
-  if (spec.param == world::ParamKind::kCount) return " " + format_number(l.call.arg);
-  return " " + format_number(l.call.arg * 1000.0);
+  if (spec.param == world::ParamKind::kCount) return " " + tactics::format_number(l.call.arg);
+  return " " + tactics::format_number(l.call.arg * 1000.0);
 }
 
 }  // namespace
@@ -525,8 +486,10 @@ PlayParse load_play(const std::filesystem::path& path) {
 }
 
 std::string to_text(const Literal& literal) {
-  return (literal.negated ? "!" : "") + std::string(world::predicate_spec(literal.call.id).name) +
-         literal_arg(literal);
+  std::string out = literal.negated ? "!" : "";
+  out += world::predicate_spec(literal.call.id).name;
+  out += literal_arg(literal);
+  return out;
 }
 
 std::string to_text(const Play& play) {
@@ -542,7 +505,7 @@ std::string to_text(const Play& play) {
   for (const Conjunction& c : play.applicable) out += "APPLICABLE" + conj(c) + "\n";
   for (const DoneCondition& d : play.done)
     out += std::string("DONE ") + to_string(d.result) + conj(d.when) + "\n";
-  if (play.timeout_s) out += "TIMEOUT " + format_number(*play.timeout_s) + "\n";
+  if (play.timeout_s) out += "TIMEOUT " + tactics::format_number(*play.timeout_s) + "\n";
   if (play.fixed_roles) out += "FIXEDROLES\n";
   if (!play.oroles.empty()) out += "\n";
   for (const OpponentRole& o : play.oroles)

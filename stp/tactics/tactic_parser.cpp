@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "stp/tactics/spelling.h"
 #include "stp/tactics/tactic_spec.h"
 
 namespace stp::tactics {
@@ -125,27 +126,6 @@ std::vector<Token> tokenise(std::string_view line) {
   return out;
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // Reads tokens left to right; every failure is a TacticParseError at the token's column.
 class Reader {
  public:
@@ -240,7 +220,7 @@ std::optional<TacticParseError> read_region(Reader& r, Region& out) {
   if (auto e = r.expect("{", "to open a region")) return e;
   if (r.done()) return r.error("expected R or C after '{', found the end of the line");
   const Token kind = r.take();
-  const std::string k = lower(kind.text);
+  const std::string k = to_lower(kind.text);
   if (k == "r") {
     RectArea rect;
     double width = 0.0;
@@ -280,7 +260,7 @@ std::optional<TacticParseError> read_shoot_mode(Reader& r, std::vector<TacticPar
     return r.error(std::string("expected ") + describe(Kind::kShootMode) +
                    ", found the end of the line");
   const Token t = r.take();
-  const std::string w = lower(t.text);
+  const std::string w = to_lower(t.text);
   if (w == "a" || w == "aim") {
     params.push_back(Keyword{"aim"});
   } else if (w == "n" || w == "noaim") {
@@ -302,7 +282,7 @@ std::optional<TacticParseError> read_mark_mode(Reader& r, std::vector<TacticPara
     return r.error(std::string("expected ") + describe(Kind::kMarkMode) +
                    ", found the end of the line");
   const Token t = r.take();
-  std::string w = lower(t.text);
+  std::string w = to_lower(t.text);
   // Table 8 writes `mark 0 from_shot` where Table 2 lists `shot`: accept a from_ prefix.
   if (w.starts_with("from_")) w = w.substr(5);
   for (const char* m : {"ball", "our_goal", "their_goal", "shot"}) {
@@ -376,26 +356,6 @@ const Signature* find_signature(std::string_view name) {
   return nullptr;
 }
 
-std::string nearest_name(std::string_view name) {
-  std::string_view best;
-  std::size_t best_d = 1000;
-  for (const Signature& s : signatures()) {
-    const std::size_t d = edit_distance(name, s.name);
-    if (d < best_d) {
-      best_d = d;
-      best = s.name;
-    }
-  }
-  return std::string(best);
-}
-
-std::string format_number(double v) {
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
 std::string format_coordinate(const Coordinate& c) {
   std::string out = "{";
   if (c.origin == Coordinate::Origin::kBall) out += "B ";
@@ -439,12 +399,12 @@ TacticParse parse_tactic_line(std::string_view line) {
   if (tokens.empty())
     return {std::nullopt, TacticParseError{1, "expected a tactic, found nothing"}};
   const Token head = tokens.front();
-  const std::string name = lower(head.text);
+  const std::string name = to_lower(head.text);
   const Signature* sig = find_signature(name);
   if (sig == nullptr) {
     return {std::nullopt,
             TacticParseError{head.column, "unknown tactic '" + head.text + "' (did you mean '" +
-                                              nearest_name(name) + "'?)"}};
+                                              nearest_name(name, tactic_names()) + "'?)"}};
   }
   tokens.erase(tokens.begin());
   Reader r(std::move(tokens), end_column);
