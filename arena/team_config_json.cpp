@@ -6,6 +6,8 @@
 #include <string>
 #include <variant>
 
+#include "stp/plays/adaptation_rule.h"
+#include "stp/plays/playbook.h"
 #include "stp/tactics/tactic_spec.h"
 
 namespace arena {
@@ -122,6 +124,46 @@ void check_referee_goalie(JsonReader& reader, const sim::WorldConfig& world,
                             std::string(sim::wire::to_string(colour)) + ")");
 }
 
+// "playbook": a playbook file relative to the file the config is in (the team config file, or
+// the scenario for an inline one). Its first error is reported at the key, with its own file,
+// line and column.
+std::optional<stp::plays::Playbook> read_playbook(JsonReader& reader) {
+  if (!reader.has("playbook")) return std::nullopt;
+  std::string relative;
+  reader.read("playbook", relative);
+  const std::filesystem::path path = std::filesystem::path(reader.file()).parent_path() / relative;
+  const stp::plays::PlaybookParse p = stp::plays::load_playbook(path);
+  if (!p.playbook) {
+    const std::string more =
+        p.errors.size() > 1 ? " (and " + std::to_string(p.errors.size() - 1) + " more)" : "";
+    reader.fail("playbook", p.errors.front().what() + more);
+  }
+  return p.playbook;
+}
+
+// "adaptation": {"rule": "exp3", "gamma": 0.1}: the rule and its own parameters only.
+stp::plays::AdaptationConfig read_adaptation(JsonReader& reader) {
+  stp::plays::AdaptationConfig config;
+  if (!reader.has("adaptation")) return config;
+  JsonReader a = reader.object("adaptation");
+  std::string rule = stp::plays::to_string(config.rule);
+  a.read("rule", rule);
+  const std::optional<stp::plays::RuleKind> kind = stp::plays::rule_kind_from(rule);
+  if (!kind)
+    a.fail("rule", "expected one of " + stp::plays::rule_kind_names() + ", got \"" + rule + "\"");
+  config.rule = *kind;
+  for (std::string_view key : stp::plays::rule_param_keys(*kind)) {
+    if (!a.has(key)) continue;
+    double v = *stp::plays::rule_param(config, key);
+    a.read(key, v);
+    stp::plays::set_rule_param(config, key, v);
+  }
+  a.finish();
+  if (const std::optional<std::string> bad = config.validate())
+    a.fail(bad->substr(0, bad->find(' ')), *bad);
+  return config;
+}
+
 }  // namespace
 
 stp::TeamConfig read_team_config(JsonReader& reader, const sim::WorldConfig& world,
@@ -130,6 +172,8 @@ stp::TeamConfig read_team_config(JsonReader& reader, const sim::WorldConfig& wor
   config.acts = true;
   config.goalie_id = read_goalie(reader, world);
   config.tactics = read_tactics(reader, world, config.goalie_id);
+  config.playbook = read_playbook(reader);
+  config.plays.adaptation = read_adaptation(reader);
   reader.finish();
   if (colour) check_referee_goalie(reader, world, *colour, config.goalie_id);
   return config;
@@ -155,11 +199,18 @@ Json to_json(const stp::TeamConfig& config) {
     tactics[std::to_string(p.robot_id)] = stp::tactics::to_string(p.spec);
   }
   j["tactics"] = std::move(tactics);
+  if (!config.playbook) return j;  // adaptation only matters to a team with plays
+  j["playbook"] = config.playbook->name;
+  Json adaptation = {{"rule", stp::plays::to_string(config.plays.adaptation.rule)}};
+  for (std::string_view key : stp::plays::rule_param_keys(config.plays.adaptation.rule))
+    adaptation[std::string(key)] = *stp::plays::rule_param(config.plays.adaptation, key);
+  j["adaptation"] = std::move(adaptation);
   return j;
 }
 
 bool same_team_config(const stp::TeamConfig& a, const stp::TeamConfig& b) {
-  return a.goalie_id == b.goalie_id && a.tactics == b.tactics && a.acts == b.acts;
+  return a.goalie_id == b.goalie_id && a.tactics == b.tactics && a.acts == b.acts &&
+         a.playbook == b.playbook && a.plays.adaptation == b.plays.adaptation;
 }
 
 }  // namespace arena

@@ -142,7 +142,7 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
             "test.json: key 'teams.blue': cannot open team config file 'busy' (expected \"none\", "
             "\"idle\", a team config file or a team config object)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"yellow": {"file": "a.json"}}})"),
-            "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics)");
+            "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics, playbook, adaptation)");
 }
 
 TEST(ScenarioTest, BadEventsNameTheirKey) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <variant>
 
+#include "stp/plays/adaptation_rule.h"
 #include "stp/tactics/tactic_spec.h"
 
 namespace arena {
@@ -76,9 +77,26 @@ TEST(TeamConfigJsonTest, NullGoalieFreesRobotZeroForAnyTactic) {
 }
 
 TEST(TeamConfigJsonTest, UnknownKeysAreRejectedWithTheKnownOnes) {
-  // "playbook" and "adaptation" come with plays; until then they are unknown like any typo.
-  EXPECT_EQ(error_of(R"({"goalie": 0, "playbook": "x.playbook"})"),
-            "team.json: key 'playbook': unknown key (expected one of: goalie, tactics)");
+  EXPECT_EQ(error_of(R"({"goalie": 0, "playbok": "x.playbook"})"),
+            "team.json: key 'playbok': unknown key (expected one of: goalie, tactics, playbook, "
+            "adaptation)");
+}
+
+TEST(TeamConfigJsonTest, PlaybookAndAdaptationRule) {
+  const std::string book = std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/paper/paper.playbook";
+  const stp::TeamConfig c =
+      read(R"({"playbook": ")" + book + R"(", "adaptation": {"rule": "exp3", "gamma": 0.1}})");
+  ASSERT_TRUE(c.playbook.has_value());
+  EXPECT_EQ(c.playbook->entries.size(), 3u);
+  EXPECT_EQ(c.plays.adaptation.rule, stp::plays::RuleKind::kExp3);
+  EXPECT_EQ(c.plays.adaptation.exp3.gamma, 0.1);
+  EXPECT_EQ(error_of(R"({"adaptation": {"rule": "exp4"}})"),
+            "team.json: key 'adaptation.rule': expected one of " + stp::plays::rule_kind_names() +
+                ", got \"exp4\"");
+  EXPECT_EQ(error_of(R"({"adaptation": {"rule": "exp3", "eta": 1}})").substr(0, 36),
+            "team.json: key 'adaptation.eta': unk");
+  EXPECT_EQ(error_of(R"({"playbook": "missing.playbook"})"),
+            "team.json: key 'playbook': missing.playbook: cannot read the file");
 }
 
 TEST(TeamConfigJsonTest, RobotIdKeysMustBeIdsOfTheMatch) {
