@@ -272,6 +272,44 @@ void MatchLog::write_frame(const sim::World& world, const sim::WorldTruth& truth
   ++frames_;
 }
 
+namespace {
+
+Json transition_rows_json(const stp::skills::TransitionStats& stats) {
+  Json rows = Json::array();
+  for (const stp::skills::TransitionRow& r : stats.rows()) {
+    rows.push_back({{"skill", stp::skills::to_string(r.skill)},
+                    {"cause", stp::skills::to_string(r.cause)},
+                    {"transition", stp::skills::to_string(r.to)},
+                    {"count", r.count},
+                    {"percent", round_for_log(r.percent)}});
+  }
+  return rows;
+}
+
+// Table 11 per robot and summed over the team, with the loops each robot's monitor reported.
+Json skills_json(const TeamSkillSummary& t, sim::wire::TickRate rate) {
+  stp::skills::TransitionStats team;
+  Json robots = Json::array();
+  for (const stp::RobotSkillStats& r : t.robots) {
+    team.merge(r.transitions);
+    Json loops = Json::array();
+    for (const stp::skills::LoopReport& l : r.loops) {
+      loops.push_back({{"kind", stp::skills::to_string(l.kind)},
+                       {"skills", {stp::skills::to_string(l.a), stp::skills::to_string(l.b)}},
+                       {"count", l.count},
+                       {"first_t", round_for_log(rate.seconds(l.first_detected))},
+                       {"last_t", round_for_log(rate.seconds(l.last_detected))}});
+    }
+    robots.push_back({{"id", r.id},
+                      {"transitions", transition_rows_json(r.transitions)},
+                      {"loops", std::move(loops)}});
+  }
+  return {
+      {"team", transition_rows_json(team)}, {"table", team.table()}, {"robots", std::move(robots)}};
+}
+
+}  // namespace
+
 Json to_json(const MatchSummary& s) {
   Json j = Json::object();
   j["format"] = kSummaryFormat;
@@ -295,6 +333,12 @@ Json to_json(const MatchSummary& s) {
       perception[std::string(sim::wire::to_string(r.team))] = to_json(r);
     }
     j["perception"] = std::move(perception);
+  }
+  if (!s.skills.empty()) {
+    Json skills = Json::object();
+    for (const TeamSkillSummary& t : s.skills)
+      skills[std::string(sim::wire::to_string(t.team))] = skills_json(t, s.rate);
+    j["skills"] = std::move(skills);
   }
   j["log"] = "log.jsonl";
   j["log_digest"] = s.log_digest;

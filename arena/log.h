@@ -131,6 +131,11 @@ class MatchLog {
 };
 
 // What summary.json says about one run.
+struct TeamSkillSummary {
+  sim::wire::TeamColour team = sim::wire::TeamColour::kYellow;
+  std::vector<stp::RobotSkillStats> robots;
+};
+
 struct MatchSummary {
   std::string scenario;
   std::string description;
@@ -145,8 +150,10 @@ struct MatchSummary {
   std::string log_digest;
   TeamSetups teams;
   std::vector<PerceptionReport> perception;  // one per perceiving team, yellow first
-  RunProfile profile;                        // wall time by part; never part of the log
-  double wall_time_s = 0.0;                  // the whole run; never part of the log
+  // Skill transition statistics (Table 11) and loops, per robot, for each acting team.
+  std::vector<TeamSkillSummary> skills;
+  RunProfile profile;        // wall time by part; never part of the log
+  double wall_time_s = 0.0;  // the whole run; never part of the log
 
   // Simulated seconds per wall second (0 when no wall time was measured).
   double speed_factor() const;

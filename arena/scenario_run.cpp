@@ -174,6 +174,8 @@ MatchSummary ScenarioRun::finish() {
   RunProfile profile = profile_;
   for (const auto& t : teams_) {
     summary.perception.push_back(t->report());
+    std::vector<stp::RobotSkillStats> skills = t->team().skill_stats();
+    if (!skills.empty()) summary.skills.push_back({t->colour(), std::move(skills)});
     const PerceptionTiming& timing = t->timing();
     profile.setup_s += timing.setup_s;
     profile.render_s += timing.render_s;

@@ -173,5 +173,35 @@ TEST(TacticScenariosTest, AnActingTeamIsDeterministic) {
   EXPECT_NE(run(s, 3).summary.log_digest, run(s, 4).summary.log_digest);
 }
 
+TEST(TacticScenariosTest, SummaryCarriesTable11PerRobotAndTeam) {
+  const ScenarioRun r = run(load("tactic_shoot"), 1);
+  ASSERT_EQ(r.summary.skills.size(), 1u);
+  const TeamSkillSummary& team = r.summary.skills[0];
+  EXPECT_EQ(team.team, sim::wire::TeamColour::kYellow);
+  const stp::RobotSkillStats* shooter = nullptr;
+  for (const stp::RobotSkillStats& s : team.robots)
+    if (s.id == 1) shooter = &s;
+  ASSERT_NE(shooter, nullptr);
+  // The shooter went to the ball and kicked: GotoBall -> Kick was counted with its cause.
+  std::int64_t to_kick = 0;
+  for (const stp::skills::TransitionRow& row : shooter->transitions.rows())
+    if (row.skill == stp::skills::Skill::kGotoBall && row.to == stp::skills::Skill::kKick)
+      to_kick += row.count;
+  EXPECT_GE(to_kick, 1);
+  const Json j = to_json(r.summary);
+  const Json& rows = j.at("skills").at("yellow").at("team");
+  std::int64_t total = 0;
+  for (const Json& row : rows) total += row.at("count").get<std::int64_t>();
+  EXPECT_EQ(
+      total, shooter->transitions.total() + [&] {
+        std::int64_t others = 0;
+        for (const stp::RobotSkillStats& s : team.robots)
+          if (s.id != 1) others += s.transitions.total();
+        return others;
+      }());
+  EXPECT_NE(j.at("skills").at("yellow").at("table").get<std::string>().find("GotoBall"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace arena
