@@ -10,6 +10,7 @@ add_library(arena STATIC
   bandit.cpp
   playbook_cli.cpp
   log.cpp
+  play_log.cpp
   png_writer.cpp
   team_config_json.cpp
   team_setup.cpp
@@ -17,6 +18,9 @@ add_library(arena STATIC
   perception_report.cpp
   perceiving_team.cpp
   scenario_run.cpp
+  formation.cpp
+  match.cpp
+  match_report.cpp
   overlay.cpp
   team_view.cpp
   field_svg.cpp

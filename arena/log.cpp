@@ -196,6 +196,7 @@ Json to_json(const TeamBelief& b) {
     j["robots"] = Json::array();
     for (const stp::RobotReport& r : b.robots) j["robots"].push_back(to_json(r));
   }
+  if (b.plays) j["plays"] = to_json(*b.plays);
   return j;
 }
 
@@ -339,6 +340,12 @@ Json to_json(const MatchSummary& s) {
     for (const TeamSkillSummary& t : s.skills)
       skills[std::string(sim::wire::to_string(t.team))] = skills_json(t, s.rate);
     j["skills"] = std::move(skills);
+  }
+  if (!s.plays.empty()) {
+    Json plays = Json::object();
+    for (const TeamPlaySummary& t : s.plays)
+      plays[std::string(sim::wire::to_string(t.team))] = to_json(t);
+    j["plays"] = std::move(plays);
   }
   j["log"] = "log.jsonl";
   j["log_digest"] = s.log_digest;

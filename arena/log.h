@@ -24,6 +24,7 @@
 #include "arena/json_reader.h"
 #include "arena/perception_config.h"
 #include "arena/perception_report.h"
+#include "arena/play_log.h"
 #include "arena/profile.h"
 #include "arena/sha256.h"
 #include "arena/team_setup.h"
@@ -41,9 +42,12 @@ inline constexpr std::string_view kLogFormat = "stp-arena-log";
 // Version 3 (issue 4): a team's value in "teams" (header and summary) may be its team config
 // object; an acting team's entry in a frame line gains "robots" (tactic, skill, debug targets,
 // path and packet of each robot).
-inline constexpr int kLogVersion = 3;
+// Version 4 (issue 5): a team with a playbook gains "plays" in frame lines (the running play,
+// the plays started and ended, late credits, weights); the summary gains "plays" (the play
+// records and Tables 9 and 10 per team). Scenarios may start as a match.
+inline constexpr int kLogVersion = 4;
 inline constexpr std::string_view kSummaryFormat = "stp-arena-summary";
-inline constexpr int kSummaryVersion = 3;
+inline constexpr int kSummaryVersion = 4;
 
 // Where the lines of a log go.
 class LogSink {
@@ -95,6 +99,7 @@ struct TeamBelief {
   stp::tracking::TrackedWorld belief;
   stp::vision::VisionCounts counts;
   std::vector<stp::RobotReport> robots;
+  std::optional<PlayLine> plays;  // a team with a playbook
 };
 
 class MatchLog {
@@ -152,6 +157,8 @@ struct MatchSummary {
   std::vector<PerceptionReport> perception;  // one per perceiving team, yellow first
   // Skill transition statistics (Table 11) and loops, per robot, for each acting team.
   std::vector<TeamSkillSummary> skills;
+  // Play records and Tables 9 and 10, for each team with a playbook.
+  std::vector<TeamPlaySummary> plays;
   RunProfile profile;        // wall time by part; never part of the log
   double wall_time_s = 0.0;  // the whole run; never part of the log
 

@@ -123,10 +123,52 @@ std::vector<sim::wire::RadioPacket> PerceivingTeam::deliver(InFlight& in_flight,
 
 TeamBelief PerceivingTeam::observe(const sim::WorldTruth& truth, sim::wire::Time now) {
   Stopwatch watch;
-  TeamBelief b{colour_, team_.belief(now), counts_, team_.report().robots};
+  TeamBelief b{colour_, team_.belief(now), counts_, team_.report().robots, play_line()};
   timing_.tracking_s += watch.lap_s();
   scorer_.add_frame_line(truth, b.belief);
   return b;
+}
+
+// Each history record is told once as started, once as ended and once as late-credited; records
+// only grow at the end and end in order, so counters suffice.
+std::optional<PlayLine> PerceivingTeam::play_line() {
+  const stp::plays::PlayEngine* engine = team_.plays();
+  if (engine == nullptr) return std::nullopt;
+  const std::vector<stp::plays::PlayRecord>& history = engine->history();
+  PlayLine line;
+  line.running = team_.report().play;
+  if (line.running && line.running->name.empty()) line.running.reset();
+  for (; plays_started_logged_ < history.size(); ++plays_started_logged_)
+    line.started.push_back(history[plays_started_logged_]);
+  for (; plays_ended_logged_ < history.size() && history[plays_ended_logged_].end_s;
+       ++plays_ended_logged_)
+    line.ended.push_back(history[plays_ended_logged_]);
+  late_logged_.resize(history.size(), false);
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    if (!history[i].late_result || late_logged_[i]) continue;
+    late_logged_[i] = true;
+    line.late_credits.push_back(history[i]);
+  }
+  if (!line.started.empty() || !line.ended.empty() || !line.late_credits.empty())
+    line.weights = engine->weights();
+  return line;
+}
+
+void PerceivingTeam::snapshot_half_time() {
+  if (const stp::plays::PlayEngine* engine = team_.plays()) half_time_usage_ = engine->usage();
+}
+
+std::optional<TeamPlaySummary> PerceivingTeam::play_summary() const {
+  const stp::plays::PlayEngine* engine = team_.plays();
+  if (engine == nullptr) return std::nullopt;
+  TeamPlaySummary s;
+  s.team = colour_;
+  s.rule = stp::plays::to_string(team_.config().plays.adaptation.rule);
+  s.history = engine->history();
+  s.half_time = half_time_usage_;
+  s.end = engine->usage();
+  s.diagnostics = engine->diagnostics();
+  return s;
 }
 
 PerceptionReport PerceivingTeam::report() const {

@@ -68,6 +68,10 @@ class PerceivingTeam {
   }
 
   const stp::Team& team() const { return team_; }
+  // Keeps the play usage now as the half-time Tables 9 and 10 (a team with a playbook).
+  void snapshot_half_time();
+  // The team's plays over the run so far, for a team with a playbook.
+  std::optional<TeamPlaySummary> play_summary() const;
   // The team's pixel camera (nothing in the detections mode).
   sim::Camera* camera() { return camera_ ? &*camera_ : nullptr; }
   // The report so far, with the calibration check and the timing filled in.
@@ -82,6 +86,7 @@ class PerceivingTeam {
     sim::wire::DetectionFrame detections;  // the detections mode
   };
   std::vector<sim::wire::RadioPacket> deliver(InFlight& in_flight, sim::wire::Time now);
+  std::optional<PlayLine> play_line();
   sim::wire::CameraFrame spare_frame();
 
   sim::wire::TeamColour colour_;
@@ -96,6 +101,11 @@ class PerceivingTeam {
   stp::vision::VisionCounts counts_;
   PerceptionScorer scorer_;
   PerceptionTiming timing_;
+  // What the play lines have told of the engine's history so far.
+  std::size_t plays_started_logged_ = 0;
+  std::size_t plays_ended_logged_ = 0;
+  std::vector<bool> late_logged_;  // by history index
+  std::optional<std::vector<stp::plays::PlayUsage>> half_time_usage_;
 };
 
 }  // namespace arena

@@ -223,6 +223,13 @@ Scenario read_scenario(JsonReader& root) {
     root.fail("duration_s", "must be in (0, " + format_number(kMaxDurationS) + "], got " +
                                 format_number(s.duration_s));
   }
+  std::string start = "running";
+  root.read("start", start);
+  if (start == "match") {
+    s.start = ScenarioStart::kMatch;
+  } else if (start != "running") {
+    root.fail("start", "expected \"running\" or \"match\", got \"" + start + "\"");
+  }
   JsonReader config = root.object("config");
   read_perception(config, s.perception);  // first: from_json rejects keys not yet read
   from_json(config, s.config);

@@ -17,7 +17,9 @@
 //
 // Running: robots and ball are placed, then the game runs as after a force start (and the teams
 // are given that 's'), unless an event at t = 0 is a referee command, in which case that command
-// sets the game state. Event times are seconds rounded to ticks; the events of a tick are
+// sets the game state, or "start" is "match": the referee then runs a whole match from its first
+// kickoff ('1'), and the run ends at the first frame after the match's end ('H') or at
+// duration_s. Event times are seconds rounded to ticks; the events of a tick are
 // applied in file order before the frame line of that tick is written and before the physics
 // step that follows. A robot command is a radio packet sent through the team's radio (latency
 // and loss apply), re-sent every control period (one camera period) until that robot's next
@@ -80,13 +82,19 @@ struct ScenarioEvent {
   std::variant<RobotCommand, RefereeInjection, BallPlacement> action;
 };
 
+// How the game begins: running as after a force start (the default), or with the referee's whole
+// match procedure ('1', the first-half kickoff, halves, the end), the run then ending with the
+// match or at duration_s, whichever comes first.
+enum class ScenarioStart { kRunning, kMatch };
+
 struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 1;
   double duration_s = 0.0;
-  sim::WorldConfig config;      // "config" but for its "perception" key
-  PerceptionConfig perception;  // "config.perception"
+  ScenarioStart start = ScenarioStart::kRunning;  // "start": "running" or "match"
+  sim::WorldConfig config;                        // "config" but for its "perception" key
+  PerceptionConfig perception;                    // "config.perception"
   BallStart ball;
   std::vector<RobotStart> robots;
   ScenarioTeams teams;

@@ -14,7 +14,11 @@ using sim::wire::TeamColour;
 void place_everything(const Scenario& s, sim::World& world, const EventSchedule& schedule) {
   for (const RobotStart& r : s.robots) world.place_robot(r.team, r.id, r.pos_m, r.theta_rad);
   world.place_ball(s.ball.pos_m, s.ball.vel_mps);
-  if (!schedule.referee_at_start()) world.start_running();
+  if (s.start == ScenarioStart::kMatch) {
+    world.start_match();
+  } else if (!schedule.referee_at_start()) {
+    world.start_running();
+  }
 }
 
 TeamSetups setups_of(const ScenarioTeams& teams) {
@@ -92,7 +96,7 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
   // A scenario that starts running starts as after a force start: the teams are told so, or an
   // acting team would wait for a RefBox character that never comes (its game state starts
   // halted, game_state.h). With no team nothing is delivered and the log is as before.
-  if (!schedule_.referee_at_start() && !teams_.empty()) {
+  if (s.start == ScenarioStart::kRunning && !schedule_.referee_at_start() && !teams_.empty()) {
     for (auto& t : teams_) t->on_referee(sim::wire::RefereeCommand::kForceStart);
     log_.add_delivered(sim::wire::RefereeCommand::kForceStart);
   }
@@ -151,8 +155,27 @@ void ScenarioRun::step() {
   profile_.physics_s += watch.lap_s();
   log_.add_tick(events);
   for (auto& t : teams_) {
-    for (sim::wire::RefereeCommand c : events.referee) t->on_referee(c);
+    for (sim::wire::RefereeCommand c : events.referee) {
+      t->on_referee(c);
+      // Tables 9 and 10 at half time: the team's usage when it hears the break begin.
+      if (c == sim::wire::RefereeCommand::kHalfTime) t->snapshot_half_time();
+    }
   }
+  for (sim::wire::RefereeCommand c : events.referee) {
+    if (c == sim::wire::RefereeCommand::kHalt &&
+        world_.referee().phase() == sim::GamePhase::kEnded && !end_heard_)
+      end_heard_ = world_.now();
+  }
+}
+
+bool ScenarioRun::at_end() const {
+  const sim::wire::Time now = world_.now();
+  if (now.tick >= end_tick_) return true;
+  // A match ends once every team has heard the end ('H') and acted on a frame after it, so that
+  // the teams' last plays are closed in the log (play_engine.h: the end is a break).
+  return scenario_.start == ScenarioStart::kMatch && now.tick % period_ == 0 && end_heard_ &&
+         now.tick >=
+             end_heard_->tick + period_ + world_.rate().ticks(scenario_.config.camera.latency_s);
 }
 
 MatchSummary ScenarioRun::finish() {
@@ -160,7 +183,7 @@ MatchSummary ScenarioRun::finish() {
   summary.scenario = scenario_.name;
   summary.description = scenario_.description;
   summary.seed = seed_;
-  summary.duration_s = scenario_.duration_s;
+  summary.duration_s = world_.rate().seconds(world_.now().tick);
   summary.rate = world_.rate();
   summary.ticks = world_.now().tick;
   summary.frames = log_.frames();
@@ -176,6 +199,9 @@ MatchSummary ScenarioRun::finish() {
     summary.perception.push_back(t->report());
     std::vector<stp::RobotSkillStats> skills = t->team().skill_stats();
     if (!skills.empty()) summary.skills.push_back({t->colour(), std::move(skills)});
+    if (std::optional<TeamPlaySummary> plays = t->play_summary()) {
+      summary.plays.push_back(std::move(*plays));
+    }
     const PerceptionTiming& timing = t->timing();
     profile.setup_s += timing.setup_s;
     profile.render_s += timing.render_s;

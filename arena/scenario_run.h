@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "arena/log.h"
@@ -87,7 +88,9 @@ class ScenarioRun {
   // Steps 1 to 5 above for the current tick.
   void handle_tick();
   // The current tick is the last one (that of the last frame line).
-  bool at_end() const { return world_.now().tick >= end_tick_; }
+  // The current tick is the last one: that of the last frame line (duration_s), or, for a
+  // scenario that starts as a match, the first camera tick after the match ended.
+  bool at_end() const;
   // One physics tick; RefBox characters go to the teams.
   void step();
   // The summary, with the log digest and the perception reports; call once, at the end.
@@ -112,6 +115,7 @@ class ScenarioRun {
   MatchLog log_;
   std::vector<std::unique_ptr<PerceivingTeam>> teams_;  // yellow first
   RunProfile profile_;
+  std::optional<sim::wire::Time> end_heard_;  // when the teams were told the match ended
 };
 
 }  // namespace arena

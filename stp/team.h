@@ -132,6 +132,7 @@ class Team {
        sim::wire::RandomStream decisions);
 
   sim::wire::TeamColour colour() const { return colour_; }
+  const TeamConfig& config() const { return config_; }
   // Game setup: the empty field seen by the team's camera; the vision uses the calibrated model
   // from then on (the setup guess until then).
   const CalibrationReport& on_setup_frame(const sim::wire::CameraFrame& frame);

@@ -7,6 +7,13 @@
 // for each perceiving team a line of its perception error report (issue 3, section 4), and the
 // speed of the run with the wall time of its parts.
 //
+//   arena match --yellow TEAM.json --blue TEAM.json [--config MATCH.json] [--seed N]
+//               [--half-s SECONDS] [--out DIR]
+//
+// plays a whole match (arena/match.h) and writes DIR/log.jsonl and DIR/summary.json (default DIR:
+// runs/matches/<yellow>-vs-<blue>-seed<N>), then prints the one-screen result
+// (arena/match_report.h).
+//
 //   arena frame FILE.json --t SECONDS --team yellow|blue --out FILE.png [--overlay] [--seed N]
 //
 // runs the scenario up to t and writes what that team's camera sees then as a PNG, with the
@@ -38,10 +45,12 @@
 #include <string>
 
 #include "arena/bandit.h"
-#include "arena/playbook_cli.h"
 #include "arena/config_json.h"
 #include "arena/field_svg.h"
 #include "arena/log_frame.h"
+#include "arena/match.h"
+#include "arena/match_report.h"
+#include "arena/playbook_cli.h"
 #include "arena/png_writer.h"
 #include "arena/scenario.h"
 #include "arena/team_view.h"
@@ -54,6 +63,15 @@ constexpr int kExitInternal = 1;
 struct ScenarioOptions {
   std::string file;
   std::optional<std::uint64_t> seed;  // default: the scenario's own seed
+  std::string out;
+};
+
+struct MatchOptions {
+  std::string yellow;
+  std::string blue;
+  std::string config;  // empty: the default match config
+  std::optional<std::uint64_t> seed;
+  std::optional<double> half_s;
   std::string out;
 };
 
@@ -187,6 +205,38 @@ int run_scenario_command(const ScenarioOptions& options) {
   return 0;
 }
 
+int run_match_command(const MatchOptions& options) {
+  std::optional<std::filesystem::path> config_path;
+  if (!options.config.empty()) config_path = options.config;
+  arena::Result<arena::MatchConfig> config = arena::load_match_config(config_path);
+  if (!config.ok()) return bad_input(config.error().what());
+  if (options.half_s) {
+    if (!std::isfinite(*options.half_s)) return bad_input("--half-s: expected a number of seconds");
+    config = arena::with_half_duration(config.value(), *options.half_s);
+    if (!config.ok()) return bad_input(config.error().what());
+  }
+  arena::MatchSetup setup;
+  setup.config = config.value();
+  const arena::Result<arena::MatchTeam> yellow =
+      arena::load_match_team(options.yellow, setup.config, sim::wire::TeamColour::kYellow);
+  if (!yellow.ok()) return bad_input(std::string("--yellow: ") + yellow.error().what());
+  const arena::Result<arena::MatchTeam> blue =
+      arena::load_match_team(options.blue, setup.config, sim::wire::TeamColour::kBlue);
+  if (!blue.ok()) return bad_input(std::string("--blue: ") + blue.error().what());
+  setup.yellow = yellow.value();
+  setup.blue = blue.value();
+  const std::uint64_t seed = options.seed.value_or(1);
+  const std::filesystem::path out_dir =
+      options.out.empty()
+          ? std::filesystem::path("runs") / "matches" /
+                (setup.yellow.name + "-vs-" + setup.blue.name + "-seed" + std::to_string(seed))
+          : std::filesystem::path(options.out);
+  const arena::Result<arena::MatchSummary> run = arena::run_match_to_dir(setup, seed, out_dir);
+  if (!run.ok()) return bad_input(run.error().what());
+  std::cout << arena::match_result_text(setup, run.value(), out_dir);
+  return 0;
+}
+
 int run_frame_command(const FrameOptions& options) {
   const auto team = arena::team_colour_from_string(options.team);
   if (!team) return bad_input("--team: expected yellow or blue, got '" + options.team + "'");
@@ -272,6 +322,26 @@ int run(int argc, char** argv) {
   scenario->add_option("--out", options.out,
                        "Output folder (default: runs/scenarios/<scenario name>)");
 
+  MatchOptions match_options;
+  std::string match_seed_text;
+  double half_s = 0.0;
+  CLI::App* match =
+      app.add_subcommand("match",
+                         "Play a whole match between two team configs; writes DIR/log.jsonl and "
+                         "DIR/summary.json.");
+  match->add_option("--yellow", match_options.yellow, "Team config JSON of the yellow team")
+      ->required();
+  match->add_option("--blue", match_options.blue, "Team config JSON of the blue team")->required();
+  match->add_option("--config", match_options.config,
+                    "Match config JSON (a scenario's \"config\" object; default: the defaults)");
+  CLI::Option* match_seed =
+      match->add_option("--seed", match_seed_text, "Match seed, 0 to 2^64-1 (default 1)");
+  CLI::Option* half = match->add_option("--half-s", half_s,
+                                        "Length of each half in seconds (default: the "
+                                        "config's referee.half_duration_s, 600)");
+  match->add_option("--out", match_options.out,
+                    "Output folder (default: runs/matches/<yellow>-vs-<blue>-seed<N>)");
+
   FrameOptions frame_options;
   std::string frame_seed_text;
   CLI::App* frame = app.add_subcommand(
@@ -302,8 +372,9 @@ int run(int argc, char** argv) {
                      "Rule parameters as key=value,... (exp3: gamma; rwm: beta; cmdragons: "
                      "success_factor, completion_factor, min_weight, max_weight); exp3's gamma "
                      "and rwm's beta are tuned to K and T when not given");
-  bandit->add_option("--arms", bandit_flags.arms,
-                     "Bernoulli arm probabilities, comma-separated (0.2,0.5,0.8)")
+  bandit
+      ->add_option("--arms", bandit_flags.arms,
+                   "Bernoulli arm probabilities, comma-separated (0.2,0.5,0.8)")
       ->required();
   bandit->add_option("--adversarial", bandit_flags.adversarial,
                      "Schedule of the arms' means: stationary (default) or switch:N (the means "
@@ -336,6 +407,11 @@ int run(int argc, char** argv) {
     if (!read_seed(seed, seed_text, options.seed)) return kExitBadInput;
     return run_scenario_command(options);
   }
+  if (match->parsed()) {
+    if (!read_seed(match_seed, match_seed_text, match_options.seed)) return kExitBadInput;
+    if (half->count() > 0) match_options.half_s = half_s;
+    return run_match_command(match_options);
+  }
   if (frame->parsed()) {
     if (!read_seed(frame_seed, frame_seed_text, frame_options.seed)) return kExitBadInput;
     return run_frame_command(frame_options);
@@ -343,7 +419,8 @@ int run(int argc, char** argv) {
   if (render->parsed()) return run_render_command(render_options);
   if (bandit->parsed()) return run_bandit_command(bandit_flags, bandit_json);
   if (check->parsed()) {
-    return print_playbook_result(arena::check_playbook_files({check_files.begin(), check_files.end()}));
+    return print_playbook_result(
+        arena::check_playbook_files({check_files.begin(), check_files.end()}));
   }
   if (show->parsed()) return print_playbook_result(arena::show_playbook_file(show_file));
   return kExitBadInput;

@@ -25,6 +25,8 @@ const char* to_string(PlayEndCause c) {
       return "free_kick_for";
     case PlayEndCause::kFreeKickAgainst:
       return "free_kick_against";
+    case PlayEndCause::kBreak:
+      return "break";
   }
   return "done";
 }
@@ -51,6 +53,10 @@ PlayEndCause cause_of(EndCause c) {
   return PlayEndCause::kDone;
 }
 
+bool in_break(const world::GameState& g) {
+  return g.run == world::RunState::kHalted || g.half_time || g.timeout;
+}
+
 bool is_goal_or_penalty(PlayEndCause c) {
   return c == PlayEndCause::kGoalFor || c == PlayEndCause::kGoalAgainst ||
          c == PlayEndCause::kPenaltyFor || c == PlayEndCause::kPenaltyAgainst;
@@ -72,9 +78,9 @@ std::optional<std::pair<PlayResult, PlayEndCause>> PlayEngine::referee_outcome(
   if (!last) return std::nullopt;
   if (g.our_goals > last->our_goals) return {{PlayResult::kSucceeded, PlayEndCause::kGoalFor}};
   if (g.their_goals > last->their_goals) return {{PlayResult::kFailed, PlayEndCause::kGoalAgainst}};
-  const bool new_restart = g.restart_pending() && (!last->restart_pending() ||
-                                                   last->restart != g.restart ||
-                                                   last->restart_ours != g.restart_ours);
+  const bool new_restart =
+      g.restart_pending() && (!last->restart_pending() || last->restart != g.restart ||
+                              last->restart_ours != g.restart_ours);
   if (!new_restart) return std::nullopt;
   switch (g.restart) {
     case world::Restart::kPenalty:
@@ -126,8 +132,15 @@ bool PlayEngine::start(const world::Belief& belief, world::Predicates& predicate
   const std::optional<PlaySelection> pick = rule_.select(ok, decisions);
   if (!pick) return false;
   running_.emplace(playbook_.entries[pick->play].play, belief, config_.executor);
-  history_.push_back({pick->play, playbook_.entries[pick->play].play.name, belief.time_s(),
-                      pick->probability, {}, {}, {}, false, {}});
+  history_.push_back({pick->play,
+                      playbook_.entries[pick->play].play.name,
+                      belief.time_s(),
+                      pick->probability,
+                      {},
+                      {},
+                      {},
+                      false,
+                      {}});
   ++selections_[pick->play];
   return true;
 }
@@ -144,6 +157,16 @@ EngineFrame PlayEngine::step(const world::Belief& belief, world::Predicates& pre
       finish(award->first, award->second, now);
       out.ended = history_.size() - 1;
     }
+  }
+  if (in_break(belief.game)) {
+    if (running_) {
+      history_.back().end_s = now;
+      history_.back().result = PlayResult::kAborted;
+      history_.back().cause = PlayEndCause::kBreak;
+      running_.reset();
+      out.ended = history_.size() - 1;
+    }
+    return out;
   }
   if (!running_) {
     if (start(belief, predicates, decisions)) {

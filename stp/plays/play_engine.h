@@ -14,6 +14,9 @@
 //     and penalties, which take a shot's flight or a foul's call to happen) after the previous
 //     play ended, while the current play has not yet run `min_run_s`, is credited to that
 //     previous play instead (a shot completed by one play and scored just after it).
+// A break in the game (halted, half time, a timeout, the end) ends the running play without a
+// result anyone is credited with (it is recorded `aborted` with cause `break`, uncredited), and no
+// play runs until the game resumes: nobody's plan survives a change of ends.
 // Every play start and end is recorded (name, times, result, cause, whether and to whom it was
 // credited, the selection probability) for the log and the summary; selection counts and the
 // weights give the paper's Tables 9 and 10.
@@ -58,6 +61,7 @@ enum class PlayEndCause {
   kPenaltyAgainst,
   kFreeKickFor,
   kFreeKickAgainst,
+  kBreak,  // halt, half time, a timeout or the match's end: no result, never credited
 };
 const char* to_string(PlayEndCause c);
 

@@ -41,8 +41,11 @@ constexpr std::string_view kGoldenScenario = R"({
 // "version" (2 -> 3); with that one digit put back, the log hashes to the version 2 digest
 // d2a1e0c4f1548e8af782e30ae8c416c0f8eb488b5c78b00f82455144b22d9d97, so the frame lines (teams
 // "none": no robot records) are byte for byte those of version 2.
+//
+// Updated for log format version 4 (issue 5, plays): again only the header's "version" changed
+// (3 -> 4); with it put back the log hashes to the version 3 digest a8ca801f...5d40.
 constexpr std::string_view kGoldenDigest =
-    "a8ca801f9839497c8b453651627c96243667c393633b81afe797471ff7115d40";
+    "299787ad10eb347972cd06f9f132ae54105d998fd11a30fafc60d1a615cb3029";
 
 TEST(GoldenDigestTest, FixedScenarioGivesTheCommittedDigest) {
   const Result<Scenario> s = parse_scenario(kGoldenScenario, "golden.json");

@@ -65,7 +65,7 @@ TEST(MatchLogTest, HeaderCarriesFormatSeedAndResolvedConfig) {
   const Json header = Json::parse(r.text.substr(0, r.text.find('\n')));
   EXPECT_EQ(header.at("type"), "header");
   EXPECT_EQ(header.at("format"), "stp-arena-log");
-  EXPECT_EQ(header.at("version"), 3);
+  EXPECT_EQ(header.at("version"), kLogVersion);
   EXPECT_EQ(header.at("seed"), 77);
   EXPECT_EQ(header.at("scenario"), "lossy");
   EXPECT_EQ(header.at("teams"), Json({{"yellow", "none"}, {"blue", "none"}}));

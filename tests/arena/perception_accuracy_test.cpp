@@ -131,7 +131,7 @@ TEST_F(PerceptionAccuracyTest, FrameLinesCarryEachTeamsBeliefAndVisionCounts) {
 
 TEST_F(PerceptionAccuracyTest, SummaryCarriesTheReportAndProfile) {
   const Json j = to_json(run_->summary);
-  EXPECT_EQ(j.at("version"), 3);
+  EXPECT_EQ(j.at("version"), kSummaryVersion);
   EXPECT_EQ(j.at("teams"), Json({{"yellow", "idle"}, {"blue", "idle"}}));
   const Json& yellow = j.at("perception").at("yellow");
   EXPECT_EQ(yellow.at("mode"), "pixels");

@@ -110,12 +110,21 @@ TEST(ScenarioTest, DefaultsForOptionalKeys) {
   EXPECT_EQ(s.teams.blue.kind, TeamSetup::Kind::kNone);
 }
 
+TEST(ScenarioTest, StartIsRunningOrMatch) {
+  const Result<Scenario> match =
+      parse_scenario(R"({"name": "m", "duration_s": 1, "start": "match"})", "m.json");
+  ASSERT_TRUE(match.ok()) << match.error().what();
+  EXPECT_EQ(match.value().start, ScenarioStart::kMatch);
+  EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "start": "kickoff"})"),
+            "test.json: key 'start': expected \"running\" or \"match\", got \"kickoff\"");
+}
+
 TEST(ScenarioTest, BadInputNamesFileAndKey) {
   EXPECT_EQ(error_of(R"({"name": "x"})"),
             "test.json: key 'duration_s': missing (this key is required)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "robts": []})"),
             "test.json: key 'robts': unknown key (expected one of: name, description, seed, "
-            "duration_s, config, ball, robots, teams, events)");
+            "duration_s, start, config, ball, robots, teams, events)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": [1]})"),
             "test.json: key 'duration_s': expected a number, got array");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "config": {"radio": {"loss_rate": 2}}})"),
@@ -142,7 +151,8 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
             "test.json: key 'teams.blue': cannot open team config file 'busy' (expected \"none\", "
             "\"idle\", a team config file or a team config object)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"yellow": {"file": "a.json"}}})"),
-            "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics, playbook, adaptation)");
+            "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics, "
+            "playbook, adaptation)");
 }
 
 TEST(ScenarioTest, BadEventsNameTheirKey) {

@@ -129,6 +129,25 @@ TEST_F(PlayEngineTest, AFreeKickAgainstOutsideTheBlameWindowBlamesNobodyEarlier)
   EXPECT_FALSE(h[0].late_result.has_value());
 }
 
+TEST_F(PlayEngineTest, HalfTimeEndsThePlayUncreditedAndNoPlayRunsUntilTheGameResumes) {
+  run(3.0, 0.6);
+  belief_.game.run = world::RunState::kHalted;
+  belief_.game.half_time = true;
+  const EngineFrame during = run(1.0, 0.6);
+  const auto& h = engine_.history();
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(h[0].cause, PlayEndCause::kBreak);
+  EXPECT_FALSE(h[0].credited);
+  EXPECT_TRUE(during.tasks.empty());
+  EXPECT_NEAR(engine_.weights()[0], 1.0, 1e-12);  // no result reached the rule
+  belief_.game.run = world::RunState::kRunning;
+  belief_.game.half_time = false;
+  belief_.game.half = 2;
+  run(0.5, 0.6);
+  ASSERT_EQ(engine_.history().size(), 2u);
+  EXPECT_FALSE(engine_.history()[1].end_s.has_value());
+}
+
 TEST_F(PlayEngineTest, UsageCountsSelections) {
   run(2.0, 0.6);
   run(2.0, -0.6);

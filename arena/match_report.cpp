@@ -1,0 +1,97 @@
+// The one-screen match result (match_report.h).
+#include "arena/match_report.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+
+namespace arena {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+std::string goals_line(const MatchSummary& s) {
+  std::string line;
+  for (const sim::RefereeEvent& e : s.referee_events) {
+    if (e.kind != "goal" || !e.team) continue;
+    if (!line.empty()) line += ", ";
+    line += fixed(s.rate.seconds(e.time), 1) + " s " + std::string(sim::wire::to_string(*e.team));
+  }
+  return line.empty() ? "none" : line;
+}
+
+// "31 plays: 4 succeeded, 12 completed, 13 aborted, 2 failed, 0 running"
+std::string results_line(const TeamPlaySummary& p) {
+  std::array<int, 4> counts{};
+  int open = 0;
+  for (const stp::plays::PlayRecord& r : p.history) {
+    if (r.result) {
+      ++counts[static_cast<std::size_t>(*r.result)];
+    } else {
+      ++open;
+    }
+  }
+  std::string line = std::to_string(p.history.size()) + " plays (" + p.rule + " weights): ";
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    line += std::to_string(counts[i]) + " " +
+            stp::plays::to_string(static_cast<stp::plays::PlayResult>(i)) + ", ";
+  }
+  return line + std::to_string(open) + " unfinished";
+}
+
+// The most selected plays, most first (ties by playbook order), up to `n`.
+std::string most_selected(const TeamPlaySummary& p, std::size_t n) {
+  std::vector<stp::plays::PlayUsage> rows = p.end;
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const auto& a, const auto& b) { return a.selections > b.selections; });
+  std::string line;
+  for (std::size_t i = 0; i < rows.size() && i < n && rows[i].selections > 0; ++i) {
+    if (!line.empty()) line += ", ";
+    line += rows[i].name + " " + std::to_string(rows[i].selections) + " (w " +
+            fixed(rows[i].weight, 2) + ")";
+  }
+  return line.empty() ? "none selected" : line;
+}
+
+const MatchTeam& team_of(const MatchSetup& setup, sim::wire::TeamColour c) {
+  return c == sim::wire::TeamColour::kYellow ? setup.yellow : setup.blue;
+}
+
+}  // namespace
+
+std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
+                              const std::filesystem::path& out_dir) {
+  std::string out;
+  out += "match     " + setup.yellow.name + " (yellow) vs " + setup.blue.name + " (blue), seed " +
+         std::to_string(s.seed) + ", two halves of " +
+         fixed(setup.config.world.referee.half_duration_s, 0) + " s\n";
+  out += "score     yellow " + std::to_string(s.score.yellow) + " : " +
+         std::to_string(s.score.blue) + " blue\n";
+  out += "goals     " + goals_line(s) + "\n";
+  for (const TeamPlaySummary& p : s.plays) {
+    const std::string colour(sim::wire::to_string(p.team));
+    out +=
+        "plays     " + colour + " " + team_of(setup, p.team).name + ": " + results_line(p) + "\n";
+    out += "          most selected: " + most_selected(p, 4) + "\n";
+  }
+  for (const PerceptionReport& r : s.perception) {
+    out += "seeing    " + std::string(sim::wire::to_string(r.team)) + " ball " +
+           fixed(r.ball_seen_m.rms() * 1000, 1) + " mm RMS while seen (" +
+           fixed(r.ball_seen_fraction() * 100, 1) + " % of frames), own robots " +
+           fixed(r.own_position_m.rms() * 1000, 1) + " mm, opponents " +
+           fixed(r.opponent_position_m.rms() * 1000, 1) + " mm\n";
+  }
+  out += "time      " + fixed(s.rate.seconds(s.ticks), 1) + " s simulated in " +
+         fixed(s.wall_time_s, 1) + " s wall: " + fixed(s.speed_factor(), 2) + "x real time\n";
+  out += "digest    " + s.log_digest + "\n";
+  out += "out       " + out_dir.string() +
+         " (log.jsonl; summary.json with Tables 9 and 10 under \"plays\")\n";
+  return out;
+}
+
+}  // namespace arena
