@@ -39,6 +39,14 @@ tactics::TacticSpec parse_fixed(const char* line) {
   return *tactics::parse_tactic_line(line).spec;
 }
 
+// The robot's role tactic already takes the action the chance calls for (a `shoot` role with a
+// shot open, a `clear` role deep in our half). It keeps its own tactic then: a fresh copy would
+// lose the role's hysteresis and its kick watch, and the play would never see the kick that
+// completes its sequence (section 5.3: the active tactic's success steps the play).
+bool already_taking(const tactics::Tactic& role_tactic, Opportunity action) {
+  return role_tactic.name() == (action == Opportunity::kShoot ? "shoot" : "clear");
+}
+
 double criterion_distance(OpponentCriterion c, const world::Opponent& o,
                           const world::Belief& belief) {
   switch (c) {
@@ -84,13 +92,15 @@ std::optional<PlayEnd> PlayExecutor::check_done(world::Predicates& predicates,
   for (const DoneCondition& d : play_.done)
     if (holds(d.when, predicates)) return PlayEnd{d.result, EndCause::kDone};
   const double timeout = play_.timeout_s.value_or(config_.default_timeout_s);
-  if (belief.time_s() - started_s_ >= timeout) return PlayEnd{PlayResult::kAborted, EndCause::kTimeout};
+  if (belief.time_s() - started_s_ >= timeout)
+    return PlayEnd{PlayResult::kAborted, EndCause::kTimeout};
   return std::nullopt;
 }
 
 void PlayExecutor::bind_opponents(const world::Belief& belief) {
   std::vector<bool> taken(belief.opponents.size(), false);
-  const auto pick = [&](OpponentCriterion criterion, std::optional<int> holder) -> std::optional<int> {
+  const auto pick = [&](OpponentCriterion criterion,
+                        std::optional<int> holder) -> std::optional<int> {
     std::optional<std::size_t> best;
     std::optional<std::size_t> held;
     for (std::size_t k = 0; k < belief.opponents.size(); ++k) {
@@ -101,9 +111,9 @@ void PlayExecutor::bind_opponents(const world::Belief& belief) {
         best = k;
     }
     if (!best) return std::nullopt;
-    if (held && criterion_distance(criterion, belief.opponents[*held], belief) <=
-                    criterion_distance(criterion, belief.opponents[*best], belief) +
-                        config_.orole_switch_m)
+    if (held &&
+        criterion_distance(criterion, belief.opponents[*held], belief) <=
+            criterion_distance(criterion, belief.opponents[*best], belief) + config_.orole_switch_m)
       best = held;
     taken[*best] = true;
     return belief.opponents[*best].track_id;
@@ -168,9 +178,14 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, world::Predicates
     const int robot = *assignment_[r];
     const tactics::TacticContext ctx{belief, robot, bindings_, decisions};
     RobotTask task{robot, play_.roles[r].number, roles_[r].line, {}, false};
-    if (chance_ && chance_->robot_id == robot && opportunist_) {
+    if (chance_ && chance_->robot_id == robot && opportunist_ &&
+        !already_taking(*roles_[r].tactic, chance_->action)) {
+      // The robot still holds its role (it goes back to it when the chance is gone), but while
+      // it takes the chance it plays none of the play's roles (play_executor.h: role 0).
+      task.role = 0;
       task.output = opportunist_->run(ctx);
-      task.tactic_line = std::string(opportunist_->name()) + (chance_->action == Opportunity::kShoot ? " A" : "");
+      task.tactic_line =
+          std::string(opportunist_->name()) + (chance_->action == Opportunity::kShoot ? " A" : "");
       task.opportunistic = true;
     } else {
       task.output = roles_[r].tactic->run(ctx);

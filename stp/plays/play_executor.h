@@ -4,7 +4,9 @@
 //   3. assigns the roles to the field robots in priority order by each role's tactic cost, with
 //      a bias toward the current holders (role_assignment.h);
 //   4. runs each role's current tactic for its robot; a robot with an opportunity
-//      (opportunism.h) runs `shoot A` or `clear` instead while the chance lasts;
+//      (opportunism.h) runs `shoot A` or `clear` instead while the chance lasts, except a robot
+//      whose role's tactic is already that action (a `shoot` role keeps its own shoot, with its
+//      hysteresis and its watch for the kick, so that its play can still complete);
 //   5. steps every role to its next tactic together when the active role's tactic (the first
 //      role whose tactic is active, i.e. handles the ball) succeeds. When that role has no next
 //      tactic the sequence is finished and the play ends `completed`; a failed active tactic
