@@ -174,4 +174,38 @@ bool KickWatch::update(const world::Belief& belief, const world::OwnRobot& robot
   return kicked_;
 }
 
+Carry carry_ball(const world::Belief& belief, int robot_id, Vec2 to, const CarryRequest& carry,
+                 const BallHandlingConfig& config) {
+  Carry c;
+  TacticOutput& out = c.output;
+  const world::OwnRobot* me = belief.robot(robot_id);
+  if (me == nullptr || !belief.ball.valid) {
+    out.debug.note = "no ball";
+    return c;
+  }
+  if (carry.to_is_aim) {
+    out.debug.aim_m = to;
+  } else {
+    out.debug.target_m = to;
+  }
+  if (!may_touch_ball(belief.game)) {
+    out.request = wait_off_ball(belief, to, config);
+    out.debug.target_m = out.request.params.target_m;
+    out.debug.note = "wait for restart";
+    return c;
+  }
+  out.request.machine = carry.machine;
+  skills::SkillParams& p = out.request.params;
+  p.tactic = carry.tactic;
+  p.target_m = to;
+  p.theta_rad = carry.theta_rad;
+  p.kick = skills::KickMode::kNoKick;
+  p.avoid_our_defense_area = true;
+  p.avoid_their_defense_area = true;
+  if (carry.to_is_aim) out.debug.target_m = belief.ball.pos_m;
+  out.debug.note = carry.note;
+  c.robot = me;
+  return c;
+}
+
 }  // namespace stp::tactics

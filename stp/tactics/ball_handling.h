@@ -9,7 +9,10 @@
 //  - the approach point behind the ball that MoveBall's GotoBall lines up from, for estimates;
 //  - whether the ball is at a robot (on its front, slow relative to it, or on its dribbler);
 //  - a watcher that sees a kick leave the robot toward its target, the success of shoot, pass,
-//    clear, active_def and charge_ball (section 5.3: the active tactic's success steps the play).
+//    clear, active_def and charge_ball (section 5.3: the active tactic's success steps the play);
+//  - the run() of the tactics that move the ball without a kick (dribble_to_position,
+//    dribble_to_region, spin_to_region, steal) up to their success tests: each keeps only its
+//    target and what "done" means.
 #pragma once
 
 #include <optional>
@@ -19,6 +22,7 @@
 #include "stp/eval/shapes.h"
 #include "stp/skills/skill_request.h"
 #include "stp/tactics/position.h"
+#include "stp/tactics/tactic.h"
 #include "stp/world/belief.h"
 
 namespace stp::tactics {
@@ -125,5 +129,35 @@ class KickWatch {
   std::optional<int> frames_since_near_;
   bool kicked_ = false;
 };
+
+// How a tactic that moves the ball without a kick asks the skills for it.
+struct CarryRequest {
+  skills::Machine machine = skills::Machine::kDribbleToPoint;  // or MoveBall (spin, steal)
+  skills::TacticKind tactic = skills::TacticKind::kDribble;    // what the skills condition on
+  double theta_rad = 0.0;  // the robot's heading at the end (DribbleToPoint)
+  // How the log shows it (Fig. 5): false, `to` is where the robot takes the ball (debug target);
+  // true, `to` is where the ball is sent while the robot goes to the ball (debug aim, and the
+  // ball as the debug target).
+  bool to_is_aim = false;
+  const char* note = "";  // the debug note while it carries
+};
+
+struct Carry {
+  TacticOutput output;
+  // The robot, when the carry runs and the tactic's success test applies; nullptr when `output`
+  // is already the whole answer (no robot or no ball, or waiting during a stoppage).
+  const world::OwnRobot* robot = nullptr;
+};
+
+// The shared body of those tactics' run(), in order:
+//  - without the robot or the ball: no request (Stop), note "no ball";
+//  - while the laws keep robots off the ball (may_touch_ball): wait_off_ball behind the ball on
+//    the line from `to`, note "wait for restart";
+//  - else the carry: `carry.machine` with the ball to `to`, no kick, `carry.tactic`,
+//    `carry.theta_rad`, both defense areas avoided.
+// `to` is the tactic's target for this frame (it may be computed before the ball is known to be
+// valid: without a ball it is not used).
+Carry carry_ball(const world::Belief& belief, int robot_id, Vec2 to, const CarryRequest& carry,
+                 const BallHandlingConfig& config);
 
 }  // namespace stp::tactics

@@ -16,36 +16,22 @@ Vec2 DribbleToPosition::target(const world::Belief& belief) const {
 
 TacticOutput DribbleToPosition::run(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
-  TacticOutput out;
-  const world::OwnRobot* me = b.robot(ctx.robot_id);
-  if (me == nullptr || !b.ball.valid) {
-    out.debug.note = "no ball";
-    return out;
-  }
   const Vec2 to = target(b);
-  out.debug.target_m = to;
-  if (!may_touch_ball(b.game)) {
-    out.request = wait_off_ball(b, to, config_.handling);
-    out.debug.target_m = out.request.params.target_m;
-    out.debug.note = "wait for restart";
-    return out;
-  }
-  out.request.machine = skills::Machine::kDribbleToPoint;
-  skills::SkillParams& p = out.request.params;
-  p.tactic = skills::TacticKind::kDribble;
-  p.target_m = to;
-  p.theta_rad = theta_rad_;
-  p.kick = skills::KickMode::kNoKick;
-  p.avoid_our_defense_area = true;
-  p.avoid_their_defense_area = true;
-  out.debug.note = "dribble to position";
-  if (ball_at_robot(b, *me, config_.handling) && (b.ball.pos_m - to).norm() <= config_.arrived_m &&
+  const CarryRequest carry{.machine = skills::Machine::kDribbleToPoint,
+                           .tactic = skills::TacticKind::kDribble,
+                           .theta_rad = theta_rad_,
+                           .to_is_aim = false,
+                           .note = "dribble to position"};
+  Carry c = carry_ball(b, ctx.robot_id, to, carry, config_.handling);
+  const world::OwnRobot* me = c.robot;
+  if (me != nullptr && ball_at_robot(b, *me, config_.handling) &&
+      (b.ball.pos_m - to).norm() <= config_.arrived_m &&
       std::abs(sim::wire::wrap_angle(me->theta_rad - theta_rad_)) <=
           config_.heading_tolerance_rad) {
-    out.status = TacticStatus::kSucceeded;
-    out.debug.note = "there";
+    c.output.status = TacticStatus::kSucceeded;
+    c.output.debug.note = "there";
   }
-  return out;
+  return c.output;
 }
 
 double DribbleToPosition::estimated_time_s(const TacticContext& ctx) const {

@@ -27,36 +27,23 @@ Vec2 SpinToRegion::target(const world::Belief& belief) const {
 
 TacticOutput SpinToRegion::run(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
-  TacticOutput out;
-  const world::OwnRobot* me = b.robot(ctx.robot_id);
-  if (me == nullptr || !b.ball.valid) {
-    out.debug.note = "no ball";
-    return out;
-  }
   const Vec2 to = target(b);
-  out.debug.aim_m = to;
-  if (!may_touch_ball(b.game)) {
-    out.request = wait_off_ball(b, to, config_.handling);
-    out.debug.target_m = out.request.params.target_m;
-    out.debug.note = "wait for restart";
-    return out;
-  }
-  out.request.machine = skills::Machine::kMoveBall;
-  skills::SkillParams& p = out.request.params;
-  p.tactic = skills::TacticKind::kSpin;
-  p.target_m = to;
-  p.kick = skills::KickMode::kNoKick;
-  p.avoid_our_defense_area = true;
-  p.avoid_their_defense_area = true;
-  out.debug.target_m = b.ball.pos_m;
-  out.debug.note = "spin to region";
+  // MoveBall holds SpinAtBall; the ball's heading comes from the spin, not from theta.
+  const CarryRequest carry{.machine = skills::Machine::kMoveBall,
+                           .tactic = skills::TacticKind::kSpin,
+                           .theta_rad = 0.0,
+                           .to_is_aim = true,
+                           .note = "spin to region"};
+  Carry c = carry_ball(b, ctx.robot_id, to, carry, config_.handling);
+  if (c.robot == nullptr) return c.output;
+  TacticOutput& out = c.output;
 
   const eval::Region region = region_.resolve(b);
   const double distance = (to - b.ball.pos_m).norm();
   const double tolerance =
       std::max(config_.min_tolerance_rad, distance > 0.0 ? std::atan(half_extent(region) / distance)
                                                          : config_.min_tolerance_rad);
-  const bool spun = watch_.update(b, *me, to, tolerance);
+  const bool spun = watch_.update(b, *c.robot, to, tolerance);
   if (spun || region_contains(region, b.ball.pos_m)) {
     out.status = TacticStatus::kSucceeded;
     out.debug.note = spun ? "spun" : "in region";
