@@ -25,6 +25,9 @@ add_library(arena STATIC
   team_view.cpp
   field_svg.cpp
   log_frame.cpp
+  journal.cpp
+  statistics.cpp
+  standings.cpp
 )
 target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
