@@ -21,6 +21,10 @@ add_library(arena STATIC
   formation.cpp
   match.cpp
   match_report.cpp
+  match_record.cpp
+  tournament_spec.cpp
+  tournament.cpp
+  tournament_cli.cpp
   overlay.cpp
   team_view.cpp
   field_svg.cpp
@@ -35,6 +39,7 @@ target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE 
 # The `arena` executable, at the top of the build directory (build/arena).
 add_executable(arena_cli cli/main.cpp)
 target_link_libraries(arena_cli PRIVATE arena CLI11::CLI11)
+target_compile_definitions(arena_cli PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 set_target_properties(arena_cli PROPERTIES
   OUTPUT_NAME arena
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

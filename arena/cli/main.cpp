@@ -14,6 +14,12 @@
 // runs/matches/<yellow>-vs-<blue>-seed<N>), then prints the one-screen result
 // (arena/match_report.h).
 //
+//   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume] [--logs ...]
+//   arena merge DIR... --out DIR
+//   arena verify DIR [--sample N]
+//
+// run, merge and check batch tournaments (arena/tournament_cli.h).
+//
 //   arena frame FILE.json --t SECONDS --team yellow|blue --out FILE.png [--overlay] [--seed N]
 //
 // runs the scenario up to t and writes what that team's camera sees then as a PNG, with the
@@ -54,6 +60,9 @@
 #include "arena/png_writer.h"
 #include "arena/scenario.h"
 #include "arena/team_view.h"
+#include "arena/tournament_cli.h"
+
+#include <unistd.h>
 
 namespace {
 
@@ -183,6 +192,13 @@ void print_summary(const arena::MatchSummary& s, const std::filesystem::path& ou
   std::cout << "digest    " << s.log_digest << "\n";
   print_profile(s);
   std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json)\n";
+}
+
+// Where playbooks/ is for the built-in tournament: the current folder when it has one (the
+// repository's root, as scripts/run starts), else the source tree this program was built from.
+std::filesystem::path default_root() {
+  if (std::filesystem::exists("playbooks/teams")) return ".";
+  return STP_ARENA_SOURCE_ROOT;
 }
 
 int bad_input(const std::string& message) {
@@ -342,6 +358,35 @@ int run(int argc, char** argv) {
   match->add_option("--out", match_options.out,
                     "Output folder (default: runs/matches/<yellow>-vs-<blue>-seed<N>)");
 
+  arena::TournamentFlags tournament_flags;
+  CLI::App* tournament =
+      app.add_subcommand("tournament",
+                         "Play every match of a tournament spec (the built-in default without one) "
+                         "in parallel; resumable, shardable.");
+  tournament->add_option("spec", tournament_flags.spec, "Tournament spec JSON (default: built in)");
+  tournament->add_option("--out", tournament_flags.out,
+                         "Output folder (default: runs/tournaments/<spec name>)");
+  tournament->add_option("--jobs", tournament_flags.jobs, "Worker threads (default: the cores)");
+  tournament->add_option("--shard", tournament_flags.shard,
+                         "Play only slice K of N (K/N): the matches whose index mod N is K-1");
+  tournament->add_flag("--resume", tournament_flags.resume,
+                       "Continue the journal in --out, skipping the matches already in it");
+  tournament->add_option("--logs", tournament_flags.logs,
+                         "Per-match logs in DIR/logs: none (default), all, failures");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("merge", "Merge shard folders of one tournament.");
+  merge->add_option("dirs", merge_dirs, "Shard output folders")->required();
+  merge->add_option("--out", merge_out, "Folder for the merged journal and standings")->required();
+
+  std::string verify_dir;
+  int verify_sample = 3;
+  CLI::App* verify = app.add_subcommand(
+      "verify", "Re-play a sample of a tournament's matches and check their log digests.");
+  verify->add_option("dir", verify_dir, "Tournament output folder")->required();
+  verify->add_option("--sample", verify_sample, "Matches to re-play (default 3)");
+
   FrameOptions frame_options;
   std::string frame_seed_text;
   CLI::App* frame = app.add_subcommand(
@@ -412,6 +457,14 @@ int run(int argc, char** argv) {
     if (half->count() > 0) match_options.half_s = half_s;
     return run_match_command(match_options);
   }
+  if (tournament->parsed()) {
+    tournament_flags.terminal = ::isatty(STDOUT_FILENO) == 1;
+    tournament_flags.default_root = default_root();
+    return arena::tournament_command(tournament_flags, std::cout, std::cerr);
+  }
+  if (merge->parsed()) return arena::merge_command(merge_dirs, merge_out, std::cout, std::cerr);
+  if (verify->parsed())
+    return arena::verify_command(verify_dir, verify_sample, std::cout, std::cerr);
   if (frame->parsed()) {
     if (!read_seed(frame_seed, frame_seed_text, frame_options.seed)) return kExitBadInput;
     return run_frame_command(frame_options);

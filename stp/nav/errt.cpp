@@ -150,8 +150,11 @@ struct ErrtPlanner::Impl {
   std::vector<Vec2> cache;
 
   Impl(const ErrtConfig& c, RandomStream s) : config(c), stream(s) {
-    // OMPL's console is global; warnings only, set with each planner, never per frame.
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // OMPL's console is global; warnings only, set with each planner, never per frame. Only
+    // read once set, so that planners built in parallel threads (tournament workers, after the
+    // harness set the level once) never write it concurrently.
+    if (ompl::msg::getLogLevel() != ompl::msg::LOG_WARN)
+      ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     space = std::make_shared<ob::RealVectorStateSpace>(2);
     set_bounds(field_bounds(sim::wire::FieldGeometry{}, 0.09, 0.0));
     space->setStateSamplerAllocator(

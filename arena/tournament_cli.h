@@ -1,0 +1,42 @@
+// The batch commands of the `arena` program (issue 6, sections 1 and 2):
+//
+//   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume]
+//                    [--logs none|all|failures]
+//   arena merge DIR... --out DIR
+//   arena verify DIR [--sample N]
+//
+// `tournament` plays a spec (the built-in default without one) into DIR (default
+// runs/tournaments/<spec name>), printing progress, then the standings and one replay command.
+// It also writes DIR/spec.json, the spec with its team paths made absolute, so that `verify`
+// and `merge` know what was played. `merge` merges shard folders into one (journal, match config,
+// spec, standings); `verify` re-plays a sample of a folder's journal lines (evenly spread, the
+// first and last included) and checks that each gives the same score and log digest.
+// Each returns the exit code: 0, 2 for bad input or a refused merge, 1 when verify finds a
+// mismatch or a match failed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace arena {
+
+struct TournamentFlags {
+  std::string spec;  // empty: the built-in default
+  std::string out;
+  int jobs = 0;  // 0: the number of cores
+  std::string shard;
+  bool resume = false;
+  std::string logs = "none";
+  std::filesystem::path default_root;  // where playbooks/ is, for the built-in default
+  bool terminal = false;               // stdout is a terminal: redraw a progress bar
+};
+
+int tournament_command(const TournamentFlags& flags, std::ostream& out, std::ostream& err);
+int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
+                  std::ostream& out, std::ostream& err);
+int verify_command(const std::string& dir, int sample, std::ostream& out, std::ostream& err);
+
+}  // namespace arena

@@ -1,0 +1,240 @@
+// Tests for tournaments (arena/tournament_spec.cpp, tournament.cpp, tournament_cli.cpp; issue 6
+// sections 1 and 2): the spec is read strictly, the match list and its shards are fixed by the
+// spec alone, and the determinism contract: the same spec gives byte-identical journals (but for
+// the "wall" key) with one worker or two, sharded in three and merged, and after a SIGKILL and
+// --resume; `arena verify` re-plays lines and catches a wrong digest.
+#include "arena/tournament.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "arena/journal.h"
+#include "arena/tournament_cli.h"
+#include "run_arena.h"
+#include "temp_dir.h"
+
+namespace arena {
+namespace {
+
+const std::string kTeams = std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/teams/";
+
+// Two teams, two seeds: four matches of two 2-second halves with full pixel perception.
+std::string small_spec(const std::string& seeds = "[3, 4]") {
+  return R"({"name": "small", "teams": [")" + kTeams + R"(paper.json", ")" + kTeams +
+         R"(wall.json"], "pairings": "round_robin", "seeds": )" + seeds +
+         R"(, "match": {"half_s": 2, "referee": {"half_time_break_s": 0.5}}})";
+}
+
+std::string error_of(const std::string& text) {
+  const Result<TournamentSpec> s = parse_tournament_spec(text, "t.json", ".");
+  return s.ok() ? "" : s.error().what();
+}
+
+// The journal's lines without their wall-clock figures.
+std::vector<std::string> journal_lines(const std::filesystem::path& dir) {
+  std::ifstream in(journal_path(dir));
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    Json j = Json::parse(line);
+    j.erase("wall");
+    lines.push_back(j.dump());
+  }
+  return lines;
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(TournamentSpecTest, ListsEveryPairingSeedAndColourInAFixedOrder) {
+  const Result<TournamentSpec> s =
+      parse_tournament_spec(small_spec("{\"from\": 5, \"to\": 7}"), "t.json", ".");
+  ASSERT_TRUE(s.ok()) << s.error().what();
+  const std::vector<MatchJob> jobs = match_jobs(s.value());
+  ASSERT_EQ(jobs.size(), 6u);  // one pairing x 3 seeds x 2 colour assignments
+  EXPECT_EQ(jobs[0].key, "paper|wall|seed=5");
+  EXPECT_EQ(jobs[1].key, "wall|paper|seed=5");
+  EXPECT_EQ(jobs[5].key, "wall|paper|seed=7");
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    EXPECT_EQ(jobs[i].index, static_cast<std::int64_t>(i));
+  EXPECT_DOUBLE_EQ(s.value().match.world.referee.half_duration_s, 2.0);
+  // Shards partition the list.
+  std::set<std::int64_t> seen;
+  for (int k = 1; k <= 4; ++k)
+    for (const MatchJob& j : shard_jobs(jobs, {k, 4})) EXPECT_TRUE(seen.insert(j.index).second);
+  EXPECT_EQ(seen.size(), jobs.size());
+}
+
+TEST(TournamentSpecTest, TheDigestFollowsWhatIsPlayedNotHowItIsWritten) {
+  const auto a = parse_tournament_spec(small_spec(), "t.json", ".");
+  const auto b = parse_tournament_spec(small_spec("[3,4]"), "other.json", ".");
+  const auto c = parse_tournament_spec(small_spec("[3, 5]"), "t.json", ".");
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_EQ(a.value().digest, b.value().digest);
+  EXPECT_NE(a.value().digest, c.value().digest);
+}
+
+TEST(TournamentSpecTest, BadSpecsNameTheKey) {
+  EXPECT_EQ(error_of(R"({"teams": []})"),
+            "t.json: key 'teams': expected a list of at least two team config paths, got array");
+  const std::string two =
+      R"("teams": [")" + kTeams + R"(paper.json", ")" + kTeams + R"(wall.json"])";
+  EXPECT_NE(error_of("{" + two + R"(, "pairings": [["paper", "wal"]], "seeds": [1]})")
+                .find("t.json: key 'pairings[0][1]': expected the name of a team (paper, wall), "
+                      "got string"),
+            std::string::npos);
+  EXPECT_EQ(error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1, 1]})"),
+            "t.json: key 'seeds[1]': seed 1 is listed twice");
+  EXPECT_EQ(
+      error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1], "match": {"half_s": 0}})"),
+      "t.json: key 'match.half_s': must be greater than 0, got 0");
+  EXPECT_NE(error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1], "mach": {}})")
+                .find("t.json: key 'mach': unknown key"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"teams": ["nope.json", "wall.json"], "pairings": "round_robin", "seeds": [1]})")
+          .find("t.json: key 'teams[0]': "),
+      std::string::npos);
+  EXPECT_FALSE(parse_shard("0/3").ok());
+  EXPECT_FALSE(parse_shard("4/3").ok());
+  EXPECT_FALSE(parse_shard("1-3").ok());
+  EXPECT_EQ(parse_shard("2/3").value(), (Shard{2, 3}));
+}
+
+class TournamentRunTest : public ::testing::Test {
+ protected:
+  static TournamentSpec spec() {
+    return parse_tournament_spec(small_spec(), "small.json", ".").value();
+  }
+  static std::filesystem::path run(const testing::TempDir& dir, const std::string& name, int jobs,
+                                   std::optional<Shard> shard = std::nullopt) {
+    TournamentOptions o;
+    o.out_dir = dir.path() / name;
+    o.jobs = jobs;
+    o.shard = shard;
+    const Result<TournamentResult> r = run_tournament(spec(), o);
+    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().what());
+    return o.out_dir;
+  }
+};
+
+TEST_F(TournamentRunTest, JournalsAreTheSameWithOneOrTwoWorkersAndShardedThenMerged) {
+  testing::TempDir dir;
+  const auto one = journal_lines(run(dir, "one", 1));
+  ASSERT_EQ(one.size(), 5u);  // header and four matches
+  EXPECT_EQ(journal_lines(run(dir, "two", 2)), one);
+
+  std::vector<std::filesystem::path> shards;
+  for (int k = 1; k <= 3; ++k) {
+    std::string name = "s";
+    name += std::to_string(k);
+    shards.push_back(journal_path(run(dir, name, 1, Shard{k, 3})));
+  }
+  const Result<Journal> merged = merge_journals(shards, dir.path() / "merged.jsonl");
+  ASSERT_TRUE(merged.ok()) << merged.error().what();
+  std::vector<std::string> merged_lines;
+  {
+    std::ifstream in(dir.path() / "merged.jsonl");
+    std::string line;
+    while (std::getline(in, line)) {
+      Json j = Json::parse(line);
+      j.erase("wall");
+      merged_lines.push_back(j.dump());
+    }
+  }
+  EXPECT_EQ(merged_lines, one);
+
+  // Every line is a finished match with its score, and the standings count them.
+  const Standings st = journal_standings({}, "x");
+  EXPECT_TRUE(st.teams.empty());
+  const Json standings = parse_json_file(dir.path() / "one" / "standings.json");
+  int played = 0;
+  for (const Json& t : standings.at("teams")) played += t.at("played").get<int>();
+  EXPECT_EQ(played, 8);  // four matches, two teams each
+}
+
+TEST_F(TournamentRunTest, AnExistingJournalNeedsResumeAndResumeSkipsWhatIsDone) {
+  testing::TempDir dir;
+  const std::filesystem::path out = run(dir, "t", 2);
+  TournamentOptions again;
+  again.out_dir = out;
+  const Result<TournamentResult> refused = run_tournament(spec(), again);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(std::string(refused.error().what()).find("already exists: pass --resume"),
+            std::string::npos);
+  again.resume = true;
+  const Result<TournamentResult> resumed = run_tournament(spec(), again);
+  ASSERT_TRUE(resumed.ok()) << resumed.error().what();
+  EXPECT_EQ(resumed.value().played, 0);
+  EXPECT_EQ(resumed.value().skipped, 4);
+}
+
+// The contract under a real kill: the CLI is killed with SIGKILL mid-tournament, resumed, and its
+// journal equals that of an uninterrupted run.
+TEST(TournamentKillTest, KilledAtAnyMomentAndResumedGivesTheUninterruptedJournal) {
+  testing::TempDir dir;
+  const std::filesystem::path spec = dir.write("small.json", small_spec());
+  const std::string base = "tournament " + testing::quoted(spec) + " --jobs 2 --out ";
+  const auto whole = testing::run_arena(base + testing::quoted(dir.path() / "whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const auto reference = journal_lines(dir.path() / "whole");
+  for (const char* delay : {"0.3", "1.2", "2.5"}) {
+    const std::filesystem::path out = dir.path() / (std::string("killed") + delay);
+    const std::string killed = "timeout -s KILL " + std::string(delay) + " '" + STP_ARENA_BINARY +
+                               "' " + base + testing::quoted(out) + " >/dev/null 2>&1";
+    EXPECT_NE(std::system(killed.c_str()), -1);
+    const auto resumed = testing::run_arena(base + testing::quoted(out) + " --resume");
+    ASSERT_EQ(resumed.exit_code, 0) << delay << ": " << resumed.output;
+    EXPECT_EQ(journal_lines(out), reference) << "killed after " << delay << " s";
+  }
+}
+
+TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
+  testing::TempDir dir;
+  const std::filesystem::path spec = dir.write("small.json", small_spec("[3]"));
+  const std::filesystem::path out = dir.path() / "t";
+  ASSERT_EQ(testing::run_arena("tournament " + testing::quoted(spec) + " --jobs 1 --out " +
+                               testing::quoted(out))
+                .exit_code,
+            0);
+  const auto ok = testing::run_arena("verify " + testing::quoted(out) + " --sample 2");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("verified  2 of 2 matches, 0 mismatches"), std::string::npos)
+      << ok.output;
+
+  // Change one digest in the journal: verify must notice.
+  std::string text = read_text(journal_path(out));
+  const std::size_t at = text.find("\"log_digest\":\"") + 14;
+  text[at] = text[at] == '0' ? '1' : '0';
+  std::ofstream(journal_path(out), std::ios::binary | std::ios::trunc) << text;
+  const auto bad = testing::run_arena("verify " + testing::quoted(out) + " --sample 2");
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("MISMATCH"), std::string::npos) << bad.output;
+}
+
+TEST(TournamentMergeTest, MergeRefusesShardsOfDifferentSpecs) {
+  testing::TempDir dir;
+  const std::filesystem::path a = dir.write("a.json", small_spec("[3]"));
+  const std::filesystem::path b = dir.write("b.json", small_spec("[4]"));
+  for (const auto& [spec, name] : {std::pair{a, "a"}, std::pair{b, "b"}}) {
+    ASSERT_EQ(testing::run_arena("tournament " + testing::quoted(spec) + " --shard 1/2 --out " +
+                                 testing::quoted(dir.path() / name))
+                  .exit_code,
+              0);
+  }
+  const auto merged = testing::run_arena("merge " + testing::quoted(dir.path() / "a") + " " +
+                                         testing::quoted(dir.path() / "b") + " --out " +
+                                         testing::quoted(dir.path() / "m"));
+  EXPECT_EQ(merged.exit_code, 2) << merged.output;
+  EXPECT_FALSE(std::filesystem::exists(journal_path(dir.path() / "m")));
+}
+
+}  // namespace
+}  // namespace arena
