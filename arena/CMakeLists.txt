@@ -25,6 +25,8 @@ add_library(arena STATIC
   tournament_spec.cpp
   tournament.cpp
   tournament_cli.cpp
+  ab.cpp
+  junit.cpp
   overlay.cpp
   team_view.cpp
   field_svg.cpp

@@ -47,7 +47,9 @@ double match_duration_bound_s(const sim::RefereeConfig& referee) {
 
 Scenario match_scenario(const MatchSetup& setup, std::uint64_t seed) {
   Scenario s;
-  s.name = setup.yellow.name + "-vs-" + setup.blue.name;
+  // One name for every match: the teams' names depend on how they were called (a file's stem,
+  // "A" and "B" in a comparison), and the log of a replay must equal the original's.
+  s.name = "match";
   s.description = "match: " + setup.yellow.name + " (yellow) against " + setup.blue.name +
                   " (blue), two halves of " +
                   format_number(setup.config.world.referee.half_duration_s) + " s";

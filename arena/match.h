@@ -50,7 +50,7 @@ Result<MatchTeam> load_match_team(const std::filesystem::path& path, const Match
 // which an automatic match never has.
 double match_duration_bound_s(const sim::RefereeConfig& referee);
 
-// The scenario that plays the match: name "<yellow>-vs-<blue>", the formation, start kMatch.
+// The scenario that plays the match: name "match" (whoever plays), the formation, start kMatch.
 Scenario match_scenario(const MatchSetup& setup, std::uint64_t seed);
 
 // Plays the match into a folder: DIR/log.jsonl and DIR/summary.json.

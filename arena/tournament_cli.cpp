@@ -6,7 +6,9 @@
 #include <fstream>
 #include <thread>
 
+#include "arena/ab.h"
 #include "arena/journal.h"
+#include "arena/junit.h"
 #include "arena/log.h"
 #include "arena/match.h"
 #include "arena/tournament.h"
@@ -75,6 +77,35 @@ Result<LoadedSpec> load_spec(const TournamentFlags& f) {
   return l;
 }
 
+std::vector<Json> journal_entries(const std::filesystem::path& dir) {
+  std::vector<Json> out;
+  const Result<Journal> j = read_journal(journal_path(dir));
+  if (!j.ok()) return out;
+  for (const JournalEntry& e : j.value().entries) out.push_back(e.value);
+  return out;
+}
+
+std::vector<JunitCase> match_cases(const std::string& classname, const std::vector<Json>& entries) {
+  std::vector<JunitCase> cases;
+  for (const Json& e : entries) {
+    JunitCase c;
+    c.classname = classname;
+    c.name = e.at("key").get<std::string>();
+    if (e.contains("wall")) c.time_s = e.at("wall").value("wall_time_s", 0.0);
+    if (e.contains("error")) {
+      c.failure = e.at("error").get<std::string>();
+    } else {
+      c.output = e.at("yellow").get<std::string>() + " " +
+                 std::to_string(e.at("score").at("yellow").get<int>()) + ":" +
+                 std::to_string(e.at("score").at("blue").get<int>()) + " " +
+                 e.at("blue").get<std::string>() + ", log digest " +
+                 e.at("log_digest").get<std::string>();
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
 bool write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream o(path, std::ios::binary | std::ios::trunc);
   o << text;
@@ -123,7 +154,100 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
   if (!write_file(o.out_dir / "spec.json", spec_copy(l.written, l.base).dump(2) + "\n"))
     return fail(err, (o.out_dir / "spec.json").string() + ": cannot write");
   print_result(r.value(), o.out_dir, out);
+  if (!f.junit.empty()) {
+    const std::string name = l.spec.name.empty() ? "tournament" : l.spec.name;
+    if (!write_junit(f.junit, "tournament " + name,
+                     match_cases("tournament." + name, journal_entries(o.out_dir))))
+      return fail(err, "--junit: " + f.junit + ": cannot write");
+  }
   return r.value().failed > 0 ? kMismatch : 0;
+}
+
+int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
+  AbSetup setup;
+  setup.a = f.a;
+  setup.b = f.b;
+  for (std::size_t start = 0; start <= f.opponents.size();) {
+    const std::size_t comma = std::min(f.opponents.find(',', start), f.opponents.size());
+    if (comma > start) setup.opponents.emplace_back(f.opponents.substr(start, comma - start));
+    start = comma + 1;
+  }
+  const Result<std::vector<std::uint64_t>> seeds = parse_seed_list(f.seeds);
+  if (!seeds.ok()) return fail(err, seeds.error().what());
+  setup.seeds = seeds.value();
+  std::optional<std::filesystem::path> config_path;
+  if (!f.config.empty()) {
+    config_path = f.config;
+    try {
+      setup.match_json = parse_json_file(f.config);
+    } catch (const InputError& e) {
+      return fail(err, e.what());
+    }
+  }
+  Result<MatchConfig> config = load_match_config(config_path);
+  if (!config.ok()) return fail(err, config.error().what());
+  if (f.half_s) {
+    config = with_half_duration(config.value(), *f.half_s);
+    if (!config.ok()) return fail(err, config.error().what());
+  }
+  setup.match = config.value();
+  setup.match_json["half_s"] = setup.match.world.referee.half_duration_s;
+  const Result<TournamentSpec> spec = ab_spec(setup);
+  if (!spec.ok()) return fail(err, spec.error().what());
+
+  TournamentOptions o;
+  o.out_dir = f.out.empty() ? std::filesystem::path("runs") / "ab" : std::filesystem::path(f.out);
+  o.jobs =
+      f.jobs > 0 ? f.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::optional<KeepLogs> logs = keep_logs_from(f.logs);
+  if (!logs) return fail(err, "--logs: expected none, all or failures, got '" + f.logs + "'");
+  o.logs = *logs;
+  o.resume = f.resume;
+  o.progress = &out;
+  o.progress_is_terminal = f.terminal;
+  out << "ab        A " << f.a << " and B " << f.b << " against " << setup.opponents.size()
+      << " opponents on " << setup.seeds.size()
+      << " seeds, both colours: " << match_jobs(spec.value()).size() << " matches, " << o.jobs
+      << " workers\n";
+  const Result<TournamentResult> r = run_tournament(spec.value(), o);
+  if (!r.ok()) return fail(err, r.error().what());
+
+  const std::vector<Json> entries = journal_entries(o.out_dir);
+  const AbReport report = ab_report(spec.value(), entries);
+  if (!write_file(o.out_dir / "ab.json", to_json(report).dump(2) + "\n"))
+    return fail(err, (o.out_dir / "ab.json").string() + ": cannot write");
+  out << "\n" << format_ab(report);
+  out << "\nreplay    " << r.value().example_replay << "\n";
+  out << "out       " << o.out_dir.string()
+      << " (ab.json, results.jsonl, standings.json, match.json)\n";
+  if (!f.junit.empty()) {
+    std::vector<JunitCase> cases;
+    for (const AbComparison* c : [&] {
+           std::vector<const AbComparison*> all;
+           for (const AbComparison& x : report.opponents) all.push_back(&x);
+           all.push_back(&report.overall);
+           return all;
+         }()) {
+      JunitCase jc;
+      jc.classname = "ab";
+      jc.name = "B vs A against " + c->opponent;
+      jc.output = c->verdict_text;
+      if (f.gate && c == &report.overall && report.gate_fails)
+        jc.failure = "B is significantly worse than A: " + c->verdict_text;
+      cases.push_back(std::move(jc));
+    }
+    std::vector<JunitCase> matches = match_cases("ab.matches", entries);
+    cases.insert(cases.end(), matches.begin(), matches.end());
+    if (!write_junit(f.junit, "ab", cases))
+      return fail(err, "--junit: " + f.junit + ": cannot write");
+  }
+  if (r.value().failed > 0) return kMismatch;
+  if (f.gate && report.gate_fails) {
+    out << "gate      FAILED: B is significantly worse than A\n";
+    return kGateFailed;
+  }
+  if (f.gate) out << "gate      passed\n";
+  return 0;
 }
 
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,

@@ -4,6 +4,12 @@
 //                    [--logs none|all|failures]
 //   arena merge DIR... --out DIR
 //   arena verify DIR [--sample N]
+//   arena ab --a A.json --b B.json --opponents O1.json[,O2.json...] --seeds RANGE [--out DIR]
+//            [--jobs N] [--half-s S] [--config M.json] [--resume] [--gate]
+//
+// `tournament` and `ab` take --junit FILE: a JUnit XML summary (junit.h), a case per match or per
+// verdict, for CI systems. `ab` (ab.h) writes DIR/ab.json besides the tournament files and
+// prints the comparison; with --gate it exits 3 when B is significantly worse than A.
 //
 // `tournament` plays a spec (the built-in default without one) into DIR (default
 // runs/tournaments/<spec name>), printing progress, then the standings and one replay command.
@@ -32,7 +38,22 @@ struct TournamentFlags {
   std::string logs = "none";
   std::filesystem::path default_root;  // where playbooks/ is, for the built-in default
   bool terminal = false;               // stdout is a terminal: redraw a progress bar
+  std::string junit;                   // --junit FILE, or empty
 };
+
+struct AbFlags {
+  std::string a, b, opponents, seeds, out, config, junit, logs = "none";
+  int jobs = 0;
+  std::optional<double> half_s;
+  bool resume = false;
+  bool gate = false;
+  bool terminal = false;
+};
+
+// The exit code of a failed gate, apart from bad input (2) and failed matches (1).
+inline constexpr int kGateFailed = 3;
+
+int ab_command(const AbFlags& flags, std::ostream& out, std::ostream& err);
 
 int tournament_command(const TournamentFlags& flags, std::ostream& out, std::ostream& err);
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,

@@ -162,11 +162,63 @@ TournamentSpec read_spec(JsonReader& root, const std::filesystem::path& base) {
   spec.pairings = read_pairings(root, spec.teams);
   spec.seeds = read_seeds(root);
   root.finish();
-  spec.digest = sha256_hex(canonical_json(spec).dump());
+  seal(spec);
   return spec;
 }
 
+std::optional<std::uint64_t> parse_u64(std::string_view t) {
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) return std::nullopt;
+  return v;
+}
+
 }  // namespace
+
+Result<SpecTeam> load_spec_team(std::string name, const std::filesystem::path& path,
+                                const MatchConfig& match) {
+  SpecTeam t;
+  t.name = std::move(name);
+  t.path = path;
+  for (const sim::wire::TeamColour c : sim::wire::kBothTeams) {
+    Result<MatchTeam> loaded = load_match_team(path, match, c);
+    if (!loaded.ok()) return loaded.error();
+    loaded.value().name = t.name;
+    (c == sim::wire::TeamColour::kYellow ? t.as_yellow : t.as_blue) = loaded.value();
+  }
+  return t;
+}
+
+void seal(TournamentSpec& spec) {
+  spec.digest = sha256_hex(canonical_json(spec).dump());
+}
+
+Result<std::vector<std::uint64_t>> parse_seed_list(std::string_view text) {
+  const InputError bad("--seeds: expected a seed (7), a range (1-20) or a list (1,2,9), got '" +
+                       std::string(text) + "'");
+  std::vector<std::uint64_t> out;
+  if (const std::size_t dash = text.find('-'); dash != std::string_view::npos) {
+    const auto from = parse_u64(text.substr(0, dash));
+    const auto to = parse_u64(text.substr(dash + 1));
+    if (!from || !to || *to < *from || *to - *from >= kMaxSeeds) return bad;
+    for (std::uint64_t k = *from;; ++k) {
+      out.push_back(k);
+      if (k == *to) break;
+    }
+    return out;
+  }
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const auto seed = parse_u64(text.substr(start, comma - start));
+    if (!seed) return bad;
+    for (std::uint64_t s : out)
+      if (s == *seed) return InputError("--seeds: seed " + std::to_string(s) + " is listed twice");
+    out.push_back(*seed);
+    start = comma + 1;
+  }
+  return out;
+}
 
 Json canonical_json(const TournamentSpec& spec) {
   Json j = Json::object();

@@ -65,6 +65,15 @@ Result<TournamentSpec> load_tournament_spec(const std::filesystem::path& path);
 Result<TournamentSpec> parse_tournament_spec(std::string_view text, std::string_view file,
                                              const std::filesystem::path& base);
 
+// A team for a spec built in code (arena ab, arena regret): its config loaded for both colours,
+// under `name`.
+Result<SpecTeam> load_spec_team(std::string name, const std::filesystem::path& path,
+                                const MatchConfig& match);
+// Sets the digest of a spec built in code from its canonical form.
+void seal(TournamentSpec& spec);
+// Seeds from the command line: "7", "1-20" (inclusive) or "1,2,9"; errors name --seeds.
+Result<std::vector<std::uint64_t>> parse_seed_list(std::string_view text);
+
 // Every match of the spec, by index.
 std::vector<MatchJob> match_jobs(const TournamentSpec& spec);
 

@@ -15,6 +15,7 @@
 // (arena/match_report.h).
 //
 //   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume] [--logs ...]
+//   arena ab --a A.json --b B.json --opponents O1.json,... --seeds RANGE [--gate] [--junit F]
 //   arena merge DIR... --out DIR
 //   arena verify DIR [--sample N]
 //
@@ -373,6 +374,30 @@ int run(int argc, char** argv) {
                        "Continue the journal in --out, skipping the matches already in it");
   tournament->add_option("--logs", tournament_flags.logs,
                          "Per-match logs in DIR/logs: none (default), all, failures");
+  tournament->add_option("--junit", tournament_flags.junit,
+                         "Also write a JUnit XML summary (a case per match) to this file");
+
+  arena::AbFlags ab_flags;
+  double ab_half_s = 0.0;
+  CLI::App* ab = app.add_subcommand(
+      "ab",
+      "Compare team A (baseline) and team B (candidate) against opponents on the same "
+      "seeds and colours (paired design).");
+  ab->add_option("--a", ab_flags.a, "Team config JSON of A, the baseline")->required();
+  ab->add_option("--b", ab_flags.b, "Team config JSON of B, the candidate")->required();
+  ab->add_option("--opponents", ab_flags.opponents, "Opponent team configs, comma-separated")
+      ->required();
+  ab->add_option("--seeds", ab_flags.seeds, "Seeds: 7, 1-20 or 1,2,9")->required();
+  ab->add_option("--out", ab_flags.out, "Output folder (default: runs/ab)");
+  ab->add_option("--jobs", ab_flags.jobs, "Worker threads (default: the cores)");
+  CLI::Option* ab_half =
+      ab->add_option("--half-s", ab_half_s, "Length of each half in seconds (default 600)");
+  ab->add_option("--config", ab_flags.config, "Match config JSON (a scenario's \"config\")");
+  ab->add_flag("--resume", ab_flags.resume, "Continue the comparison in --out");
+  ab->add_flag("--gate", ab_flags.gate,
+               "Exit 3 when B is significantly worse than A overall (for CI)");
+  ab->add_option("--junit", ab_flags.junit, "Also write a JUnit XML summary to this file");
+  ab->add_option("--logs", ab_flags.logs, "Per-match logs: none (default), all, failures");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -461,6 +486,11 @@ int run(int argc, char** argv) {
     tournament_flags.terminal = ::isatty(STDOUT_FILENO) == 1;
     tournament_flags.default_root = default_root();
     return arena::tournament_command(tournament_flags, std::cout, std::cerr);
+  }
+  if (ab->parsed()) {
+    ab_flags.terminal = ::isatty(STDOUT_FILENO) == 1;
+    if (ab_half->count() > 0) ab_flags.half_s = ab_half_s;
+    return arena::ab_command(ab_flags, std::cout, std::cerr);
   }
   if (merge->parsed()) return arena::merge_command(merge_dirs, merge_out, std::cout, std::cerr);
   if (verify->parsed())

@@ -108,6 +108,14 @@ TEST(TournamentSpecTest, BadSpecsNameTheKey) {
   EXPECT_EQ(parse_shard("2/3").value(), (Shard{2, 3}));
 }
 
+TEST(TournamentSpecTest, TheBuiltInDefaultIsTheShippedTeamAgainstTheThreeOpponentStyles) {
+  const Result<TournamentSpec> s = default_tournament(STP_ARENA_SOURCE_DIR);
+  ASSERT_TRUE(s.ok()) << s.error().what();
+  ASSERT_EQ(s.value().teams.size(), 4u);
+  EXPECT_EQ(s.value().teams[0].name, "cmdragons");
+  EXPECT_EQ(match_jobs(s.value()).size(), 12u);
+}
+
 class TournamentRunTest : public ::testing::Test {
  protected:
   static TournamentSpec spec() {
@@ -200,10 +208,20 @@ TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
   testing::TempDir dir;
   const std::filesystem::path spec = dir.write("small.json", small_spec("[3]"));
   const std::filesystem::path out = dir.path() / "t";
-  ASSERT_EQ(testing::run_arena("tournament " + testing::quoted(spec) + " --jobs 1 --out " +
-                               testing::quoted(out))
-                .exit_code,
-            0);
+  const auto played = testing::run_arena("tournament " + testing::quoted(spec) +
+                                         " --jobs 1 --out " + testing::quoted(out));
+  ASSERT_EQ(played.exit_code, 0) << played.output;
+
+  // The printed replay command plays the journal's first match again, with the same log.
+  const std::size_t at_replay = played.output.find("replay    arena match ");
+  ASSERT_NE(at_replay, std::string::npos) << played.output;
+  const std::size_t args = at_replay + std::string("replay    arena ").size();
+  const std::string replay = played.output.substr(args, played.output.find('\n', args) - args);
+  ASSERT_EQ(
+      testing::run_arena(replay + " --out " + testing::quoted(dir.path() / "replay")).exit_code, 0);
+  const Json first = Json::parse(journal_lines(out).at(1));
+  EXPECT_EQ(parse_json_file(dir.path() / "replay" / "summary.json").at("log_digest"),
+            first.at("log_digest"));
   const auto ok = testing::run_arena("verify " + testing::quoted(out) + " --sample 2");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_NE(ok.output.find("verified  2 of 2 matches, 0 mismatches"), std::string::npos)

@@ -1,0 +1,82 @@
+// JUnit XML summaries (junit.h).
+#include "arena/junit.h"
+
+#include <cstdio>
+#include <fstream>
+
+namespace arena {
+
+namespace {
+
+// XML 1.0 text: the five entities, and control characters (not allowed in XML 1.0) dropped.
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
+    }
+  }
+  return out;
+}
+
+std::string seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", s);
+  return buffer;
+}
+
+}  // namespace
+
+std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases) {
+  int failures = 0;
+  double total = 0.0;
+  for (const JunitCase& c : cases) {
+    failures += c.failure ? 1 : 0;
+    total += c.time_s;
+  }
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  xml += "<testsuites>\n  <testsuite name=\"" + escaped(suite) + "\" tests=\"" +
+         std::to_string(cases.size()) + "\" failures=\"" + std::to_string(failures) +
+         "\" errors=\"0\" time=\"" + seconds(total) + "\">\n";
+  for (const JunitCase& c : cases) {
+    xml += "    <testcase classname=\"" + escaped(c.classname) + "\" name=\"" + escaped(c.name) +
+           "\" time=\"" + seconds(c.time_s) + "\">\n";
+    if (c.failure) xml += "      <failure message=\"" + escaped(*c.failure) + "\"/>\n";
+    if (!c.output.empty()) xml += "      <system-out>" + escaped(c.output) + "</system-out>\n";
+    xml += "    </testcase>\n";
+  }
+  xml += "  </testsuite>\n</testsuites>\n";
+  return xml;
+}
+
+bool write_junit(const std::filesystem::path& path, const std::string& suite,
+                 const std::vector<JunitCase>& cases) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << junit_xml(suite, cases);
+    out.close();
+    if (!out) return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  return !ec;
+}
+
+}  // namespace arena

@@ -1,0 +1,139 @@
+// Tests for the A/B comparison (arena/ab.cpp, issue 6 section 3) and the JUnit summaries
+// (arena/junit.cpp): pairing by opponent, seed and colour on synthetic journals with known answers,
+// the gate, and a real comparison of a team with itself, which must come out exactly even.
+#include "arena/ab.h"
+
+#include <gtest/gtest.h>
+
+#include "arena/junit.h"
+#include "run_arena.h"
+#include "temp_dir.h"
+
+namespace arena {
+namespace {
+
+const std::string kTeams = std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/teams/";
+
+TournamentSpec spec_with(const std::vector<std::string>& opponents) {
+  AbSetup s;
+  s.a = kTeams + "cmdragons.json";
+  s.b = kTeams + "paper.json";
+  for (const std::string& o : opponents) s.opponents.emplace_back(kTeams + o + ".json");
+  s.seeds = {1, 2, 3, 4, 5, 6, 7, 8};
+  return ab_spec(s).value();
+}
+
+// A journal line of team `us` against `them` on `seed`, `us` yellow or blue, with goals.
+Json line(const std::string& us, const std::string& them, std::uint64_t seed, bool us_yellow,
+          int ours, int theirs) {
+  Json j;
+  j["yellow"] = us_yellow ? us : them;
+  j["blue"] = us_yellow ? them : us;
+  j["seed"] = seed;
+  j["score"] = {{"yellow", us_yellow ? ours : theirs}, {"blue", us_yellow ? theirs : ours}};
+  return j;
+}
+
+TEST(AbSpecTest, PairsAAndBWithEveryOpponentAndRefusesATakenName) {
+  const TournamentSpec spec = spec_with({"wall", "press"});
+  ASSERT_EQ(spec.teams.size(), 4u);
+  EXPECT_EQ(spec.teams[0].name, "A");
+  EXPECT_EQ(spec.teams[1].name, "B");
+  ASSERT_EQ(spec.pairings.size(), 4u);
+  EXPECT_EQ(match_jobs(spec).size(), 4u * 8 * 2);
+  testing::TempDir dir;
+  const std::filesystem::path a_json = dir.write("A.json", R"({"goalie": 0})");
+  AbSetup s;
+  s.a = s.b = kTeams + "wall.json";
+  s.opponents = {a_json};
+  s.seeds = {1};
+  const Result<TournamentSpec> taken = ab_spec(s);
+  ASSERT_FALSE(taken.ok());
+  EXPECT_NE(std::string(taken.error().what()).find("the name 'A' (the file's stem) is taken"),
+            std::string::npos);
+}
+
+TEST(AbReportTest, BWorseOnEverySeedIsABetterAndFailsTheGate) {
+  const TournamentSpec spec = spec_with({"wall"});
+  std::vector<Json> entries;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (bool yellow : {true, false}) {
+      entries.push_back(line("A", "wall", seed, yellow, 2, 0));
+      entries.push_back(line("B", "wall", seed, yellow, 0, 1));
+    }
+  }
+  const AbReport r = ab_report(spec, entries);
+  ASSERT_EQ(r.opponents.size(), 1u);
+  EXPECT_EQ(r.overall.paired.pairs, 16);
+  EXPECT_DOUBLE_EQ(*r.overall.paired.mean_a, 2.0);
+  EXPECT_DOUBLE_EQ(*r.overall.paired.mean_b, -1.0);
+  EXPECT_DOUBLE_EQ(*r.overall.paired.mean_difference, -3.0);
+  EXPECT_EQ(r.overall.a.wins, 16);
+  EXPECT_EQ(r.overall.b.losses, 16);
+  EXPECT_EQ(r.overall.verdict_text, "A better");
+  // 16 pairs all on one side: the sign test gives 2 / 2^16.
+  EXPECT_NEAR(r.overall.paired.sign_test_p, 2.0 / 65536, 1e-12);
+  EXPECT_TRUE(r.gate_fails);
+}
+
+TEST(AbReportTest, PartnersAreMatchedBySeedAndColourAndOrphansAreCounted) {
+  const TournamentSpec spec = spec_with({"wall"});
+  // A wins as yellow and loses as blue; B does the opposite: paired by colour, B - A is -2 as
+  // yellow and +2 as blue, so the mean is 0 (paired by seed alone it would not be).
+  std::vector<Json> entries = {line("A", "wall", 1, true, 1, 0), line("A", "wall", 1, false, 0, 1),
+                               line("B", "wall", 1, true, 0, 1), line("B", "wall", 1, false, 1, 0),
+                               line("A", "wall", 2, true, 3, 0)};  // B's partner failed
+  const AbReport r = ab_report(spec, entries);
+  EXPECT_EQ(r.overall.paired.pairs, 2);
+  EXPECT_DOUBLE_EQ(*r.overall.paired.mean_difference, 0.0);
+  EXPECT_EQ(r.missing_pairs, 1);
+  EXPECT_FALSE(r.gate_fails);
+}
+
+TEST(AbCommandTest, ATeamAgainstItselfComesOutExactlyEvenAndTheGatePasses) {
+  testing::TempDir dir;
+  const std::filesystem::path config =
+      dir.write("m.json", R"({"perception": "detections", "referee": {"half_time_break_s": 0.5}})");
+  const std::filesystem::path junit = dir.path() / "ab.xml";
+  const auto run = testing::run_arena(
+      "ab --a " + testing::quoted(kTeams + "cmdragons.json") + " --b " +
+      testing::quoted(kTeams + "cmdragons.json") + " --opponents " +
+      testing::quoted(kTeams + "wall.json") + " --seeds 1-2 --half-s 3 --config " +
+      testing::quoted(config) + " --gate --junit " + testing::quoted(junit) + " --out " +
+      testing::quoted(dir.path() / "ab"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Json report = parse_json_file(dir.path() / "ab" / "ab.json");
+  EXPECT_EQ(report.at("overall").at("pairs"), 4);
+  EXPECT_EQ(report.at("overall").at("mean_difference_b_minus_a"), 0.0);
+  EXPECT_EQ(report.at("overall").at("verdict"), "no_difference");
+  EXPECT_NE(run.output.find("gate      passed"), std::string::npos) << run.output;
+  const std::string xml = [&] {
+    std::ifstream in(junit);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  // Two verdicts (wall, overall) and eight matches (A and B, two seeds, two colours).
+  EXPECT_NE(xml.find("<testsuite name=\"ab\" tests=\"10\" failures=\"0\""), std::string::npos)
+      << xml;
+
+  const auto bad = testing::run_arena("ab --a x.json --b y.json --opponents z.json --seeds 5-1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(
+      bad.output.find("--seeds: expected a seed (7), a range (1-20) or a list (1,2,9), got '5-1'"),
+      std::string::npos)
+      << bad.output;
+}
+
+TEST(JunitTest, EscapesTextAndCountsFailures) {
+  const std::string xml = junit_xml(
+      "t <1>", {{"c", "a&b", 1.5, std::nullopt, "x \"y\""}, {"c", "d", 0.25, "lost 0:3", ""}});
+  EXPECT_NE(xml.find("<testsuite name=\"t &lt;1&gt;\" tests=\"2\" failures=\"1\" errors=\"0\" "
+                     "time=\"1.750\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("name=\"a&amp;b\""), std::string::npos);
+  EXPECT_NE(xml.find("<system-out>x &quot;y&quot;</system-out>"), std::string::npos);
+  EXPECT_NE(xml.find("<failure message=\"lost 0:3\"/>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace arena
