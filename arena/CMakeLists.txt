@@ -26,6 +26,7 @@ add_library(arena STATIC
   tournament.cpp
   tournament_cli.cpp
   ab.cpp
+  regret.cpp
   junit.cpp
   overlay.cpp
   team_view.cpp

@@ -19,22 +19,47 @@ Json base_entry(const TournamentSpec& spec, const MatchJob& job) {
   return j;
 }
 
-Json plays_json(const TeamPlaySummary& p) {
+Json usage_rows(const std::vector<stp::plays::PlayUsage>& usage) {
+  Json rows = Json::array();
+  for (const stp::plays::PlayUsage& u : usage) {
+    rows.push_back(
+        {{"play", u.name}, {"weight", round_for_log(u.weight)}, {"selections", u.selections}});
+  }
+  return rows;
+}
+
+// Each play the team ran and the result its weight was updated with (the late one when a
+// referee outcome was credited to it afterwards); breaks are left out.
+Json records_json(const TeamPlaySummary& p) {
+  Json rows = Json::array();
+  for (const stp::plays::PlayRecord& r : p.history) {
+    if (!r.result || r.cause == stp::plays::PlayEndCause::kBreak) continue;
+    const stp::plays::PlayResult result = r.late_result ? *r.late_result : *r.result;
+    rows.push_back({{"entry", r.play},
+                    {"play", r.name},
+                    {"result", stp::plays::to_string(result)},
+                    {"credited", r.credited || r.late_result.has_value()},
+                    {"t", round_for_log(r.start_s)}});
+  }
+  return rows;
+}
+
+Json plays_json(const TeamPlaySummary& p, bool records) {
   std::array<int, 4> results{};
   for (const stp::plays::PlayRecord& r : p.history)
     if (r.result) ++results[static_cast<std::size_t>(*r.result)];
   Json counts = Json::object();
   for (std::size_t i = 0; i < results.size(); ++i)
     counts[stp::plays::to_string(static_cast<stp::plays::PlayResult>(i))] = results[i];
-  Json usage = Json::array();
-  for (const stp::plays::PlayUsage& u : p.end) {
-    usage.push_back(
-        {{"play", u.name}, {"weight", round_for_log(u.weight)}, {"selections", u.selections}});
+  Json j = {{"rule", p.rule},
+            {"plays", p.history.size()},
+            {"results", std::move(counts)},
+            {"usage", usage_rows(p.end)}};
+  if (records) {
+    j["records"] = records_json(p);
+    j["usage_half_time"] = p.half_time ? usage_rows(*p.half_time) : Json(nullptr);
   }
-  return {{"rule", p.rule},
-          {"plays", p.history.size()},
-          {"results", std::move(counts)},
-          {"usage", std::move(usage)}};
+  return j;
 }
 
 Json perception_json(const PerceptionReport& r) {
@@ -55,7 +80,7 @@ Json match_entry(const TournamentSpec& spec, const MatchJob& job, const MatchSum
   j["sim_s"] = round_for_log(s.rate.seconds(s.ticks));
   Json plays = Json::object();
   for (const TeamPlaySummary& p : s.plays)
-    plays[std::string(sim::wire::to_string(p.team))] = plays_json(p);
+    plays[std::string(sim::wire::to_string(p.team))] = plays_json(p, spec.journal_records);
   j["plays"] = std::move(plays);
   Json perception = Json::object();
   for (const PerceptionReport& r : s.perception)

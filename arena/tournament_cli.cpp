@@ -11,6 +11,7 @@
 #include "arena/junit.h"
 #include "arena/log.h"
 #include "arena/match.h"
+#include "arena/regret.h"
 #include "arena/tournament.h"
 
 namespace arena {
@@ -160,6 +161,81 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
                      match_cases("tournament." + name, journal_entries(o.out_dir))))
       return fail(err, "--junit: " + f.junit + ": cannot write");
   }
+  return r.value().failed > 0 ? kMismatch : 0;
+}
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The match config of a batch command: --config and --half-s, and the JSON for replays.
+Result<std::pair<MatchConfig, Json>> batch_match_config(const std::string& config_file,
+                                                        std::optional<double> half_s) {
+  Json as_written = Json::object();
+  std::optional<std::filesystem::path> path;
+  if (!config_file.empty()) {
+    path = config_file;
+    try {
+      as_written = parse_json_file(config_file);
+    } catch (const InputError& e) {
+      return e;
+    }
+  }
+  Result<MatchConfig> config = load_match_config(path);
+  if (!config.ok()) return config.error();
+  if (half_s) {
+    config = with_half_duration(config.value(), *half_s);
+    if (!config.ok()) return config.error();
+  }
+  as_written["half_s"] = config.value().world.referee.half_duration_s;
+  return std::pair{config.value(), as_written};
+}
+
+int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
+  RegretSetup setup;
+  setup.team = f.team;
+  for (const std::string& o : split_commas(f.opponents)) setup.opponents.emplace_back(o);
+  for (const std::string& r : split_commas(f.rules)) {
+    const std::optional<stp::plays::RuleKind> kind = stp::plays::rule_kind_from(r);
+    if (!kind)
+      return fail(err, "--rules: unknown rule '" + r + "' (expected none, cmdragons, exp3, rwm)");
+    setup.rules.push_back(*kind);
+  }
+  const Result<std::vector<std::uint64_t>> seeds = parse_seed_list(f.seeds);
+  if (!seeds.ok()) return fail(err, seeds.error().what());
+  setup.seeds = seeds.value();
+  const auto config = batch_match_config(f.config, f.half_s);
+  if (!config.ok()) return fail(err, config.error().what());
+  setup.match = config.value().first;
+  setup.match_json = config.value().second;
+  const Result<TournamentSpec> spec = regret_spec(setup);
+  if (!spec.ok()) return fail(err, spec.error().what());
+  TournamentOptions o;
+  o.out_dir =
+      f.out.empty() ? std::filesystem::path("runs") / "regret" : std::filesystem::path(f.out);
+  o.jobs =
+      f.jobs > 0 ? f.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.resume = f.resume;
+  o.progress = &out;
+  o.progress_is_terminal = f.terminal;
+  out << "regret    " << f.team << ": " << spec.value().teams.size() - setup.opponents.size()
+      << " teams (adaptive and one per fixed offensive play) against " << setup.opponents.size()
+      << " opponents on " << setup.seeds.size() << " seeds: " << match_jobs(spec.value()).size()
+      << " matches, " << o.jobs << " workers\n";
+  const Result<TournamentResult> r = run_tournament(spec.value(), o);
+  if (!r.ok()) return fail(err, r.error().what());
+  const std::vector<OpponentRegret> report =
+      regret_report(spec.value(), journal_entries(o.out_dir));
+  if (!write_file(o.out_dir / "regret.json", to_json(report).dump(2) + "\n"))
+    return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
+  out << "\n" << format_regret(report);
+  out << "\nout       " << o.out_dir.string() << " (regret.json, results.jsonl, match.json)\n";
   return r.value().failed > 0 ? kMismatch : 0;
 }
 

@@ -4,6 +4,8 @@
 //                    [--logs none|all|failures]
 //   arena merge DIR... --out DIR
 //   arena verify DIR [--sample N]
+//   arena regret --team T.json --opponent O1.json[,O2.json] --seeds RANGE [--rules r1,r2]
+//                [--out DIR] [--jobs N] [--half-s S] [--config M.json] [--resume]
 //   arena ab --a A.json --b B.json --opponents O1.json[,O2.json...] --seeds RANGE [--out DIR]
 //            [--jobs N] [--half-s S] [--config M.json] [--resume] [--gate]
 //
@@ -49,6 +51,16 @@ struct AbFlags {
   bool gate = false;
   bool terminal = false;
 };
+
+struct RegretFlags {
+  std::string team, opponents, seeds, out, config, rules;
+  int jobs = 0;
+  std::optional<double> half_s;
+  bool resume = false;
+  bool terminal = false;
+};
+
+int regret_command(const RegretFlags& flags, std::ostream& out, std::ostream& err);
 
 // The exit code of a failed gate, apart from bad input (2) and failed matches (1).
 inline constexpr int kGateFailed = 3;

@@ -231,6 +231,7 @@ Json canonical_json(const TournamentSpec& spec) {
   j["pairings"] = std::move(pairings);
   j["seeds"] = spec.seeds;
   j["match"] = to_json(spec.match.world, spec.match.perception);
+  if (spec.journal_records) j["journal_records"] = true;
   return j;
 }
 

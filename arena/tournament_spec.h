@@ -47,6 +47,9 @@ struct TournamentSpec {
   std::vector<std::uint64_t> seeds;
   MatchConfig match;  // half_s applied
   Json match_json;    // the spec's "match" object as written (for the replay config)
+  // Journal lines carry every play record (play, result) and the half-time usage of each team:
+  // what `arena regret` needs; off for tournaments, whose lines stay small.
+  bool journal_records = false;
   std::string digest;
 };
 

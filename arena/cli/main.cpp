@@ -399,6 +399,26 @@ int run(int argc, char** argv) {
   ab->add_option("--junit", ab_flags.junit, "Also write a JUnit XML summary to this file");
   ab->add_option("--logs", ab_flags.logs, "Per-match logs: none (default), all, failures");
 
+  arena::RegretFlags regret_flags;
+  double regret_half_s = 0.0;
+  CLI::App* regret = app.add_subcommand(
+      "regret",
+      "Play an adaptive team and one fixed-play baseline per offensive play against "
+      "opponents; report the regret of adaptation and Tables 9 and 10.");
+  regret->add_option("--team", regret_flags.team, "Team config JSON of the adaptive team")
+      ->required();
+  regret->add_option("--opponent", regret_flags.opponents, "Opponent team configs, comma-separated")
+      ->required();
+  regret->add_option("--seeds", regret_flags.seeds, "Seeds: 7, 1-20 or 1,2,9")->required();
+  regret->add_option("--rules", regret_flags.rules,
+                     "Adaptation rules to compare, comma-separated (default: the team's own)");
+  regret->add_option("--out", regret_flags.out, "Output folder (default: runs/regret)");
+  regret->add_option("--jobs", regret_flags.jobs, "Worker threads (default: the cores)");
+  CLI::Option* regret_half =
+      regret->add_option("--half-s", regret_half_s, "Length of each half in seconds (default 600)");
+  regret->add_option("--config", regret_flags.config, "Match config JSON");
+  regret->add_flag("--resume", regret_flags.resume, "Continue the run in --out");
+
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge = app.add_subcommand("merge", "Merge shard folders of one tournament.");
@@ -491,6 +511,11 @@ int run(int argc, char** argv) {
     ab_flags.terminal = ::isatty(STDOUT_FILENO) == 1;
     if (ab_half->count() > 0) ab_flags.half_s = ab_half_s;
     return arena::ab_command(ab_flags, std::cout, std::cerr);
+  }
+  if (regret->parsed()) {
+    regret_flags.terminal = ::isatty(STDOUT_FILENO) == 1;
+    if (regret_half->count() > 0) regret_flags.half_s = regret_half_s;
+    return arena::regret_command(regret_flags, std::cout, std::cerr);
   }
   if (merge->parsed()) return arena::merge_command(merge_dirs, merge_out, std::cout, std::cerr);
   if (verify->parsed())
