@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "sim/camera_raster.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -15,17 +17,21 @@ namespace {
 
 constexpr int kSupersample = 4;          // background samples per pixel side
 constexpr double kWallFaceShade = 0.75;  // luminance of a vertical wall face relative to a top
-constexpr int kNoisePadBytes = 1 << 16;  // room for the random offset of the noise tile
 
-// The local affine map between a horizontal plane near `centre` and the image: pixel offsets
-// to plane offsets. Over the 30-40 pixels of a robot the distortion is nearly linear, so one
-// map per object replaces a per-pixel undistortion.
+// The local affine map between a horizontal plane near `centre` and the image. Over the 30-40
+// pixels of a robot the distortion is nearly linear, so one map per object replaces a
+// per-pixel undistortion.
 struct LocalMap {
   wire::PixelPoint centre_px;
   double inv[2][2];  // d(plane) / d(pixel)
+  double fwd[2][2];  // d(pixel) / d(plane)
   double metres_per_px;
   wire::Vec2 to_plane(double du, double dv) const {
     return {inv[0][0] * du + inv[0][1] * dv, inv[1][0] * du + inv[1][1] * dv};
+  }
+  wire::Vec2 to_pixel(wire::Vec2 d) const {  // a plane offset to an image point
+    return {centre_px.u + fwd[0][0] * d.x + fwd[0][1] * d.y,
+            centre_px.v + fwd[1][0] * d.x + fwd[1][1] * d.y};
   }
 };
 
@@ -39,7 +45,10 @@ std::optional<LocalMap> local_map(const wire::CameraModel& m, wire::Vec2 c, doub
   const double cc = (px->v - p->v) / h, d = (py->v - p->v) / h;
   const double det = a * d - b * cc;
   if (std::abs(det) < 1e-9) return std::nullopt;
-  LocalMap map{*p, {{d / det, -b / det}, {-cc / det, a / det}}, std::sqrt(1.0 / std::abs(det))};
+  LocalMap map{*p,
+               {{d / det, -b / det}, {-cc / det, a / det}},
+               {{a, b}, {cc, d}},
+               std::sqrt(1.0 / std::abs(det))};
   return map;
 }
 
@@ -55,30 +64,9 @@ double segment_distance(wire::Vec2 p, wire::Vec2 a, wire::Vec2 b) {
   return (p - (a + ab * t)).norm();
 }
 
-// Rounds to the nearest byte value (no libm call: this runs for every object pixel).
+// Rounds to the nearest byte value (no libm call).
 std::uint8_t saturate(double x) {
   return static_cast<std::uint8_t>(std::clamp(x, 0.0, 255.0) + 0.5);
-}
-
-// The columns of row `v` (pixel centres) within `r` of the segment a-b: a capsule is convex,
-// so the span is an interval; it is the union of the spans of discs along the segment, which
-// a few discs approximate from outside when they are padded by the gap between them.
-std::pair<int, int> capsule_span(wire::Vec2 a, wire::Vec2 b, double r, double v, int width) {
-  constexpr int kDiscs = 5;
-  const double step = (b - a).norm() / (kDiscs - 1);
-  const double rr = r + step;
-  double lo = 1e9, hi = -1e9;
-  for (int k = 0; k < kDiscs; ++k) {
-    const wire::Vec2 c = a + (b - a) * (static_cast<double>(k) / (kDiscs - 1));
-    const double dy = v - c.y;
-    if (std::abs(dy) > rr) continue;
-    const double half = std::sqrt(rr * rr - dy * dy);
-    lo = std::min(lo, c.x - half);
-    hi = std::max(hi, c.x + half);
-  }
-  if (lo > hi) return {0, -1};
-  return {std::max(0, static_cast<int>(std::floor(lo - 0.5))),
-          std::min(width - 1, static_cast<int>(std::ceil(hi - 0.5)))};
 }
 
 }  // namespace
@@ -98,7 +86,8 @@ Camera::Camera(const CameraConfig& config, const wire::FieldGeometry& field,
   }
   build_gain();
   build_background();
-  build_noise();
+  noise_ = NoiseTile(background_.size(), config_.noise_y_sigma, config_.noise_uv_sigma, stream_);
+  stream_.next_u64();  // the per-frame draws must not repeat the tile's
 }
 
 // Vignetting of a wide lens plus a light from one side: the gain falls quadratically toward
@@ -230,58 +219,115 @@ void Camera::build_background() {
   }
 }
 
-// A Gaussian tile a little longer than a frame, with the Y and chroma sigmas on the right
-// bytes of UYVY; each frame reads it from a random offset that keeps the byte roles. It is kept
-// as positive and negative parts so that the per-frame pass is two saturating byte operations.
-void Camera::build_noise() {
-  const size_t bytes = background_.size() + kNoisePadBytes;
-  noise_pos_.resize(bytes);
-  noise_neg_.resize(bytes);
-  wire::RandomStream tile = stream_;  // the tile is fixed per camera; its own copy of the stream
-  for (size_t i = 0; i < bytes; ++i) {
-    const double sigma = (i % 2 == 1) ? config_.noise_y_sigma : config_.noise_uv_sigma;
-    const long n = std::clamp(std::lround(tile.normal() * sigma), -100L, 100L);
-    noise_pos_[i] = static_cast<std::uint8_t>(std::max(0L, n));
-    noise_neg_[i] = static_cast<std::uint8_t>(std::max(0L, -n));
-  }
-  stream_.next_u64();  // the per-frame draws must not repeat the tile's
+namespace {
+
+// An object's colour over one pixel, premultiplied by its coverage `a` (0: leaves the pixel).
+struct Ink {
+  float y = 0, u = 0, v = 0, a = 0;
+};
+
+Ink ink(const Yuv& c, double a) {
+  const auto fa = static_cast<float>(a);
+  return {static_cast<float>(c.y) * fa, static_cast<float>(c.u) * fa, static_cast<float>(c.v) * fa,
+          fa};
+}
+Ink ink(const Ink& opaque, double a) {  // an opaque ink at coverage a
+  const auto fa = static_cast<float>(a);
+  return {opaque.y * fa, opaque.u * fa, opaque.v * fa, fa};
 }
 
-int Camera::noise_at(size_t i) const {
-  return noise_pos_[noise_offset_ + i] - noise_neg_[noise_offset_ + i];
-}
+// One image row as the object passes draw on it. Copied into locals so that the compiler knows
+// a pixel store cannot change them (a store through a byte pointer may alias anything).
+struct Row {
+  std::uint8_t* pixels;      // UYVY bytes of the row
+  const std::int8_t* noise;  // the frame's noise for those bytes
+  const float* gain;         // illumination gain per pixel of the row
+  float jitter;              // the frame's brightness offset on Y
+};
 
-// out = bg + noise (+ jitter on Y), saturated, as two saturating byte operations per byte:
-// 16 bytes at a time with SSE2 where the machine has it (every x86-64 does), the same
-// arithmetic byte by byte elsewhere, so the image is identical either way.
-void Camera::add_noise(wire::CameraFrame& frame) {
-  const size_t n = background_.size();
-  const std::uint8_t* bg = background_.data();
-  const std::uint8_t* pos = noise_pos_.data() + noise_offset_;
-  const std::uint8_t* neg = noise_neg_.data() + noise_offset_;
-  std::uint8_t* out = frame.uyvy.data();
-  const auto jp = static_cast<std::uint8_t>(std::clamp(jitter_, 0, 255));
-  const auto jn = static_cast<std::uint8_t>(std::clamp(-jitter_, 0, 255));
-  size_t i = 0;
+// Blends the two pixels of one UYVY pair (u0 even) over the frame: out = frame (1 - a) +
+// (object gain + noise + jitter) a per Y byte, and the pair's mean coverage and colour on the
+// shared U and V bytes. The frame already holds background + noise, so a covered pixel keeps
+// one sample of noise whatever its coverage. With SSE2 the four bytes are one float vector
+// (lanes U, Y0, V, Y1), rounded and saturated by the packs; the fallback does the same
+// arithmetic in the same order, byte by byte.
+[[gnu::always_inline]] inline void blend_pair(const Row& row, int u0, const Ink& i0,
+                                              const Ink& i1) {
+  if (i0.a <= 0 && i1.a <= 0) return;
+  std::uint8_t* q = row.pixels + 2 * u0;
+  const std::int8_t* n = row.noise + 2 * u0;
+  const float* g = row.gain + u0;
 #if defined(__SSE2__)
-  const __m128i add = _mm_set1_epi32(static_cast<int>(jp) << 8 | static_cast<int>(jp) << 24);
-  const __m128i sub = _mm_set1_epi32(static_cast<int>(jn) << 8 | static_cast<int>(jn) << 24);
-  for (; i + 16 <= n; i += 16) {
-    const auto* b = reinterpret_cast<const __m128i*>(bg + i);
-    const auto* p = reinterpret_cast<const __m128i*>(pos + i);
-    const auto* m = reinterpret_cast<const __m128i*>(neg + i);
-    __m128i x = _mm_adds_epu8(_mm_loadu_si128(b), _mm_loadu_si128(p));
-    x = _mm_subs_epu8(_mm_adds_epu8(x, add), _mm_adds_epu8(_mm_loadu_si128(m), sub));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), x);
+  static_assert(sizeof(Ink) == 4 * sizeof(float));
+  const __m128 s0 = _mm_loadu_ps(&i0.y), s1 = _mm_loadu_ps(&i1.y);  // Y U V A
+  const __m128 mean = _mm_mul_ps(_mm_add_ps(s0, s1), _mm_set1_ps(0.5f));
+  const __m128 chroma = _mm_castsi128_ps(_mm_set_epi32(0, -1, 0, -1));  // lanes U and V
+  auto pick = [&](__m128 on_chroma, __m128 on_luma) {
+    return _mm_or_ps(_mm_and_ps(chroma, on_chroma), _mm_andnot_ps(chroma, on_luma));
+  };
+  const __m128 alpha = pick(_mm_shuffle_ps(mean, mean, _MM_SHUFFLE(3, 3, 3, 3)),
+                            _mm_shuffle_ps(s0, s1, _MM_SHUFFLE(3, 3, 3, 3)));
+  std::int64_t gains;
+  std::memcpy(&gains, g, 8);
+  const __m128 gain = _mm_unpacklo_ps(_mm_setzero_ps(), _mm_castsi128_ps(_mm_cvtsi64_si128(gains)));
+  const __m128 colour =
+      _mm_add_ps(_mm_and_ps(chroma, _mm_shuffle_ps(mean, mean, _MM_SHUFFLE(2, 2, 1, 1))),
+                 _mm_mul_ps(_mm_shuffle_ps(s0, s1, _MM_SHUFFLE(0, 0, 0, 0)), gain));
+  std::int32_t bytes;
+  std::memcpy(&bytes, n, 4);
+  __m128i wide = _mm_cvtsi32_si128(bytes);
+  wide = _mm_srai_epi16(_mm_unpacklo_epi8(wide, wide), 8);  // signed bytes to 16 bits
+  wide = _mm_srai_epi32(_mm_unpacklo_epi16(wide, wide), 16);
+  const __m128 noise =
+      _mm_add_ps(_mm_cvtepi32_ps(wide), _mm_andnot_ps(chroma, _mm_set1_ps(row.jitter)));
+  std::memcpy(&bytes, q, 4);
+  const __m128i zero = _mm_setzero_si128();
+  const __m128 old =
+      _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(bytes), zero), zero));
+  __m128 out = _mm_sub_ps(old, _mm_mul_ps(old, alpha));
+  out = _mm_add_ps(out, colour);
+  out = _mm_add_ps(out, _mm_mul_ps(alpha, noise));
+  // Rounded half up by truncation, so the bytes do not depend on the MXCSR rounding mode.
+  __m128i r = _mm_cvttps_epi32(_mm_add_ps(out, _mm_set1_ps(0.5f)));
+  r = _mm_packs_epi32(r, r);
+  r = _mm_packus_epi16(r, r);
+  bytes = _mm_cvtsi128_si32(r);
+  std::memcpy(q, &bytes, 4);
+#else
+  const float a = 0.5f * (i0.a + i1.a);
+  const float alpha[4] = {a, i0.a, a, i1.a};
+  const float colour[4] = {0.5f * (i0.u + i1.u), i0.y * g[0], 0.5f * (i0.v + i1.v), i1.y * g[1]};
+  const float noise[4] = {static_cast<float>(n[0]), n[1] + row.jitter, static_cast<float>(n[2]),
+                          n[3] + row.jitter};
+  for (int k = 0; k < 4; ++k) {
+    const float old = q[k];
+    const float out = ((old - old * alpha[k]) + colour[k]) + alpha[k] * noise[k];
+    q[k] = static_cast<std::uint8_t>(std::clamp(out, 0.0f, 255.0f) + 0.5f);
   }
 #endif
-  for (; i < n; ++i) {
-    const bool luma = (i & 1) != 0;
-    const unsigned up = std::min(255u, std::min(255u, unsigned{bg[i]} + pos[i]) + (luma ? jp : 0));
-    const unsigned down = std::min(255u, unsigned{neg[i]} + (luma ? jn : 0));
-    out[i] = static_cast<std::uint8_t>(up > down ? up - down : 0u);
-  }
 }
+
+// Rows [lo, hi] of the image that an object spanning [top, bottom] (pixel rows) can touch.
+std::pair<int, int> rows(double top, double bottom, int height) {
+  return {std::max(0, static_cast<int>(std::floor(top - 0.5))),
+          std::min(height - 1, static_cast<int>(std::ceil(bottom - 0.5)))};
+}
+
+}  // namespace
+
+// What the object passes draw into: the frame, already holding background and noise, and
+// what an object pixel needs to look like the camera saw it (gain, the same noise, jitter).
+struct Camera::Canvas {
+  std::uint8_t* pixels;      // UYVY bytes
+  const float* gain;         // illumination gain per pixel
+  const std::int8_t* noise;  // this frame's noise, byte for byte with `pixels`
+  float jitter;              // this frame's brightness offset on Y
+  int width, height;
+  Row row(int v) const {
+    const std::size_t px = static_cast<std::size_t>(v) * width;
+    return {pixels + 2 * px, noise + 2 * px, gain + px, jitter};
+  }
+};
 
 bool Camera::capture(const WorldTruth& truth, std::int64_t sequence, wire::CameraFrame& frame) {
   const bool dropped = stream_.bernoulli(config_.drop_rate);
@@ -300,73 +346,61 @@ void Camera::render_empty_field(wire::Time now, wire::CameraFrame& frame) {
   frame.width_px = model_.width_px;
   frame.height_px = model_.height_px;
   frame.uyvy.resize(background_.size());
-  noise_offset_ = static_cast<int>(4 * stream_.below(kNoisePadBytes / 4));
+  noise_offset_ = noise_.draw_offset(stream_);
   jitter_ = static_cast<int>(std::lround(stream_.normal() * config_.brightness_jitter_sigma));
-  add_noise(frame);
+  add_noise(background_.data(), noise_.window(noise_offset_), background_.size(), jitter_,
+            frame.uyvy.data());
 }
 
 void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
   render_empty_field(truth.now, frame);
-  draw_ball(truth, frame);
+  const Canvas canvas{frame.uyvy.data(),           gain_.data(),    noise_.window(noise_offset_),
+                      static_cast<float>(jitter_), model_.width_px, model_.height_px};
+  draw_ball(truth, canvas);
   // Layers from the carpet up: housings, then every robot's side, then every top. Tops are the
   // highest surfaces, so no robot's side may be painted over another robot's top.
-  for (const RobotTruth& r : truth.robots) draw_housing(r, frame);
-  for (const RobotTruth& r : truth.robots) draw_robot(r, RobotLayer::kSide, frame);
-  for (const RobotTruth& r : truth.robots) draw_robot(r, RobotLayer::kTop, frame);
-}
-
-inline void Camera::blend_pair(wire::CameraFrame& frame, int u0, int row, const Cover& c0,
-                               const Cover& c1) {
-  if (c0.alpha <= 0 && c1.alpha <= 0) return;
-  const size_t i = (static_cast<size_t>(row) * model_.width_px + u0) * 2;
-  std::uint8_t* q = frame.uyvy.data() + i;
-  auto noise = [&](int k) { return noise_at(i + k); };
-  const size_t gi = static_cast<size_t>(row) * model_.width_px + u0;
-  auto blend_y = [&](std::uint8_t& out, const Cover& c, int k) {
-    const double object = c.y * gain_[gi + k] + noise(1 + 2 * k) + jitter_;
-    out = saturate(out * (1 - c.alpha) + object * c.alpha);
-  };
-  blend_y(q[1], c0, 0);
-  blend_y(q[3], c1, 1);
-  const double a = (c0.alpha + c1.alpha) / 2;
-  if (a <= 0) return;
-  const double obj_u = (c0.u * c0.alpha + c1.u * c1.alpha) / (2 * a) + noise(0);
-  const double obj_v = (c0.v * c0.alpha + c1.v * c1.alpha) / (2 * a) + noise(2);
-  q[0] = saturate(q[0] * (1 - a) + obj_u * a);
-  q[2] = saturate(q[2] * (1 - a) + obj_v * a);
+  for (const RobotTruth& r : truth.robots) draw_housing(r, canvas);
+  for (const RobotTruth& r : truth.robots) draw_side(r, sprite(r.team, r.id), canvas);
+  for (const RobotTruth& r : truth.robots) draw_top(r, sprite(r.team, r.id), canvas);
 }
 
 // The ball as a shaded disc, smeared along its path during the exposure: a pixel on the path
 // is covered for the fraction of the exposure the ball spends over it. The capture time is the
 // middle of the exposure, so the smear is centred on the ball's position at that time and a
 // moving ball's centroid is not biased backwards along its path.
-void Camera::draw_ball(const WorldTruth& truth, wire::CameraFrame& frame) {
+void Camera::draw_ball(const WorldTruth& truth, const Canvas& canvas) const {
   const double r = ball_.radius_m;
   const wire::Vec2 half_smear = truth.ball.vel_mps * (config_.exposure_s / 2);
   const wire::Vec2 start = truth.ball.pos_m - half_smear;
   const wire::Vec2 end = truth.ball.pos_m + half_smear;
   const auto map = local_map(model_, truth.ball.pos_m, r);
   if (!map) return;
+  const double mpp = map->metres_per_px;
   const double smear = (end - start).norm();
   const double dwell = std::min(1.0, 2 * r / std::max(2 * r, smear));
-  const double reach_px = (r + smear) / map->metres_per_px + 2;
   const Yuv orange = config_.paints[static_cast<int>(wire::Paint::kOrange)];
-  const int u_lo = std::max(0, static_cast<int>(map->centre_px.u - reach_px) & ~1);
-  const int u_hi = std::min(model_.width_px - 1, static_cast<int>(map->centre_px.u + reach_px));
-  const int v_lo = std::max(0, static_cast<int>(map->centre_px.v - reach_px));
-  const int v_hi = std::min(model_.height_px - 1, static_cast<int>(map->centre_px.v + reach_px));
+  // Coverage is zero from half a pixel outside the smeared disc: that capsule, in pixels, with
+  // a pixel's margin for the distortion's departure from the local map.
+  const wire::Vec2 a = map->to_pixel(-half_smear), b = map->to_pixel(half_smear);
+  const double reach_px = (r + 0.5 * mpp) / mpp + 1.0;
+  const auto [v_lo, v_hi] =
+      rows(std::min(a.y, b.y) - reach_px, std::max(a.y, b.y) + reach_px, canvas.height);
   for (int v = v_lo; v <= v_hi; ++v) {
-    for (int u = u_lo; u <= u_hi; u += 2) {
-      Cover c[2];
+    const Row row = canvas.row(v);
+    const PairColumns cols = pair_columns(capsule_span(a, b, reach_px, v + 0.5), canvas.width);
+    for (int u = cols.lo; u <= cols.hi; u += 2) {
+      Ink px[2];
       for (int k = 0; k < 2; ++k) {
         const wire::Vec2 p = truth.ball.pos_m + map->to_plane(u + k + 0.5 - map->centre_px.u,
                                                               v + 0.5 - map->centre_px.v);
         const double d = segment_distance(p, start, end);
+        const double alpha = dwell * coverage(d - r, mpp);
+        if (alpha <= 0) continue;
         const double shade = 0.72 + 0.28 * std::sqrt(std::max(0.0, 1 - (d * d) / (r * r)));
-        c[k] = {orange.y * shade, static_cast<double>(orange.u), static_cast<double>(orange.v),
-                dwell * coverage(d - r, map->metres_per_px)};
+        px[k] = {static_cast<float>(orange.y * shade * alpha), static_cast<float>(orange.u * alpha),
+                 static_cast<float>(orange.v * alpha), static_cast<float>(alpha)};
       }
-      blend_pair(frame, u, v, c[0], c[1]);
+      blend_pair(row, u, px[0], px[1]);
     }
   }
 }
@@ -382,8 +416,8 @@ const Camera::Sprite& Camera::sprite(wire::TeamColour team, int id) {
 }
 
 // The top: a disc cut by the flat front, the centre marker and the id markers; every edge
-// anti-aliased over the nominal pixel footprint, which is what a box filter of one pixel applied to
-// the sharp top would give.
+// anti-aliased over the nominal pixel footprint, which is what a box filter of one pixel applied
+// to the sharp top would give.
 Camera::Sprite Camera::build_sprite(wire::TeamColour team, int id) const {
   const wire::PatternSet& pattern = config_.patterns[wire::index(team)];
   const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
@@ -429,21 +463,18 @@ Camera::Sprite Camera::build_sprite(wire::TeamColour team, int id) const {
 
 namespace {
 
-// Bilinear sample of a premultiplied sprite at local point t (metres), alpha in 0..1; zero
-// outside. The weights are 8-bit fixed point (1/256 of a 3 mm texel is far below a pixel) and
-// sum to exactly 256, so the four products of a channel fit 16 bits; SSE2 does the four
-// channels at once and the fallback does the same integer arithmetic.
-[[gnu::always_inline]] inline void sample(const std::vector<std::uint8_t>& texels, int size,
-                                          double texel_m, double half_extent_m, wire::Vec2 t,
-                                          float out[4]) {
-  const double fx = (t.x + half_extent_m) / texel_m, fy = (t.y + half_extent_m) / texel_m;
-  out[0] = out[1] = out[2] = out[3] = 0.0f;
-  if (fx < 0 || fy < 0 || fx >= size - 1 || fy >= size - 1) return;
-  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-  const int ax = static_cast<int>((fx - ix) * 256.0), ay = static_cast<int>((fy - iy) * 256.0);
+// Bilinear sample of a premultiplied sprite at texel coordinates (fx, fy) in 16.16 fixed point;
+// nothing outside. The weights are 8-bit fixed point (1/256 of a 3 mm texel is far below a
+// pixel) and sum to exactly 256, so the four products of a channel fit 16 bits; SSE2 does the
+// four channels at once and the fallback does the same integer arithmetic.
+[[gnu::always_inline]] inline Ink sample(const std::uint8_t* texels, int size, int fx, int fy) {
+  const int ix = fx >> 16, iy = fy >> 16;
+  const auto limit = static_cast<unsigned>(size - 1);
+  if (static_cast<unsigned>(ix) >= limit || static_cast<unsigned>(iy) >= limit) return {};
+  const int ax = (fx >> 8) & 255, ay = (fy >> 8) & 255;
   const int w00 = ((256 - ax) * (256 - ay)) >> 8, w10 = (ax * (256 - ay)) >> 8;
   const int w01 = ((256 - ax) * ay) >> 8, w11 = 256 - w00 - w10 - w01;
-  const std::uint8_t* p00 = &texels[(static_cast<size_t>(iy) * size + ix) * 4];
+  const std::uint8_t* p00 = texels + (static_cast<size_t>(iy) * size + ix) * 4;
   const std::uint8_t* p01 = p00 + static_cast<size_t>(size) * 4;
 #if defined(__SSE2__)
   const __m128i zero = _mm_setzero_si128();
@@ -452,22 +483,29 @@ namespace {
     std::memcpy(&bits, p, 8);
     return _mm_unpacklo_epi8(_mm_cvtsi64_si128(bits), zero);
   };
-  const __m128i top =
-      _mm_mullo_epi16(load(p00), _mm_set_epi16(w10, w10, w10, w10, w00, w00, w00, w00));
+  // The four weights in one register, each doubled, then spread over a texel's four channels.
+  const auto packed = static_cast<std::int64_t>(
+      static_cast<std::uint64_t>(w00) | static_cast<std::uint64_t>(w10) << 16 |
+      static_cast<std::uint64_t>(w01) << 32 | static_cast<std::uint64_t>(w11) << 48);
+  const __m128i twice = _mm_unpacklo_epi16(_mm_cvtsi64_si128(packed), _mm_cvtsi64_si128(packed));
+  const __m128i top = _mm_mullo_epi16(load(p00), _mm_shuffle_epi32(twice, _MM_SHUFFLE(1, 1, 0, 0)));
   const __m128i bottom =
-      _mm_mullo_epi16(load(p01), _mm_set_epi16(w11, w11, w11, w11, w01, w01, w01, w01));
-  __m128i sum = _mm_adds_epu16(top, bottom);
-  sum = _mm_adds_epu16(sum, _mm_srli_si128(sum, 8));
-  alignas(16) std::uint16_t lanes[8];
-  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), sum);
-  for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(lanes[c] >> 8);
+      _mm_mullo_epi16(load(p01), _mm_shuffle_epi32(twice, _MM_SHUFFLE(3, 3, 2, 2)));
+  __m128i s = _mm_adds_epu16(top, bottom);
+  s = _mm_adds_epu16(s, _mm_srli_si128(s, 8));
+  const __m128 scale =
+      _mm_set_ps(1.0f / (256.0f * 255.0f), 1.0f / 256.0f, 1.0f / 256.0f, 1.0f / 256.0f);
+  Ink out;
+  _mm_storeu_ps(&out.y, _mm_mul_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(s, zero)), scale));
+  return out;
 #else
+  int sum[4];
   for (int c = 0; c < 4; ++c) {
-    const int v = p00[c] * w00 + p00[4 + c] * w10 + p01[c] * w01 + p01[4 + c] * w11;
-    out[c] = static_cast<float>(v >> 8);
+    sum[c] = p00[c] * w00 + p00[4 + c] * w10 + p01[c] * w01 + p01[4 + c] * w11;
   }
+  constexpr float kColour = 1.0f / 256.0f, kAlpha = 1.0f / (256.0f * 255.0f);
+  return {sum[0] * kColour, sum[1] * kColour, sum[2] * kColour, sum[3] * kAlpha};
 #endif
-  out[3] *= 1.0f / 255.0f;
 }
 
 }  // namespace
@@ -475,111 +513,170 @@ namespace {
 // The dribbler housing, a black box over the front, seen at its bottom and top planes: the box
 // is only 35 mm tall, so even at the field's corners the two faces overlap (their parallax is
 // about 2.5 pixels against a 46 mm x 100 mm face) and their union is its silhouette.
-void Camera::draw_housing(const RobotTruth& robot, wire::CameraFrame& frame) {
+void Camera::draw_housing(const RobotTruth& robot, const Canvas& canvas) const {
   const double f = robot_.front_distance_m, len = robot_.housing_length_m;
   const double half = robot_.front_half_width_m();
   const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
   const wire::Vec2 centre = robot.pos_m + wire::Vec2{f + len / 2, 0.0}.rotated(robot.theta_rad);
   struct Level {
-    LocalMap map;
+    wire::Vec2 centre_px;
     double m[2][2];  // pixel offsets to the housing's frame
+    double metres_per_px;
+    wire::Vec2 corners[4];  // where its coverage ends, one pixel out, in the image
   };
-  std::vector<Level> levels;
+  Level levels[2];
   const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
-  double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
+  double v_min = 1e9, v_max = -1e9;
   for (int k = 0; k < 2; ++k) {
     const double z = robot_.housing_bottom_m + (robot_.housing_top_m - robot_.housing_bottom_m) * k;
     const auto map = local_map(model_, centre, z);
     if (!map) return;
-    Level l{*map,
-            {{c * map->inv[0][0] + s * map->inv[1][0], c * map->inv[0][1] + s * map->inv[1][1]},
-             {-s * map->inv[0][0] + c * map->inv[1][0], -s * map->inv[0][1] + c * map->inv[1][1]}}};
-    levels.push_back(l);
-    const double reach = std::hypot(len / 2, half) / map->metres_per_px + 2;
-    u_min = std::min(u_min, map->centre_px.u - reach),
-    u_max = std::max(u_max, map->centre_px.u + reach);
-    v_min = std::min(v_min, map->centre_px.v - reach),
-    v_max = std::max(v_max, map->centre_px.v + reach);
+    Level& l = levels[k];
+    l.centre_px = {map->centre_px.u, map->centre_px.v};
+    l.m[0][0] = c * map->inv[0][0] + s * map->inv[1][0];
+    l.m[0][1] = c * map->inv[0][1] + s * map->inv[1][1];
+    l.m[1][0] = -s * map->inv[0][0] + c * map->inv[1][0];
+    l.m[1][1] = -s * map->inv[0][1] + c * map->inv[1][1];
+    l.metres_per_px = map->metres_per_px;
+    const double ex = len / 2 + map->metres_per_px, ey = half + map->metres_per_px;
+    const wire::Vec2 box[4] = {{ex, ey}, {-ex, ey}, {-ex, -ey}, {ex, -ey}};
+    for (int i = 0; i < 4; ++i) {
+      l.corners[i] = map->to_pixel(box[i].rotated(robot.theta_rad));
+      v_min = std::min(v_min, l.corners[i].y);
+      v_max = std::max(v_max, l.corners[i].y);
+    }
   }
-  const int u_lo = std::max(0, static_cast<int>(u_min) & ~1);
-  const int u_hi = std::min(model_.width_px - 1, static_cast<int>(u_max));
-  const int v_lo = std::max(0, static_cast<int>(v_min));
-  const int v_hi = std::min(model_.height_px - 1, static_cast<int>(v_max));
+  const auto [v_lo, v_hi] = rows(v_min, v_max, canvas.height);
   for (int v = v_lo; v <= v_hi; ++v) {
-    for (int u = u_lo; u <= u_hi; u += 2) {
-      Cover px[2];
+    const Row row = canvas.row(v);
+    const double y = v + 0.5;
+    const PairColumns cols = pair_columns(
+        convex_span(levels[0].corners, 4, y).hull(convex_span(levels[1].corners, 4, y)),
+        canvas.width);
+    for (int u = cols.lo; u <= cols.hi; u += 2) {
+      Ink px[2];
       for (int k = 0; k < 2; ++k) {
         double alpha = 0.0;
         for (const Level& l : levels) {
-          const double du = u + k + 0.5 - l.map.centre_px.u, dv = v + 0.5 - l.map.centre_px.v;
-          const double x = l.m[0][0] * du + l.m[0][1] * dv, y = l.m[1][0] * du + l.m[1][1] * dv;
-          const double sd = std::max(std::abs(x) - len / 2, std::abs(y) - half);
-          alpha = std::max(alpha, coverage(sd, l.map.metres_per_px));
+          const double du = u + k + 0.5 - l.centre_px.x, dv = y - l.centre_px.y;
+          const double x = l.m[0][0] * du + l.m[0][1] * dv, yy = l.m[1][0] * du + l.m[1][1] * dv;
+          const double sd = std::max(std::abs(x) - len / 2, std::abs(yy) - half);
+          alpha = std::max(alpha, coverage(sd, l.metres_per_px));
         }
-        px[k] = {static_cast<double>(black.y), static_cast<double>(black.u),
-                 static_cast<double>(black.v), alpha};
+        px[k] = ink(black, alpha);
       }
-      blend_pair(frame, u, v, px[0], px[1]);
+      blend_pair(row, u, px[0], px[1]);
     }
   }
 }
 
-// A robot: its top sprite at its true height, and the black side of the cylinder wherever the
-// camera ray passes through the body below the top (visible off the camera's axis).
-void Camera::draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraFrame& frame) {
+// The black side of a robot's cylinder wherever the camera ray passes through the body below
+// the top (visible off the camera's axis): in the image, the top disc swept to the bottom disc.
+// Where the top pass will paint the top fully opaque, whatever the side left there is replaced,
+// so the side pass skips it: that is the sprite's disc and flat front, each pulled in by the
+// edge filter's half width, one texel of bilinear reach and half a footprint of margin.
+void Camera::draw_side(const RobotTruth& robot, const Sprite& sp, const Canvas& canvas) const {
   const auto top = local_map(model_, robot.pos_m, robot_.height_m);
   const auto bottom = local_map(model_, robot.pos_m, 0.0);
   if (!top || !bottom) return;
-  const Sprite& sp = sprite(robot.team, robot.id);  // built before any pixel is drawn
-  const Yuv black = config_.paints[static_cast<int>(wire::Paint::kBlack)];
+  const wire::Vec2 top_px{top->centre_px.u, top->centre_px.v};
+  const wire::Vec2 bottom_px{bottom->centre_px.u, bottom->centre_px.v};
+  const wire::Vec2 axis = bottom_px - top_px;
+  if (axis.norm() <= 0.25) return;  // on the camera's axis the top hides the side
+  const Ink opaque = ink(config_.paints[static_cast<int>(wire::Paint::kBlack)], 1.0);
+  const double radius_px = robot_.radius_m / top->metres_per_px;
+  // Coverage is clamp(0.5 - (distance to the axis segment - radius)) in pixels: full inside
+  // `inner`, none beyond `outer`; only the band between needs the square root.
+  const double inner = std::max(0.0, radius_px - 0.5), outer = radius_px + 0.5;
+  const double inner2 = inner * inner, outer2 = outer * outer;
+  const wire::Vec2 axis_per_len2 = axis / axis.squared_norm();
+  // The opaque top in pixel offsets d from its centre: |M d| <= R - m and (M d).x <= f - m, with
+  // M the pixel offsets to the robot frame on the top plane (as in draw_top).
+  const double margin = nominal_metres_per_px_ + sp.texel_m;
+  const double ro = robot_.radius_m - margin, fo = robot_.front_distance_m - margin;
+  const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
+  const double m00 = c * top->inv[0][0] + s * top->inv[1][0];
+  const double m01 = c * top->inv[0][1] + s * top->inv[1][1];
+  const double m10 = -s * top->inv[0][0] + c * top->inv[1][0];
+  const double m11 = -s * top->inv[0][1] + c * top->inv[1][1];
+  const double r2 = ro > 0 ? ro * ro : 0.0;
+  const auto [v_lo, v_hi] = rows(std::min(top_px.y, bottom_px.y) - outer,
+                                 std::max(top_px.y, bottom_px.y) + outer, canvas.height);
+  for (int v = v_lo; v <= v_hi; ++v) {
+    const Row row = canvas.row(v);
+    const double y = v + 0.5, dv = y - top_px.y;
+    const PairColumns cols = pair_columns(capsule_span(top_px, bottom_px, outer, y), canvas.width);
+    // The pairs whose two pixel centres are both inside the opaque top are skipped.
+    int skip_lo = 1, skip_hi = 0;
+    if (r2 > 0) {
+      const RowSpan hidden =
+          ellipse_span(top_px, (m00 * m00 + m10 * m10) / r2, (m00 * m01 + m10 * m11) / r2,
+                       (m01 * m01 + m11 * m11) / r2, y)
+              .meet(half_plane_span(m00, -m00 * top_px.x + m01 * dv - fo));
+      if (!hidden.empty()) {
+        skip_lo = static_cast<int>(std::floor(hidden.lo - 0.5)) + 1;  // u + 0.5 > lo
+        skip_lo += skip_lo & 1;
+        skip_hi = static_cast<int>(std::ceil(hidden.hi - 1.5)) - 1;  // u + 1.5 < hi
+        skip_hi -= skip_hi & 1;
+      }
+    }
+    for (int u = cols.lo; u <= cols.hi; u += 2) {
+      if (u >= skip_lo && u <= skip_hi) {
+        u = skip_hi;
+        continue;
+      }
+      Ink px[2];
+      for (int k = 0; k < 2; ++k) {
+        const wire::Vec2 w{u + k + 0.5 - top_px.x, dv};
+        const double t = std::clamp(w.dot(axis_per_len2), 0.0, 1.0);
+        const double d2 = (w - axis * t).squared_norm();
+        if (d2 >= outer2) continue;
+        px[k] = d2 <= inner2 ? opaque : ink(opaque, std::clamp(outer - std::sqrt(d2), 0.0, 1.0));
+      }
+      blend_pair(row, u, px[0], px[1]);
+    }
+  }
+}
+
+// A robot's top: its sprite at the robot's true height, through the local map of that plane
+// and the heading, sampled at each pixel centre over the ellipse the sprite's disc maps to.
+void Camera::draw_top(const RobotTruth& robot, const Sprite& sp, const Canvas& canvas) const {
+  const auto top = local_map(model_, robot.pos_m, robot_.height_m);
+  if (!top) return;
   // Pixel offsets to the robot frame on the top plane: the local map, then the heading.
   const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
   const double m00 = c * top->inv[0][0] + s * top->inv[1][0];
   const double m01 = c * top->inv[0][1] + s * top->inv[1][1];
   const double m10 = -s * top->inv[0][0] + c * top->inv[1][0];
   const double m11 = -s * top->inv[0][1] + c * top->inv[1][1];
-  // The side silhouette, in pixels: the top disc swept to the bottom disc.
-  const wire::Vec2 top_px{top->centre_px.u, top->centre_px.v};
-  const wire::Vec2 bottom_px{bottom->centre_px.u, bottom->centre_px.v};
-  const double radius_px = robot_.radius_m / top->metres_per_px;
-  const double reach_px = sp.half_extent_m / top->metres_per_px + 1;  // + the edge's blur
-  const int u_lo = std::max(0, static_cast<int>(std::min(top_px.x, bottom_px.x) - reach_px) & ~1);
-  const int u_hi =
-      std::min(model_.width_px - 1, static_cast<int>(std::max(top_px.x, bottom_px.x) + reach_px));
-  const int v_lo = std::max(0, static_cast<int>(std::min(top_px.y, bottom_px.y) - reach_px));
-  const int v_hi =
-      std::min(model_.height_px - 1, static_cast<int>(std::max(top_px.y, bottom_px.y) + reach_px));
-  const bool side_visible = (bottom_px - top_px).norm() > 0.25;
-  if (layer == RobotLayer::kSide && !side_visible) return;
-  // Within this distance of its centre the top is opaque whatever the heading (the flat front
-  // is the nearest edge), so the side pass can leave those pixels to the top pass.
-  const double opaque_top = std::max(0.0, robot_.front_distance_m / top->metres_per_px - 1.0);
-  const double opaque_top_px2 = opaque_top * opaque_top;
+  // The sprite's support is the disc |t| <= half extent; in pixel offsets d it is the ellipse
+  // d^T (M^T M) d <= h^2 (the heading drops out of M^T M).
+  const double h2 = sp.half_extent_m * sp.half_extent_m;
+  const double q00 = (m00 * m00 + m10 * m10) / h2, q01 = (m00 * m01 + m10 * m11) / h2;
+  const double q11 = (m01 * m01 + m11 * m11) / h2;
+  const wire::Vec2 centre{top->centre_px.u, top->centre_px.v};
+  const double reach_v = std::sqrt(q00 / (q00 * q11 - q01 * q01));  // the ellipse's half height
+  // Texel coordinates in 16.16 fixed point: (t + half extent) / texel, stepped per pixel.
+  const double scale = 65536.0 / sp.texel_m;
+  const auto step_x = static_cast<int>(std::lround(m00 * scale));
+  const auto step_y = static_cast<int>(std::lround(m10 * scale));
+  const std::uint8_t* const texels = sp.texels.data();
+  const int size = sp.size;
+  const auto [v_lo, v_hi] = rows(centre.y - reach_v, centre.y + reach_v, canvas.height);
   for (int v = v_lo; v <= v_hi; ++v) {
-    // A top covers a disc; a side, the top disc swept to the bottom one.
-    const wire::Vec2 sweep_end = layer == RobotLayer::kTop ? top_px : bottom_px;
-    const auto [span_lo, span_hi] =
-        capsule_span(top_px, sweep_end, reach_px, v + 0.5, model_.width_px);
-    for (int u = std::max(u_lo, span_lo & ~1); u <= std::min(u_hi, span_hi); u += 2) {
-      Cover px[2];
-      for (int k = 0; k < 2; ++k) {
-        if (layer == RobotLayer::kSide) {
-          const wire::Vec2 p{u + k + 0.5, v + 0.5};
-          if ((p - top_px).squared_norm() < opaque_top_px2) continue;  // the top will cover it
-          const double a = coverage(segment_distance(p, top_px, bottom_px) - radius_px, 1.0);
-          px[k] = {static_cast<double>(black.y), static_cast<double>(black.u),
-                   static_cast<double>(black.v), a};
-          continue;
-        }
-        const double du = u + k + 0.5 - top_px.x, dv = v + 0.5 - top_px.y;
-        float t[4];
-        sample(sp.texels, sp.size, sp.texel_m, sp.half_extent_m,
-               {m00 * du + m01 * dv, m10 * du + m11 * dv}, t);
-        if (t[3] <= 0.0f) continue;
-        const double inv = 1.0 / t[3];  // the sprite is premultiplied
-        px[k] = {t[0] * inv, t[1] * inv, t[2] * inv, t[3]};
-      }
-      blend_pair(frame, u, v, px[0], px[1]);
+    const Row row = canvas.row(v);
+    const double y = v + 0.5;
+    const PairColumns cols = pair_columns(ellipse_span(centre, q00, q01, q11, y), canvas.width);
+    if (cols.lo > cols.hi) continue;
+    const double du = cols.lo + 0.5 - centre.x, dv = y - centre.y;
+    auto fx = static_cast<int>(std::floor((m00 * du + m01 * dv + sp.half_extent_m) * scale));
+    auto fy = static_cast<int>(std::floor((m10 * du + m11 * dv + sp.half_extent_m) * scale));
+    for (int u = cols.lo; u <= cols.hi; u += 2) {
+      const Ink i0 = sample(texels, size, fx, fy);
+      const Ink i1 = sample(texels, size, fx + step_x, fy + step_y);
+      fx += 2 * step_x;
+      fy += 2 * step_y;
+      blend_pair(row, u, i0, i1);
     }
   }
 }

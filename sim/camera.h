@@ -10,9 +10,12 @@
 //
 // Realism, all from the team's own camera random stream: per-pixel sensor noise, a fixed
 // illumination fall-off toward the corners, a per-frame brightness jitter, and dropped frames.
-// Speed: the static scene is rendered once (4x4 supersampled) into a cached background; each
-// frame adds noise from a precomputed Gaussian tile at a random offset (no per-pixel draw) and
-// draws only the moving objects, with analytic anti-aliasing at their edges.
+// Speed (issue 3): the static scene is rendered once (4x4 supersampled) into a cached
+// background; each frame is that background plus noise read from a precomputed Gaussian tile at
+// a random offset (sim/camera_noise.h: one saturating pass, no per-pixel draw), and then only
+// the moving objects are drawn, each over the row spans it can touch (sim/camera_raster.h),
+// with analytic anti-aliasing at their edges and the distortion taken as locally affine over
+// an object (one projection per object, none per pixel).
 #pragma once
 
 #include <cstdint>
@@ -21,6 +24,7 @@
 
 #include "sim/ball.h"
 #include "sim/camera_config.h"
+#include "sim/camera_noise.h"
 #include "sim/robot.h"
 #include "sim/truth.h"
 #include "sim/wire/camera_frame.h"
@@ -61,29 +65,20 @@ class Camera {
     double half_extent_m = 0;
     std::vector<std::uint8_t> texels;  // premultiplied (alpha Y, alpha U, alpha V, 255 alpha)
   };
+  struct Canvas;  // one frame's pixels, gain, noise window and jitter (camera.cpp)
   const Sprite& sprite(wire::TeamColour team, int id);
   Sprite build_sprite(wire::TeamColour team, int id) const;
   void build_background();
   void build_gain();
-  void build_noise();
   enum class Surface { kCarpet, kLine, kWallTop, kWallFace, kFloor };
   Surface static_paint(double u, double v, const wire::Mat3& to_world) const;
   Yuv surface_colour(Surface s) const;
   Yuv supersampled(int u, int v, const wire::Mat3& to_world) const;
-  void add_noise(wire::CameraFrame& frame);
-  int noise_at(size_t byte) const;  // the signed noise of a byte of this frame
-  void draw_ball(const WorldTruth& truth, wire::CameraFrame& frame);
-  enum class RobotLayer { kSide, kTop };
-  void draw_robot(const RobotTruth& robot, RobotLayer layer, wire::CameraFrame& frame);
-  void draw_housing(const RobotTruth& robot, wire::CameraFrame& frame);
-  // A pixel's colour over the scene and its coverage (0: leaves the pixel as it is).
-  struct Cover {
-    double y = 0, u = 128, v = 128, alpha = 0;
-  };
-  // Blends the two pixels of one UYVY pair (u0 even) over the frame, with sensor noise.
-  // Always inlined: it runs for every object pixel pair, and a call costs as much as its body.
-  [[gnu::always_inline]] inline void blend_pair(wire::CameraFrame& frame, int u0, int row,
-                                                const Cover& c0, const Cover& c1);
+  // The object passes, each over the rows and columns its shape can touch.
+  void draw_ball(const WorldTruth& truth, const Canvas& canvas) const;
+  void draw_housing(const RobotTruth& robot, const Canvas& canvas) const;
+  void draw_side(const RobotTruth& robot, const Sprite& sp, const Canvas& canvas) const;
+  void draw_top(const RobotTruth& robot, const Sprite& sp, const Canvas& canvas) const;
 
   CameraConfig config_;
   wire::FieldGeometry field_;
@@ -94,12 +89,11 @@ class Camera {
   wire::RandomStream stream_;
   std::vector<std::uint8_t> background_;  // clean UYVY of the static scene
   std::vector<float> gain_;               // illumination gain per pixel
-  std::vector<std::uint8_t> noise_pos_;   // Gaussian tile, longer than a frame, split into
-  std::vector<std::uint8_t> noise_neg_;   // its positive and negative parts for saturating adds
+  NoiseTile noise_;
   std::vector<std::optional<Sprite>> sprites_;  // by team and id, built on first use
   double nominal_metres_per_px_ = 0.006;
-  int noise_offset_ = 0;
-  int jitter_ = 0;
+  std::size_t noise_offset_ = 0;  // this frame's window into the noise tile
+  int jitter_ = 0;                // this frame's brightness offset on Y
   CameraStats stats_;
 };
 

@@ -1,7 +1,17 @@
-// Rendering one 640 x 480 UYVY camera frame with noise (sim::Camera::render): ten robots spread
-// over the field and a moving ball, the default realism settings. The camera and its cached
-// background are built once, outside the timing, as in a match.
+// Rendering one 640 x 480 UYVY camera frame with noise (sim::Camera::render), default realism
+// settings; the camera and its cached background are built once, outside the timing, as in a
+// match. Issue 3's target is 4000 frames per second on one core.
+//
+// BM_CameraRender: bench::full_field(), one still picture of ten robots and a rolling ball.
+// BM_CameraRenderMatchScene: what a match asks of the renderer: both teams' cameras in turn,
+// each frame a new instant of ten robots driving and turning over the whole field (the goalies
+// near the goal mouths, where the side of the body is most visible) and a ball rolling at up
+// to 3 m/s, so no two frames share positions, headings or sub-pixel phases.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "bench_scenes.h"
 #include "sim/camera.h"
@@ -9,10 +19,13 @@
 
 namespace {
 
+using sim::wire::TeamColour;
+using sim::wire::Vec2;
+
 void BM_CameraRender(benchmark::State& state) {
   const sim::WorldConfig config;
-  sim::Camera camera(config.camera, config.field, config.robot, config.ball,
-                     sim::wire::TeamColour::kYellow, sim::wire::RandomStream(1, "yellow/camera"));
+  sim::Camera camera(config.camera, config.field, config.robot, config.ball, TeamColour::kYellow,
+                     sim::wire::RandomStream(1, "yellow/camera"));
   const sim::WorldTruth truth = bench::full_field();
   sim::wire::CameraFrame frame;
   camera.render(truth, frame);  // builds the robot sprites
@@ -25,11 +38,63 @@ void BM_CameraRender(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraRender)->Unit(benchmark::kMicrosecond);
 
+// Frame k of a match-like sequence at 30 Hz: each robot drives an ellipse about its own home
+// (goalies a narrow one in front of their goal) while turning, the ball a Lissajous path with
+// its velocity the path's derivative.
+sim::WorldTruth match_scene(int k) {
+  constexpr double kPi = std::numbers::pi;
+  const double t = k / 30.0;
+  sim::WorldTruth truth;
+  truth.now = sim::wire::Time{8 * k};
+  for (TeamColour team : sim::wire::kBothTeams) {
+    const double side = team == TeamColour::kYellow ? -1.0 : 1.0;
+    for (int id = 0; id < 5; ++id) {
+      const Vec2 home = id == 0
+                            ? Vec2{side * 1.25, 0.0}
+                            : Vec2{side * (0.2 + 0.22 * id), (id % 2 ? 0.55 : -0.55) - 0.1 * id};
+      const double rx = id == 0 ? 0.03 : 0.3, ry = id == 0 ? 0.25 : 0.4;
+      const double w = 0.6 + 0.13 * id + (side > 0 ? 0.05 : 0.0), phase = 1.7 * id + side;
+      const Vec2 pos = home + Vec2{rx * std::cos(w * t + phase), ry * std::sin(w * t + phase)};
+      const double heading = std::fmod(0.9 * w * t + phase, 2 * kPi) - kPi;
+      truth.robots.push_back({team, id, pos, heading, {}, 0.0});
+    }
+  }
+  const double a = 1.1, b = 0.85, wa = 1.3, wb = 1.9;
+  truth.ball.pos_m = {a * std::sin(wa * t), b * std::sin(wb * t + 0.4)};
+  truth.ball.vel_mps = {a * wa * std::cos(wa * t), b * wb * std::cos(wb * t + 0.4)};
+  return truth;
+}
+
+void BM_CameraRenderMatchScene(benchmark::State& state) {
+  const sim::WorldConfig config;
+  sim::Camera yellow(config.camera, config.field, config.robot, config.ball, TeamColour::kYellow,
+                     sim::wire::RandomStream(1, "yellow/camera"));
+  sim::Camera blue(config.camera, config.field, config.robot, config.ball, TeamColour::kBlue,
+                   sim::wire::RandomStream(1, "blue/camera"));
+  constexpr int kFrames = 600;  // 20 s of play
+  std::vector<sim::WorldTruth> scenes;
+  for (int k = 0; k < kFrames; ++k) scenes.push_back(match_scene(k));
+  sim::wire::CameraFrame frames[2];
+  yellow.render(scenes[0], frames[0]);  // builds the robot sprites
+  blue.render(scenes[0], frames[1]);
+  int k = 0;
+  for (auto _ : state) {
+    const sim::WorldTruth& truth = scenes[static_cast<size_t>(k / 2 % kFrames)];
+    sim::Camera& camera = k % 2 == 0 ? yellow : blue;
+    camera.render(truth, frames[k % 2]);
+    benchmark::DoNotOptimize(frames[k % 2].uyvy.data());
+    ++k;
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CameraRenderMatchScene)->Unit(benchmark::kMicrosecond);
+
 void BM_CameraConstruct(benchmark::State& state) {
   const sim::WorldConfig config;
   for (auto _ : state) {
-    sim::Camera camera(config.camera, config.field, config.robot, config.ball,
-                       sim::wire::TeamColour::kBlue, sim::wire::RandomStream(2, "blue/camera"));
+    sim::Camera camera(config.camera, config.field, config.robot, config.ball, TeamColour::kBlue,
+                       sim::wire::RandomStream(2, "blue/camera"));
     benchmark::DoNotOptimize(camera.background().data());
   }
 }
