@@ -22,10 +22,15 @@ Vec2 vel_of(const Vec<4>& x) {
 }  // namespace
 
 BallFilter::BallFilter(const BallFilterConfig& config, const BodyGeometry& body,
-                       sim::wire::TickRate rate)
-    : config_(config), body_(body), rate_(rate) {
-  const double r = config.measurement_std_m * config.measurement_std_m;
-  R_ = Vec<2>(r, r).asDiagonal();
+                       sim::wire::TickRate rate, std::optional<BallWalls> walls)
+    : config_(config), body_(body), rate_(rate), walls_(walls) {}
+
+// A sliver's centroid is off the ball's centre by up to about half a radius: the noise grows
+// with the hidden fraction. Detections without a confidence (1) are whole balls.
+Mat<2> BallFilter::measurement_noise(double confidence) const {
+  const double hidden = 1.0 - std::clamp(confidence, 0.0, 1.0);
+  const double sd = config_.measurement_std_m + config_.occluded_std_m * hidden;
+  return Vec<2>(sd * sd, sd * sd).asDiagonal();
 }
 
 // ---- Prediction -------------------------------------------------------------------------
@@ -40,7 +45,10 @@ BallFilter::State BallFilter::propagate(State s, Time to, const RobotsView& robo
     }
   }
   const double dt = rate_.seconds(to - s.time);
-  const BallStep step = advance_ball(s.x, s.phase, dt, config_);
+  const WallStep walled =
+      walls_ ? advance_ball_in_walls(s.x, s.phase, dt, config_, *walls_, rate_.seconds(1))
+             : WallStep{advance_ball(s.x, s.phase, dt, config_)};
+  const BallStep& step = walled.step;
   const bool near = near_robot(pos_of(s.x), robots) || near_robot(pos_of(step.x), robots);
   const double q = near                                   ? config_.near_robot_noise_m2ps3
                    : s.phase.phase == BallPhase::kSliding ? config_.sliding_noise_m2ps3
@@ -48,7 +56,12 @@ BallFilter::State BallFilter::propagate(State s, Time to, const RobotsView& robo
   s.P = (step.F * s.P * step.F.transpose()).eval();
   add_white_accel_noise<4>(s.P, 0, 2, q, dt);
   add_white_accel_noise<4>(s.P, 1, 3, q, dt);
-  if (s.phase.phase == BallPhase::kSliding && step.phase.phase == BallPhase::kRolling) {
+  if (walled.bounced) {
+    // The restitution and the moment of the bounce are known only so well.
+    const double sd = config_.wall_bounce_speed_std_mps;
+    s.P.bottomRightCorner<2, 2>() += sd * sd * Eigen::Matrix2d::Identity();
+    s.bounce_s = rate_.seconds(s.time) + walled.bounce_after_s;
+  } else if (s.phase.phase == BallPhase::kSliding && step.phase.phase == BallPhase::kRolling) {
     // The switch to rolling came at an estimated moment: its error is a speed error along the
     // direction of motion, which the rolling frames must be free to correct.
     const double speed = step.x.tail<2>().norm();
@@ -93,27 +106,32 @@ void BallFilter::hold(State& s, const ViewedRobot& robot) const {
 
 // ---- One frame --------------------------------------------------------------------------
 
-void BallFilter::update(Time t, std::span<const Vec2> candidates, const RobotsView& robots,
-                        TrackingDiagnostics& diagnostics) {
+void BallFilter::update(Time t, std::span<const sim::wire::BallDetection> candidates,
+                        const RobotsView& robots, TrackingDiagnostics& diagnostics) {
   if (!valid_) {
-    if (!candidates.empty()) acquire(t, candidates.front());
+    if (!candidates.empty()) acquire(t, candidates.front().pos_m, candidates.front().confidence);
     return;
   }
   if (holder_ && !robots.find(holder_->who)) holder_.reset();  // its robot is no longer tracked
   previous_frame_ = state_.time;
   state_ = propagate(state_, t, robots);
+  if (state_.bounce_s && *state_.bounce_s > slide_event_s_) {
+    // A wall bounce since the last frame: sliding restarted then, from no known origin.
+    slide_event_s_ = *state_.bounce_s;
+    kick_origin_.reset();
+  }
 
   std::optional<Innovation<2>> best;
-  Vec2 best_z;
-  for (const Vec2& z : candidates) {
-    const Innovation<2> inn = innovation_of(z);
+  const sim::wire::BallDetection* best_d = nullptr;
+  for (const sim::wire::BallDetection& d : candidates) {
+    const Innovation<2> inn = innovation_of(d.pos_m, d.confidence);
     if (inn.mahalanobis2 <= config_.gate_chi2 && (!best || inn.mahalanobis2 < best->mahalanobis2)) {
       best = inn;
-      best_z = z;
+      best_d = &d;
     }
   }
   if (best) {
-    accept(t, best_z, *best, robots);
+    accept(t, best_d->pos_m, best_d->confidence, *best, robots, diagnostics);
   } else if (!candidates.empty()) {
     reject(t, candidates.front(), robots, diagnostics);
   } else {
@@ -122,18 +140,28 @@ void BallFilter::update(Time t, std::span<const Vec2> candidates, const RobotsVi
   }
 }
 
-Innovation<2> BallFilter::innovation_of(Vec2 z) const {
-  return innovation<4, 2>(state_.P, Vec<2>(z.x - state_.x(0), z.y - state_.x(1)), R_);
+Innovation<2> BallFilter::innovation_of(Vec2 z, double confidence) const {
+  return innovation<4, 2>(state_.P, Vec<2>(z.x - state_.x(0), z.y - state_.x(1)),
+                          measurement_noise(confidence));
 }
 
-void BallFilter::acquire(Time t, Vec2 z) {
+void BallFilter::acquire(Time t, Vec2 z, double confidence) {
+  restart_at_rest(t, z, confidence);
+  valid_ = true;
+}
+
+// A newly seen ball, or one whose sighting no physical motion explains: at the sighting, at
+// rest, its velocity uncertain enough for the next frames to find a moving ball's.
+void BallFilter::restart_at_rest(Time t, Vec2 z, double confidence) {
   const double v = config_.initial_velocity_std_mps * config_.initial_velocity_std_mps;
+  const Mat<2> R = measurement_noise(confidence);
   state_.x << z.x, z.y, 0.0, 0.0;
-  state_.P = Vec<4>(R_(0, 0), R_(1, 1), v, v).asDiagonal();
+  state_.P = Vec<4>(R(0, 0), R(1, 1), v, v).asDiagonal();
   state_.phase = {BallPhase::kRolling, 0.0};
   state_.time = t;
-  valid_ = true;
+  state_.bounce_s.reset();
   holder_.reset();
+  kick_origin_.reset();
   mark_seen(t, z);
 }
 
@@ -146,11 +174,19 @@ void BallFilter::mark_seen(Time t, Vec2 z) {
   pending_.reset();
 }
 
-void BallFilter::accept(Time t, Vec2 z, const Innovation<2>& inn, const RobotsView& robots) {
+void BallFilter::accept(Time t, Vec2 z, double confidence, const Innovation<2>& inn,
+                        const RobotsView& robots, TrackingDiagnostics& diagnostics) {
   const Vec2 vel_before = vel_of(state_.x);
   const std::optional<Sighting> previous = last_sighting_;
   const std::optional<Sighting> origin = recent_rest(t);
   correct<4, 2>(state_.x, state_.P, inn);
+  if (vel_of(state_.x).norm() > config_.max_speed_mps) {
+    // Inside the gate of a wide prediction (a ball unseen for long), but no ball moves this
+    // fast: the ball is somewhere else than the estimate said, and it is here.
+    ++diagnostics.ball_resets;
+    restart_at_rest(t, z, confidence);
+    return;
+  }
   mark_seen(t, z);
   if (holder_) {
     // Seen again: the dribbler let the ball go, and off the bar it slides (as in the sim).
@@ -168,24 +204,31 @@ void BallFilter::accept(Time t, Vec2 z, const Innovation<2>& inn, const RobotsVi
   refine_slide();
 }
 
-void BallFilter::reject(Time t, Vec2 z, const RobotsView& robots,
+void BallFilter::reject(Time t, const sim::wire::BallDetection& d, const RobotsView& robots,
                         TrackingDiagnostics& diagnostics) {
   ++diagnostics.ball_outliers;
+  const Vec2 z = d.pos_m;
   const bool lost = rate_.seconds(t - last_seen_) > config_.lost_s;
   if (holder_) {
-    // Seen away from the dribbler that held it: kicked or dropped from the bar, where it was
-    // at the previous frame.
-    const Sighting on_bar{pos_of(state_.x), previous_frame_};
-    if (vel_of(state_.x).norm() < config_.kick_from_rest_speed_mps) rest_sighting_ = on_bar;
+    // Seen away from the dribbler that held it: kicked or released from the bar at the
+    // previous frame, or, when no kick explains the sighting, never on that bar at all (beside
+    // the robot, hidden by its edge) or placed elsewhere by the referee.
+    std::optional<Sighting> on_bar;
+    if (const std::optional<ViewedRobot> robot = robots.find(holder_->who)) {
+      on_bar = kicked_from(*robot, t, z);
+    }
+    if (on_bar && vel_of(state_.x).norm() < config_.kick_from_rest_speed_mps)
+      rest_sighting_ = on_bar;
     ++diagnostics.ball_resets;
-    reset(t, z, on_bar);
+    reset(t, z, d.confidence, on_bar);
     return;
   }
   const bool kick_zone =
       near_robot(pos_of(state_.x), robots) || near_robot(pos_of(last_seen_x_), robots);
   if (kick_zone || lost) {
     ++diagnostics.ball_resets;
-    reset(t, z, lost ? std::nullopt : last_sighting_);
+    const bool contact = !lost && last_sighting_ && explained_by_contact(t, z, robots);
+    reset(t, z, d.confidence, contact ? last_sighting_ : std::nullopt);
     return;
   }
   if (pending_) {
@@ -195,7 +238,7 @@ void BallFilter::reject(Time t, Vec2 z, const RobotsView& robots,
         (z - pending_->pos_m).norm() <= config_.max_speed_mps * dt + config_.reset_margin_m;
     if (agrees) {
       ++diagnostics.ball_resets;
-      reset(t, z, pending_);
+      reset(t, z, d.confidence, pending_);
       return;
     }
   }
@@ -203,24 +246,72 @@ void BallFilter::reject(Time t, Vec2 z, const RobotsView& robots,
   seen_ = false;
 }
 
+// Where a ball seen at z at t left the dribbler of `robot` that held it, if a kick or a release
+// explains the sighting: from the dribbler bar at the previous frame, at most a kick faster
+// than the robot, and (when faster than a release) away from its front within the kick cone.
+// An own robot's front is along its heading; an opponent's is not known, and is taken toward
+// the sighting (the bearing kept while it held the ball drifts as it turns).
+std::optional<BallFilter::Sighting> BallFilter::kicked_from(const ViewedRobot& robot, Time t,
+                                                            Vec2 z) const {
+  const Vec2 out = z - robot.pos_m;
+  const double gap_s = rate_.seconds(t - previous_frame_);
+  if (out.norm() <= 0.0 || gap_s <= 0.0) return std::nullopt;
+  const Vec2 front = robot.theta_rad ? Vec2{std::cos(*robot.theta_rad), std::sin(*robot.theta_rad)}
+                                     : out / out.norm();
+  const Vec2 bar = robot.pos_m + front * body_.dribbler_offset_m();
+  const Vec2 relative = (z - bar) / gap_s - robot.vel_mps;
+  const double speed = relative.norm();
+  if (speed > config_.max_kick_speed_mps) return std::nullopt;
+  if (speed > config_.kick_from_rest_speed_mps &&
+      relative.dot(front) < std::cos(config_.kick_cone_rad) * speed) {
+    return std::nullopt;
+  }
+  return Sighting{bar, previous_frame_};
+}
+
+// Whether a robot near the ball could have sent it from the last sighting to z: a kick gives
+// at most max_kick_speed_mps relative to the robot, and a bounce off it no more relative speed
+// than the ball brought (the restitution is below 1).
+bool BallFilter::explained_by_contact(Time t, Vec2 z, const RobotsView& robots) const {
+  const double gap_s = rate_.seconds(t - last_sighting_->time);
+  if (gap_s <= 0.0) return false;
+  const Vec2 v = (z - last_sighting_->pos_m) / gap_s;
+  const Vec2 v_before = vel_of(last_seen_x_);
+  const double d2 = config_.near_robot_distance_m * config_.near_robot_distance_m;
+  for (const ViewedRobot& r : robots.robots()) {
+    const bool near = (pos_of(state_.x) - r.pos_m).squared_norm() < d2 ||
+                      (pos_of(last_seen_x_) - r.pos_m).squared_norm() < d2;
+    const double bound = std::max(config_.max_kick_speed_mps, (v_before - r.vel_mps).norm());
+    if (near && (v - r.vel_mps).norm() <= bound) return true;
+  }
+  return false;
+}
+
 // Starts again at the measurement. With a recent earlier sighting the velocity is the
 // difference of the two (low if a kick fell between them; the next frames correct it, the
 // velocity's uncertainty being large) and the ball slides from a kick or contact half-way
-// between them. Without a recent sighting the ball starts at rest, rolling, as a newly seen one.
-void BallFilter::reset(Time t, Vec2 z, const std::optional<Sighting>& previous) {
+// between them. Without a recent sighting, or when the difference is faster than any ball
+// moves, the ball starts at rest, rolling, as a newly seen one.
+void BallFilter::reset(Time t, Vec2 z, double confidence, const std::optional<Sighting>& previous) {
   const double gap_s = previous ? rate_.seconds(t - previous->time) : 0.0;
-  const bool has_velocity = previous && gap_s > 0.0 && gap_s <= config_.reset_velocity_window_s;
-  const Vec2 v = has_velocity ? (z - previous->pos_m) / gap_s : Vec2{};
-  const double sd =
-      has_velocity ? config_.reset_velocity_std_mps : config_.initial_velocity_std_mps;
+  const bool recent = previous && gap_s > 0.0 && gap_s <= config_.reset_velocity_window_s;
+  const Vec2 v = recent ? (z - previous->pos_m) / gap_s : Vec2{};
+  const bool possible = v.norm() <= config_.max_speed_mps;
+  if (!recent || !possible) {
+    restart_at_rest(t, z, confidence);
+    return;
+  }
+  const double sd = config_.reset_velocity_std_mps;
+  const Mat<2> R = measurement_noise(confidence);
   const std::optional<Sighting> origin = recent_rest(t);
   state_.x << z.x, z.y, v.x, v.y;
-  state_.P = Vec<4>(R_(0, 0), R_(1, 1), sd * sd, sd * sd).asDiagonal();
+  state_.P = Vec<4>(R(0, 0), R(1, 1), sd * sd, sd * sd).asDiagonal();
   state_.phase = {BallPhase::kRolling, 0.0};
   state_.time = t;
+  state_.bounce_s.reset();
   holder_.reset();
   mark_seen(t, z);
-  if (has_velocity) restart_sliding(rate_.seconds(t) - 0.5 * gap_s, origin);
+  restart_sliding(rate_.seconds(t) - 0.5 * gap_s, origin);
 }
 
 // The last sighting of the ball at rest (or slow), if recent: a kick from a dribbler or from

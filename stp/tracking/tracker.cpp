@@ -27,12 +27,13 @@ std::array<OwnRobotFilter, sizeof...(I)> make_own_filters(const OwnRobotFilterCo
 
 }  // namespace
 
-Tracker::Tracker(const TrackerConfig& config, sim::wire::TickRate rate)
+Tracker::Tracker(const TrackerConfig& config, sim::wire::TickRate rate,
+                 const sim::wire::FieldGeometry& field)
     : config_(config),
       rate_(rate),
       own_(make_own_filters(config.own, rate, std::make_index_sequence<kMaxOwnRobots>{})),
       opponents_(config.opponents, rate),
-      ball_(config.ball, config.body, rate) {}
+      ball_(config.ball, config.body, rate, ball_walls(field, config.body.ball_radius_m)) {}
 
 UpdateStatus Tracker::update(const sim::wire::DetectionFrame& frame) {
   if (last_capture_ && frame.capture_time <= *last_capture_) {
@@ -86,13 +87,13 @@ void Tracker::update_opponents(const sim::wire::DetectionFrame& frame) {
 }
 
 void Tracker::update_ball(const sim::wire::DetectionFrame& frame) {
-  std::array<Vec2, kMaxBallCandidates> candidates;
+  std::array<sim::wire::BallDetection, kMaxBallCandidates> candidates;
   std::size_t n = 0;
   for (const sim::wire::BallDetection& b : frame.balls) {
-    if (!finite(b.pos_m)) {
+    if (!finite(b.pos_m) || !std::isfinite(b.confidence)) {
       ++diagnostics_.nan_detections;
     } else if (n < candidates.size()) {
-      candidates[n++] = b.pos_m;
+      candidates[n++] = b;
     } else {
       ++diagnostics_.overflow_detections;
     }

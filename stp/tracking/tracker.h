@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "sim/wire/detection_frame.h"
+#include "sim/wire/field_geometry.h"
 #include "sim/wire/radio_packet.h"
 #include "sim/wire/time.h"
 #include "stp/tracking/ball_filter.h"
@@ -34,8 +35,10 @@ enum class UpdateStatus { kIncorporated, kStale };
 
 class Tracker {
  public:
-  // The config must pass validate(); `rate` converts the frames' tick times to seconds.
-  Tracker(const TrackerConfig& config, sim::wire::TickRate rate);
+  // The config must pass validate(); `rate` converts the frames' tick times to seconds. The
+  // ball bounces off the walls of `field` (the default is DESIGN.md's 2004 field).
+  Tracker(const TrackerConfig& config, sim::wire::TickRate rate,
+          const sim::wire::FieldGeometry& field = {});
 
   UpdateStatus update(const sim::wire::DetectionFrame& frame);
   // A packet the team sent at `sent` (to robot packet.robot_id). Returns false, ignoring it,

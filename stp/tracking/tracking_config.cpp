@@ -35,6 +35,8 @@ std::optional<std::string> TrackerConfig::validate() const {
                             {"ball.roll_ratio", b.roll_ratio},
                             {"ball.gate_chi2", b.gate_chi2},
                             {"ball.max_speed_mps", b.max_speed_mps},
+                            {"ball.max_kick_speed_mps", b.max_kick_speed_mps},
+                            {"ball.kick_cone_rad", b.kick_cone_rad},
                             {"ball.reset_velocity_window_s", b.reset_velocity_window_s},
                             {"ball.reset_velocity_std_mps", b.reset_velocity_std_mps},
                             {"ball.initial_velocity_std_mps", b.initial_velocity_std_mps},
@@ -64,6 +66,9 @@ std::optional<std::string> TrackerConfig::validate() const {
                             {"ball.sliding_noise_m2ps3", b.sliding_noise_m2ps3},
                             {"ball.near_robot_noise_m2ps3", b.near_robot_noise_m2ps3},
                             {"ball.switch_speed_std_mps", b.switch_speed_std_mps},
+                            {"ball.occluded_std_m", b.occluded_std_m},
+                            {"ball.wall_restitution", b.wall_restitution},
+                            {"ball.wall_bounce_speed_std_mps", b.wall_bounce_speed_std_mps},
                             {"ball.near_robot_distance_m", b.near_robot_distance_m},
                             {"ball.reset_margin_m", b.reset_margin_m},
                             {"ball.slide_refine_s", b.slide_refine_s},
@@ -82,6 +87,7 @@ std::optional<std::string> TrackerConfig::validate() const {
     return bad;
   }
   if (b.roll_ratio >= 1.0) return std::string("ball.roll_ratio must be < 1");
+  if (b.wall_restitution > 1.0) return std::string("ball.wall_restitution must be <= 1");
   if (o.outliers_to_reset < 1) return std::string("own.outliers_to_reset must be >= 1");
   if (p.confirm_frames < 1) return std::string("opponents.confirm_frames must be >= 1");
   if (p.gate_max_m < p.gate_base_m) {

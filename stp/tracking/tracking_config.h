@@ -43,11 +43,27 @@ struct BallFilterConfig {
   double near_robot_noise_m2ps3 = 2.0;
   // Centre to centre: robot radius + ball radius + 50 mm of margin.
   double near_robot_distance_m = 0.16;
+  // A ball partly hidden under a robot's edge is reported with its visible fraction as its
+  // confidence (stp/vision/ball_finder.h), and its centroid is off the centre toward the
+  // visible side: the measurement's standard deviation grows by this times the hidden fraction
+  // (slivers of a quarter of the ball are 10 to 14 mm off in whole matches).
+  double occluded_std_m = 0.015;
   // Squared Mahalanobis distance of an acceptable measurement (2 dof: p = 0.9997).
   double gate_chi2 = 16.0;
+  // Physics bounds every ball on this field: the kicker gives at most 4 m/s (paper, section
+  // 2.2.4) and a robot drives at most 2 m/s, so no ball moves faster than max_speed_mps, and a
+  // ball leaving a dribbler moves at most max_kick_speed_mps faster than the robot that held
+  // it (with margins for a frame's noise, 0.1 m/s). A sighting that implies more is not a kick
+  // but a ball put elsewhere (the referee places it at every restart) or an earlier estimate
+  // that was wrong: the filter starts again there, at rest.
+  double max_speed_mps = 6.5;
+  double max_kick_speed_mps = 4.5;
+  // The kicker fires along the robot's front: a ball leaving a dribbler faster than a release
+  // (kick_from_rest_speed_mps) moves away from the front within this angle of it, or it was
+  // not on that dribbler.
+  double kick_cone_rad = 0.7;
   // A far measurement away from robots is trusted only when a second one, in the next frame,
-  // agrees with it (two far sightings at most this fast apart, plus the margin).
-  double max_speed_mps = 8.0;
+  // agrees with it (two far sightings at most max_speed_mps apart, plus the margin).
   double reset_margin_m = 0.05;
   // After a reset the velocity is the difference of two measurements at most this far apart.
   double reset_velocity_window_s = 0.15;
@@ -68,6 +84,10 @@ struct BallFilterConfig {
   // dribbler_leaving_speed_mps.
   double dribbler_capture_m = 0.12;
   double dribbler_leaving_speed_mps = 0.5;
+  // Walls (stp/tracking/ball_walls.h): the ball's restitution against them (ER-Force
+  // measurements, as the simulator's), and the speed uncertainty a bounce adds.
+  double wall_restitution = 0.6;
+  double wall_bounce_speed_std_mps = 0.1;
   // Uncertainty of a ball believed on a dribbler.
   double dribbler_position_std_m = 0.02;
   double dribbler_velocity_std_mps = 0.3;

@@ -1,12 +1,16 @@
 // The ball filter (stp/tracking/ball_filter.cpp) against the simulator's exact two-phase
 // kinematics: velocity of a rolling ball, the stop point of a kicked ball, kicks near robots,
-// stray sightings, missing data and the ball held by an opponent.
+// stray sightings, missing data and the ball held by an opponent; balls the referee places
+// elsewhere, sightings no physical motion explains, slivers of a half-hidden ball, and bounces
+// off the walls.
 #include "stp/tracking/ball_filter.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
+#include "sim/wire/field_geometry.h"
 #include "tests/stp/tracking/synthetic_stream.h"
 
 namespace stp::tracking {
@@ -22,8 +26,8 @@ using testing::TruthRobot;
 
 class BallFilterTest : public ::testing::Test {
  protected:
-  void see(Vec2 z, const RobotsView& robots = {}) {
-    const Vec2 zs[] = {z};
+  void see(Vec2 z, const RobotsView& robots = {}, double confidence = 1.0) {
+    const sim::wire::BallDetection zs[] = {{z, confidence}};
     filter.update(t, zs, robots, diagnostics);
   }
   void miss(const RobotsView& robots = {}) { filter.update(t, {}, robots, diagnostics); }
@@ -84,7 +88,7 @@ KickRun kick_from_robot(double speed, double heading, int offset_ticks, int fram
   ball.pos_m = robot.dribbler_point();
   Time t{0};
   auto frame = [&] {
-    const Vec2 z[] = {camera.noisy(ball.pos_m)};
+    const sim::wire::BallDetection z[] = {camera.ball(ball.pos_m)};
     filter.update(t, z, robots, diagnostics);
   };
   for (int i = 0; i < 10; ++i) {
@@ -256,6 +260,271 @@ TEST_F(BallFilterTest, BallLeavingARobotIsNotPutOnItsDribbler) {
   const BallBelief b = filter.belief(t, robots);
   EXPECT_FALSE(b.on_dribbler_of);
   EXPECT_LT((b.pos_m - truth.pos_m).norm(), 0.01);
+}
+
+// A robot on the field with the ball rolling into its dribbler, held there unseen: the ball at
+// its dribbler point, believed on its dribbler.
+class HeldBallTest : public BallFilterTest {
+ protected:
+  void hold_ball_on(const TruthRobot& robot) {
+    const RobotsView robots = own_robot(1, robot);
+    TruthBall ball;
+    ball.pos_m = robot.dribbler_point() + Vec2{0.3, 0.0}.rotated(robot.theta_rad);
+    ball.roll(Vec2{-0.6, 0.0}.rotated(robot.theta_rad));
+    while ((ball.pos_m - robot.dribbler_point()).norm() > 0.03) {
+      see(ball.pos_m, robots);
+      advance(ball, kFrameTicks);
+    }
+    t = t + kFrameTicks;
+    miss(robots);
+    ASSERT_TRUE(filter.belief(t, robots).on_dribbler_of);
+  }
+};
+
+TEST_F(HeldBallTest, BallPlacedFarFromTheDribblerThatHeldItStartsThereAtRest) {
+  // Half time in a match: a ball believed on a dribbler at the corner for 10 s, then put on
+  // the centre spot by the referee. The dribbler point at the previous frame and the sighting
+  // are 1.5 m apart, 45 m/s over one frame: the filter used to believe that "kick".
+  TruthRobot robot;
+  robot.pos_m = {1.15, 0.85};
+  robot.theta_rad = 0.6;
+  const RobotsView robots = own_robot(1, robot);
+  hold_ball_on(robot);
+  for (int i = 0; i < 300; ++i) {
+    t = t + kFrameTicks;
+    miss(robots);
+  }
+  t = t + kFrameTicks;
+  see({0.0, 0.0}, robots);
+  const BallBelief b = filter.belief(t, robots);
+  EXPECT_TRUE(b.seen);
+  EXPECT_FALSE(b.on_dribbler_of);
+  EXPECT_LT(b.pos_m.norm(), 1e-9);
+  EXPECT_EQ(b.vel_mps, (Vec2{}));
+  // And it stays there, predicted 67 ms ahead as a team sees it (the second sighting, 1.4 mm
+  // off, gives a small velocity: a newly seen ball's is uncertain).
+  t = t + kFrameTicks;
+  see({0.001, -0.001}, robots);
+  EXPECT_LT(filter.belief(t + 16, robots).pos_m.norm(), 0.006);
+  EXPECT_LT(filter.belief(t + 16, robots).vel_mps.norm(), 0.05);
+}
+
+TEST_F(HeldBallTest, LeavingADribblerFasterThanAKickCanIsNotAKick) {
+  // A robot at rest: a kick sends the ball at most 4 m/s (plus 0.5 of margin) off its bar.
+  TruthRobot robot;
+  robot.pos_m = {-0.5, 0.2};
+  const RobotsView robots = own_robot(1, robot);
+  hold_ball_on(robot);
+  const Vec2 bar = robot.dribbler_point();
+  // 0.2 m from the bar in one frame, 6 m/s: under the 6.5 m/s any ball may move, but more than
+  // this robot could have kicked it. The ball was beside the robot, not on its dribbler.
+  t = t + kFrameTicks;
+  see(bar + Vec2{0.2, 0.0}, robots);
+  EXPECT_EQ(filter.belief(t, robots).vel_mps, (Vec2{}));
+  EXPECT_TRUE(filter.belief(t, robots).seen);
+}
+
+TEST_F(HeldBallTest, AKickOffTheDribblerKeepsItsSpeed) {
+  // The other side of the bound: 0.12 m in one frame is 3.6 m/s, a kick.
+  TruthRobot robot;
+  robot.pos_m = {-0.5, 0.2};
+  const RobotsView robots = own_robot(1, robot);
+  hold_ball_on(robot);
+  t = t + kFrameTicks;
+  see(robot.dribbler_point() + Vec2{0.12, 0.0}, robots);
+  const BallBelief b = filter.belief(t, robots);
+  EXPECT_NEAR(b.vel_mps.x, 3.6, 1e-9);
+  EXPECT_NEAR(b.vel_mps.y, 0.0, 1e-9);
+}
+
+TEST_F(HeldBallTest, BallReappearingBesideTheRobotIsNotTakenForAKick) {
+  // Believed on the dribbler of a robot facing +x, the ball shows up at the robot's side: 4 m/s
+  // from the bar, a kick's speed, but across the kicker. It had been lying beside the robot,
+  // hidden by its edge; the filter starts there at rest.
+  TruthRobot robot;
+  robot.pos_m = {-0.5, 0.2};
+  const RobotsView robots = own_robot(1, robot);
+  hold_ball_on(robot);
+  t = t + kFrameTicks;
+  see(robot.pos_m + Vec2{0.02, 0.11}, robots);
+  EXPECT_EQ(filter.belief(t, robots).vel_mps, (Vec2{}));
+}
+
+TEST_F(BallFilterTest, AnOpponentsKickLeavesFromItsFrontTowardTheBall) {
+  // An opponent (heading unknown) takes the ball rolling in from +x, turns a quarter while it
+  // holds it, and kicks it toward +y. Its kick leaves from its front toward the sighting, not
+  // from the bearing at which it took the ball: 0.12 m past that front in one frame, 3.6 m/s.
+  RobotsView robots;
+  robots.add({{Side::kOpponent, 4}, {0.0, 0.0}, {}, 0.0, std::nullopt});
+  TruthBall truth;
+  truth.pos_m = {0.5, 0.0};
+  truth.roll({-0.8, 0.0});
+  while (truth.pos_m.x > 0.14) {
+    see(truth.pos_m, robots);
+    advance(truth, kFrameTicks);
+  }
+  for (int i = 0; i < 10; ++i) {
+    miss(robots);
+    t = t + kFrameTicks;
+  }
+  ASSERT_TRUE(filter.belief(t, robots).on_dribbler_of);
+  see({0.0, 0.0965 + 0.12}, robots);
+  const BallBelief b = filter.belief(t, robots);
+  EXPECT_NEAR(b.vel_mps.x, 0.0, 1e-9);
+  EXPECT_NEAR(b.vel_mps.y, 3.6, 1e-9);
+}
+
+TEST_F(BallFilterTest, SightingThatImpliesTwelveMetresPerSecondIsNotBelieved) {
+  // The ball rests beside a robot (where a far sighting means a kick, believed at once), and
+  // the referee moves it 0.4 m for a free kick: 12 m/s over one frame, three times what the
+  // kicker gives. It is believed where it is seen, at rest.
+  TruthRobot robot;
+  robot.pos_m = {-1.0, -0.6};
+  const RobotsView robots = own_robot(2, robot);
+  NoisyCamera camera(6, "ball-filter-test/twelve", 0.002);
+  const Vec2 ball = robot.pos_m + Vec2{0.0, 0.13};
+  for (int i = 0; i < 10; ++i) {
+    see(camera.noisy(ball), robots);
+    t = t + kFrameTicks;
+  }
+  const Vec2 placed = ball + Vec2{0.4, 0.0};
+  see(placed, robots);
+  BallBelief b = filter.belief(t, robots);
+  EXPECT_TRUE(b.seen);
+  EXPECT_EQ(b.pos_m, placed);
+  EXPECT_EQ(b.vel_mps, (Vec2{}));
+  EXPECT_EQ(diagnostics.ball_resets, 1);
+  for (int i = 0; i < 5; ++i) {
+    t = t + kFrameTicks;
+    see(camera.noisy(placed), robots);
+  }
+  b = filter.belief(t + 16, robots);
+  EXPECT_LT((b.pos_m - placed).norm(), 0.004);
+  EXPECT_LT(b.vel_mps.norm(), 0.1);
+  EXPECT_EQ(diagnostics.ball_resets, 1);
+}
+
+TEST_F(BallFilterTest, BallPlacedAFewDecimetresFromARobotIsNotTakenForAKick) {
+  // A penalty: the referee moves the ball 0.2 m from beside a robot at rest to the mark. Over
+  // one frame that is 6 m/s, a speed a ball may have on the field, but not one this robot
+  // could give a resting ball (4 m/s kicks, bounces slower than the ball came). At rest.
+  TruthRobot robot;
+  robot.pos_m = {0.6, -0.1};
+  const RobotsView robots = own_robot(2, robot);
+  const Vec2 ball = robot.pos_m + Vec2{0.14, 0.0};
+  for (int i = 0; i < 10; ++i) {
+    see(ball, robots);
+    t = t + kFrameTicks;
+  }
+  see(ball + Vec2{0.18, 0.09}, robots);
+  EXPECT_EQ(filter.belief(t, robots).vel_mps, (Vec2{}));
+  // The same robot driving at 2 m/s into the ball could send it that fast: a contact.
+  BallFilter pushed(config.ball, config.body, kRate);
+  TruthRobot driving = robot;
+  driving.vel_mps = {2.0, 0.0};
+  const RobotsView moving = own_robot(2, driving);
+  Time u{0};
+  for (int i = 0; i < 10; ++i) {
+    const sim::wire::BallDetection z[] = {{ball, 1.0}};
+    pushed.update(u, z, moving, diagnostics);
+    u = u + kFrameTicks;
+  }
+  const sim::wire::BallDetection far[] = {{ball + Vec2{0.18, 0.09}, 1.0}};
+  pushed.update(u, far, moving, diagnostics);
+  EXPECT_NEAR(pushed.belief(u, moving).vel_mps.x, 0.18 * 30.0, 1e-9);
+}
+
+TEST_F(BallFilterTest, BallPlacedFarAwayIsFollowedWithinTwoFrames) {
+  // Away from robots a far sighting waits one frame for the next to agree (a stray orange
+  // blob is not believed); then the ball is where it now is, at rest.
+  NoisyCamera camera(7, "ball-filter-test/placed", 0.002);
+  const Vec2 before{-0.5, 0.3}, placed{0.9, 0.3};  // 1.4 m apart
+  for (int i = 0; i < 10; ++i) {
+    see(camera.noisy(before));
+    t = t + kFrameTicks;
+  }
+  see(camera.noisy(placed));
+  EXPECT_FALSE(filter.belief(t, {}).seen);
+  t = t + kFrameTicks;
+  see(camera.noisy(placed));
+  BallBelief b = filter.belief(t, {});
+  EXPECT_TRUE(b.seen);
+  EXPECT_LT((b.pos_m - placed).norm(), 0.008);
+  EXPECT_LT(b.vel_mps.norm(), 0.3);  // the difference of two noisy sightings 33 ms apart
+  for (int i = 0; i < 10; ++i) {
+    t = t + kFrameTicks;
+    see(camera.noisy(placed));
+  }
+  b = filter.belief(t + 16, {});
+  EXPECT_LT((b.pos_m - placed).norm(), 0.004);
+  EXPECT_LT(b.vel_mps.norm(), 0.05);
+}
+
+TEST_F(BallFilterTest, ASliverOfAHiddenBallIsUsedButWeighedByItsVisibleFraction) {
+  // A ball at rest, then only a quarter of it visible: the sliver's centroid is 12 mm off
+  // toward its visible side. As a whole ball that would be 4.8 sigma of 2.5 mm, outside the
+  // gate with the estimate's own spread; as a quarter its noise is 2.5 + 0.75 * 15 mm.
+  NoisyCamera camera(8, "ball-filter-test/sliver", 0.002);
+  const Vec2 ball{0.4, -0.2};
+  for (int i = 0; i < 20; ++i) {
+    see(camera.noisy(ball));
+    t = t + kFrameTicks;
+  }
+  BallFilter whole = filter;
+  TrackingDiagnostics whole_diagnostics;
+  const Vec2 sliver = ball + Vec2{0.012, 0.0};
+  const sim::wire::BallDetection as_whole[] = {{sliver, 1.0}};
+  whole.update(t, as_whole, {}, whole_diagnostics);
+  EXPECT_FALSE(whole.belief(t, {}).seen) << "a whole ball 12 mm off is an outlier";
+
+  see(sliver, {}, 0.25);
+  const BallBelief b = filter.belief(t, {});
+  EXPECT_TRUE(b.seen);
+  EXPECT_EQ(diagnostics.ball_outliers, 0);
+  EXPECT_LT((b.pos_m - ball).norm(), 0.003) << "the sliver moves the estimate little";
+  EXPECT_LT(b.vel_mps.norm(), 0.05);
+}
+
+TEST_F(BallFilterTest, BounceOffASideWallIsPredictedWithoutAReset) {
+  // On the 2004 field, a ball rolling at 2 m/s into the side wall at y = 1.15 at 60 degrees,
+  // followed every frame and predicted 67 ms ahead (the team's latency) through the bounce.
+  // The truth bounces as the simulator's ball does: the speed across the wall reversed and
+  // scaled by 0.6, and sliding again. Without walls in the model the prediction ran through
+  // the wall and the first sighting after the bounce was an outlier.
+  BallFilter walled(config.ball, config.body, kRate,
+                    ball_walls(sim::wire::FieldGeometry{}, config.body.ball_radius_m));
+  NoisyCamera camera(9, "ball-filter-test/wall", 0.002);
+  const double line = 1.15 - 0.0215;
+  TruthBall ball;
+  ball.pos_m = {-0.6, 0.55};
+  ball.roll(Vec2{1.0, 1.732});
+  std::vector<TruthBall> history;
+  double worst = 0.0;
+  bool bounced = false;
+  for (std::int64_t tick = 0; tick < 240; ++tick) {
+    history.push_back(ball);
+    if (tick >= 16 && (tick - 16) % kFrameTicks == 0) {
+      const Time captured{tick - 16};
+      const sim::wire::BallDetection z[] = {
+          camera.ball(history[static_cast<std::size_t>(captured.tick)].pos_m)};
+      walled.update(captured, z, {}, diagnostics);
+      if (tick >= 60) {
+        const BallBelief b = walled.belief(Time{tick}, {});
+        worst = std::max(worst, (b.pos_m - ball.pos_m).norm());
+        EXPECT_TRUE(b.seen) << tick;
+      }
+    }
+    ball.tick();
+    if (ball.pos_m.y > line && ball.vel_mps.y > 0.0) {
+      ball.pos_m.y = 2.0 * line - ball.pos_m.y;
+      ball.kick({ball.vel_mps.x, -0.6 * ball.vel_mps.y});
+      bounced = true;
+    }
+  }
+  ASSERT_TRUE(bounced);
+  EXPECT_EQ(diagnostics.ball_outliers, 0);
+  EXPECT_EQ(diagnostics.ball_resets, 0);
+  EXPECT_LT(worst, 0.02);
 }
 
 }  // namespace

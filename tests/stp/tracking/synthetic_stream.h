@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "sim/wire/detection_frame.h"
+#include "sim/wire/field_geometry.h"
 #include "sim/wire/random_stream.h"
 #include "sim/wire/time.h"
 #include "sim/wire/vec2.h"
@@ -25,6 +26,10 @@ using sim::wire::Vec2;
 inline constexpr sim::wire::TickRate kRate{240};
 inline constexpr std::int64_t kFrameTicks = 8;  // 30 Hz camera at 240 Hz physics
 inline constexpr double kTickS = 1.0 / 240.0;
+
+// The truth here has no walls; a tracker judged against it over long runs gets a field far
+// larger than the motion, so that its walls (stp/tracking/ball_walls.h) never come into play.
+inline constexpr sim::wire::FieldGeometry kOpenField{.length_m = 20.0, .width_m = 20.0};
 
 // The simulator's ball: sim/ball.cpp, Ball::after_step, with Box2D's position integration.
 struct TruthBall {

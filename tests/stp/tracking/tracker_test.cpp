@@ -74,7 +74,8 @@ TEST(TrackerTest, BallRollingAtOneMetrePerSecondIsPredictedWithin20mmThrough100m
 // The ball rolls into the dribbler of a robot facing it and is caught; the camera cannot see
 // it there. The robot drives 0.5 m with it, turning, then stops and kicks it away.
 TEST(TrackerTest, OccludedBallStaysOnTheDribblerAndTrackingResumesWhenItReappears) {
-  Tracker tracker(TrackerConfig{}, kRate);
+  // The kicked ball rolls 1.9 m toward +y: past the side wall of a real field.
+  Tracker tracker(TrackerConfig{}, kRate, testing::kOpenField);
   NoisyCamera camera(32, "tracker-test/occlusion", 0.002, 0.01);
   Snapshot s;
   s.own.pos_m = {0.0, -0.3};

@@ -1,6 +1,7 @@
 // The whole vision of a team (stp/vision/vision.cpp) on frames rendered by the simulator's
 // camera: every visible object is found where it is, own robots with the right ids and
-// headings, opponents without, and a ball hidden on a dribbler is not reported.
+// headings, opponents without, a ball hidden on a dribbler is not reported, and one half
+// hidden beside a robot is reported as a sliver.
 #include "stp/vision/vision.h"
 
 #include <gtest/gtest.h>
@@ -104,6 +105,39 @@ TEST_P(VisionTest, BallOnADribblerIsNotReported) {
   sim::wire::CameraFrame frame;
   cam.render(truth, frame);
   EXPECT_TRUE(vision.process(frame).balls.empty());
+}
+
+TEST_P(VisionTest, BallHalfHiddenBesideARobotIsReportedAsASliver) {
+  // Off the camera's axis a robot's 150 mm top hides the carpet just beyond it: a ball pressed
+  // against its far side shows only a sliver. Moving the ball outward from contact, every frame
+  // with a tenth of the ball or more in orange reports it, within 25 mm (the sliver's centroid
+  // is off centre), and some of those were slivers under the 30 % the finder once required.
+  sim::Camera cam = camera();
+  Vision vision(VisionConfig{}, team(), cam.model());
+  const Vec2 robot{0.8, 0.5};
+  const Vec2 outward = robot / robot.norm();  // away from the camera, which is near the centre
+  sim::wire::CameraFrame frame;
+  int reported = 0, slivers = 0;
+  for (double d = 0.112; d <= 0.16; d += 0.002) {
+    sim::WorldTruth truth;
+    truth.robots.push_back({sim::wire::opponent(team()), 0, robot, 1.2, {}, 0.0});
+    truth.ball.pos_m = robot + outward * d;
+    cam.render(truth, frame);
+    const auto detections = vision.process(frame);
+    int orange = 0;
+    for (const Region& r : vision.segmenter().regions(sim::wire::Paint::kOrange)) {
+      orange += r.area_px;
+    }
+    const double full = vision.geometry().disc_area_px(truth.ball.pos_m, config.ball.radius_m,
+                                                       config.ball.radius_m);
+    if (orange < 0.1 * full) continue;
+    ASSERT_FALSE(detections.balls.empty()) << d << ": " << orange << " px of orange";
+    EXPECT_LT((detections.balls[0].pos_m - truth.ball.pos_m).norm(), 0.025) << d;
+    ++reported;
+    if (detections.balls[0].confidence < 0.3) ++slivers;
+  }
+  EXPECT_GT(reported, 10);
+  EXPECT_GE(slivers, 1);
 }
 
 TEST_P(VisionTest, RobotsInContactKeepTheirIdsOffTheCameraAxis) {
