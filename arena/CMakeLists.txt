@@ -4,6 +4,7 @@
 # line program.
 add_library(arena STATIC
   json_reader.cpp
+  json_writer.cpp
   config_json.cpp
   scenario.cpp
   sha256.cpp

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "arena/config_json.h"
+#include "arena/json_writer.h"
 #include "sim/wire/angle.h"
 
 namespace arena {
@@ -16,86 +17,175 @@ using sim::wire::TeamColour;
 // Box2D keeps turning angles without bound; the log gives headings in (-pi, pi].
 using sim::wire::wrap_angle;
 
-void put_vec(Json& into, const char* x_key, const char* y_key, sim::wire::Vec2 v) {
-  into[x_key] = round_for_log(v.x);
-  into[y_key] = round_for_log(v.y);
+// The frame line and its parts are streamed with a JsonWriter (json_writer.h), in the key order
+// and with the bytes the nlohmann objects they replace were dumped with; those objects made a
+// line several times dearer (tests/bench/log_frame_bench.cpp). The to_json() functions of log.h
+// read the writer's bytes back (parsed() below), so each part has one definition and its Json
+// value cannot drift from the bytes of the line. The header and the summary, written once, are
+// still built as Json.
+
+void put_vec(JsonWriter& out, const char* x_key, const char* y_key, sim::wire::Vec2 v) {
+  out.member(x_key, round_for_log(v.x));
+  out.member(y_key, round_for_log(v.y));
 }
 
-Json ball_json(const sim::BallTruth& ball) {
-  Json j = Json::object();
-  put_vec(j, "x", "y", ball.pos_m);
-  put_vec(j, "vx", "vy", ball.vel_mps);
-  return j;
+void write_ball(JsonWriter& out, const sim::BallTruth& ball) {
+  out.begin_object();
+  put_vec(out, "x", "y", ball.pos_m);
+  put_vec(out, "vx", "vy", ball.vel_mps);
+  out.end_object();
 }
 
-Json robot_json(const sim::RobotTruth& robot) {
-  Json j = Json::object();
-  j["team"] = std::string(sim::wire::to_string(robot.team));
-  j["id"] = robot.id;
-  put_vec(j, "x", "y", robot.pos_m);
-  j["theta"] = round_for_log(wrap_angle(robot.theta_rad));
-  put_vec(j, "vx", "vy", robot.vel_mps);
-  j["omega"] = round_for_log(robot.omega_radps);
-  return j;
+void write_robot(JsonWriter& out, const sim::RobotTruth& robot) {
+  out.begin_object();
+  out.member("team", sim::wire::to_string(robot.team));
+  out.member("id", robot.id);
+  put_vec(out, "x", "y", robot.pos_m);
+  out.member("theta", round_for_log(wrap_angle(robot.theta_rad)));
+  put_vec(out, "vx", "vy", robot.vel_mps);
+  out.member("omega", round_for_log(robot.omega_radps));
+  out.end_object();
 }
 
-Json score_json(const sim::Score& score) {
-  return Json{{"yellow", score.yellow}, {"blue", score.blue}};
+void write_score(JsonWriter& out, const sim::Score& score) {
+  out.begin_object().member("yellow", score.yellow).member("blue", score.blue).end_object();
 }
 
-Json command_json(std::optional<sim::wire::RefereeCommand> command) {
-  if (!command) return nullptr;
-  return std::string(1, sim::wire::to_char(*command));
+void write_command(JsonWriter& out, std::optional<sim::wire::RefereeCommand> command) {
+  if (!command) {
+    out.null();
+    return;
+  }
+  const char c = sim::wire::to_char(*command);
+  out.value(std::string_view(&c, 1));
 }
 
-Json belief_ball_json(const stp::tracking::BallBelief& ball) {
-  if (!ball.valid) return nullptr;
-  Json j = Json::object();
-  put_vec(j, "x", "y", ball.pos_m);
-  put_vec(j, "vx", "vy", ball.vel_mps);
-  j["seen"] = ball.seen;
+void write_belief_ball(JsonWriter& out, const stp::tracking::BallBelief& ball) {
+  if (!ball.valid) {
+    out.null();
+    return;
+  }
+  out.begin_object();
+  put_vec(out, "x", "y", ball.pos_m);
+  put_vec(out, "vx", "vy", ball.vel_mps);
+  out.member("seen", ball.seen);
   if (ball.on_dribbler_of) {
     const bool own = ball.on_dribbler_of->side == stp::tracking::Side::kOwn;
-    j["on_dribbler_of"] = Json{{"side", own ? "own" : "opponent"}, {"id", ball.on_dribbler_of->id}};
+    out.key("on_dribbler_of").begin_object();
+    out.member("side", own ? "own" : "opponent").member("id", ball.on_dribbler_of->id);
+    out.end_object();
   }
-  return j;
+  out.end_object();
 }
 
-Json belief_own_json(const stp::tracking::OwnRobotBelief& robot) {
-  Json j = Json::object();
-  j["id"] = robot.id;
-  put_vec(j, "x", "y", robot.pos_m);
-  j["theta"] = round_for_log(wrap_angle(robot.theta_rad));
-  put_vec(j, "vx", "vy", robot.vel_mps);
-  return j;
+void write_belief_own(JsonWriter& out, const stp::tracking::OwnRobotBelief& robot) {
+  out.begin_object();
+  out.member("id", robot.id);
+  put_vec(out, "x", "y", robot.pos_m);
+  out.member("theta", round_for_log(wrap_angle(robot.theta_rad)));
+  put_vec(out, "vx", "vy", robot.vel_mps);
+  out.end_object();
 }
 
-Json belief_opponent_json(const stp::tracking::OpponentBelief& robot) {
-  Json j = Json::object();
-  j["track"] = robot.track_id;
-  put_vec(j, "x", "y", robot.pos_m);
-  put_vec(j, "vx", "vy", robot.vel_mps);
-  return j;
+void write_belief_opponent(JsonWriter& out, const stp::tracking::OpponentBelief& robot) {
+  out.begin_object();
+  out.member("track", robot.track_id);
+  put_vec(out, "x", "y", robot.pos_m);
+  put_vec(out, "vx", "vy", robot.vel_mps);
+  out.end_object();
 }
 
-Json counts_json(const stp::vision::VisionCounts& c) {
-  return Json{
-      {"regions", c.regions}, {"balls", c.balls}, {"own", c.own}, {"opponents", c.opponents}};
+void write_counts(JsonWriter& out, const stp::vision::VisionCounts& c) {
+  out.begin_object();
+  out.member("regions", c.regions).member("balls", c.balls);
+  out.member("own", c.own).member("opponents", c.opponents);
+  out.end_object();
 }
 
 // [x, y], rounded like every float of a frame line.
-Json point_json(sim::wire::Vec2 p) {
-  return Json::array({round_for_log(p.x), round_for_log(p.y)});
+void write_point(JsonWriter& out, sim::wire::Vec2 p) {
+  out.begin_array().value(round_for_log(p.x)).value(round_for_log(p.y)).end_array();
 }
 
-Json packet_json(const sim::wire::RadioPacket& p) {
-  Json j = Json::object();
-  j["vx"] = round_for_log(p.vx_mps);
-  j["vy"] = round_for_log(p.vy_mps);
-  j["omega"] = round_for_log(p.omega_radps);
-  j["kick"] = round_for_log(p.kick_speed_mps);
-  j["dribble"] = p.dribble;
-  return j;
+void write_packet(JsonWriter& out, const sim::wire::RadioPacket& p) {
+  out.begin_object();
+  out.member("vx", round_for_log(p.vx_mps));
+  out.member("vy", round_for_log(p.vy_mps));
+  out.member("omega", round_for_log(p.omega_radps));
+  out.member("kick", round_for_log(p.kick_speed_mps));
+  out.member("dribble", p.dribble);
+  out.end_object();
+}
+
+void write_json(JsonWriter& out, const stp::RobotReport& r) {
+  out.begin_object();
+  out.member("id", r.id);
+  out.member("tactic", r.tactic);
+  out.member("machine", r.machine);
+  out.member("skill", r.skill);
+  out.member("status", stp::tactics::to_string(r.status));
+  if (r.aim_m) write_point(out.key("aim"), *r.aim_m);
+  if (r.target_m) write_point(out.key("target"), *r.target_m);
+  out.member("note", r.note);
+  if (!r.path_m.empty()) {
+    out.key("path").begin_array();
+    for (const sim::wire::Vec2& p : r.path_m) write_point(out, p);
+    out.end_array();
+  }
+  if (!r.plan_status.empty()) out.member("plan", r.plan_status);
+  write_packet(out.key("packet"), r.packet);
+  out.end_object();
+}
+
+void write_json(JsonWriter& out, const TeamBelief& b) {
+  out.begin_object();
+  out.key("belief").begin_object();
+  write_belief_ball(out.key("ball"), b.belief.ball);
+  out.key("own").begin_array();
+  for (const auto& r : b.belief.own) write_belief_own(out, r);
+  out.end_array();
+  out.key("opponents").begin_array();
+  for (const auto& r : b.belief.opponents) write_belief_opponent(out, r);
+  out.end_array();
+  out.end_object();
+  write_counts(out.key("vision"), b.counts);
+  if (!b.robots.empty()) {
+    out.key("robots").begin_array();
+    for (const stp::RobotReport& r : b.robots) write_json(out, r);
+    out.end_array();
+  }
+  if (b.plays) write_json(out.key("plays"), *b.plays);
+  out.end_object();
+}
+
+// An event with the rate its time is given in, for parsed().
+struct TimedEvent {
+  const sim::RefereeEvent& event;
+  sim::wire::TickRate rate;
+};
+
+void write_json(JsonWriter& out, const TimedEvent& e) {
+  out.begin_object();
+  out.member("tick", e.event.time.tick);
+  out.member("t", round_for_log(e.rate.seconds(e.event.time)));
+  out.member("kind", e.event.kind);
+  out.key("team");
+  if (e.event.team) {
+    out.value(sim::wire::to_string(*e.event.team));
+  } else {
+    out.null();
+  }
+  out.member("detail", e.event.detail);
+  out.end_object();
+}
+
+// A part of a frame line as a Json value: its written bytes read back. The parser gives back
+// every double exactly (the writer's digits round-trip), so the value dumps to the same bytes.
+template <typename T>
+Json parsed(const T& part) {
+  JsonWriter out;
+  write_json(out, part);
+  return Json::parse(out.text());
 }
 
 Json teams_json(const TeamSetups& teams) {
@@ -106,21 +196,43 @@ Json teams_json(const TeamSetups& teams) {
   return j;
 }
 
+Json score_json(const sim::Score& score) {
+  return Json{{"yellow", score.yellow}, {"blue", score.blue}};
+}
+
 Json radio_json(const sim::RadioStats& stats) {
   return Json{{"sent", stats.sent}, {"lost", stats.lost}, {"delivered", stats.delivered}};
 }
 
+// What FileLogSink gathers before it writes: some 40 frame lines of acting teams.
+constexpr std::size_t kLogBatchBytes = 256 * 1024;
+
 }  // namespace
 
 FileLogSink::FileLogSink(const std::filesystem::path& path)
-    : out_(path, std::ios::binary | std::ios::trunc) {}
+    : out_(path, std::ios::binary | std::ios::trunc) {
+  pending_.reserve(kLogBatchBytes + 16 * 1024);
+}
+
+FileLogSink::~FileLogSink() {
+  if (out_.is_open()) write_pending();
+}
+
+void FileLogSink::write_pending() {
+  if (out_ && !pending_.empty()) {
+    out_.write(pending_.data(), static_cast<std::streamsize>(pending_.size()));
+  }
+  pending_.clear();
+}
 
 void FileLogSink::write(std::string_view bytes) {
-  if (out_) out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  pending_ += bytes;
+  if (pending_.size() >= kLogBatchBytes) write_pending();
 }
 
 bool FileLogSink::close() {
   if (!out_.is_open()) return false;
+  write_pending();
   out_.flush();
   const bool good = static_cast<bool>(out_);
   out_.close();
@@ -159,13 +271,7 @@ std::string_view phase_name(sim::GamePhase phase) {
 }
 
 Json to_json(const sim::RefereeEvent& event, sim::wire::TickRate rate) {
-  Json j = Json::object();
-  j["tick"] = event.time.tick;
-  j["t"] = round_for_log(rate.seconds(event.time));
-  j["kind"] = event.kind;
-  j["team"] = event.team ? Json(std::string(sim::wire::to_string(*event.team))) : Json(nullptr);
-  j["detail"] = event.detail;
-  return j;
+  return parsed(TimedEvent{event, rate});
 }
 
 MatchLog::MatchLog(LogSink& sink) : sink_(sink) {}
@@ -183,41 +289,11 @@ Json to_json(const sim::WorldConfig& config, const PerceptionConfig& perception)
 }
 
 Json to_json(const TeamBelief& b) {
-  Json belief = Json::object();
-  belief["ball"] = belief_ball_json(b.belief.ball);
-  belief["own"] = Json::array();
-  for (const auto& r : b.belief.own) belief["own"].push_back(belief_own_json(r));
-  belief["opponents"] = Json::array();
-  for (const auto& r : b.belief.opponents) belief["opponents"].push_back(belief_opponent_json(r));
-  Json j = Json::object();
-  j["belief"] = std::move(belief);
-  j["vision"] = counts_json(b.counts);
-  if (!b.robots.empty()) {
-    j["robots"] = Json::array();
-    for (const stp::RobotReport& r : b.robots) j["robots"].push_back(to_json(r));
-  }
-  if (b.plays) j["plays"] = to_json(*b.plays);
-  return j;
+  return parsed(b);
 }
 
 Json to_json(const stp::RobotReport& r) {
-  Json j = Json::object();
-  j["id"] = r.id;
-  j["tactic"] = r.tactic;
-  j["machine"] = r.machine;
-  j["skill"] = r.skill;
-  j["status"] = stp::tactics::to_string(r.status);
-  if (r.aim_m) j["aim"] = point_json(*r.aim_m);
-  if (r.target_m) j["target"] = point_json(*r.target_m);
-  j["note"] = r.note;
-  if (!r.path_m.empty()) {
-    Json path = Json::array();
-    for (const sim::wire::Vec2& p : r.path_m) path.push_back(point_json(p));
-    j["path"] = std::move(path);
-  }
-  if (!r.plan_status.empty()) j["plan"] = r.plan_status;
-  j["packet"] = packet_json(r.packet);
-  return j;
+  return parsed(r);
 }
 
 void MatchLog::write_header(std::uint64_t seed, std::string_view scenario,
@@ -241,35 +317,40 @@ void MatchLog::add_tick(const sim::TickEvents& events) {
 void MatchLog::write_frame(const sim::World& world, const sim::WorldTruth& truth,
                            const std::vector<TeamBelief>& beliefs) {
   const sim::Referee& referee = world.referee();
-  Json frame = Json::object();
-  frame["type"] = "frame";
-  frame["tick"] = truth.now.tick;
-  frame["t"] = round_for_log(world.rate().seconds(truth.now));
-  frame["ball"] = ball_json(truth.ball);
-  frame["robots"] = Json::array();
-  for (const sim::RobotTruth& r : truth.robots) frame["robots"].push_back(robot_json(r));
-  frame["referee"] = command_json(referee.last_command());
-  frame["phase"] = phase_name(referee.phase());
-  frame["score"] = score_json(referee.score());
+  JsonWriter out(8192);
+  out.begin_object();
+  out.member("type", "frame");
+  out.member("tick", truth.now.tick);
+  out.member("t", round_for_log(world.rate().seconds(truth.now)));
+  write_ball(out.key("ball"), truth.ball);
+  out.key("robots").begin_array();
+  for (const sim::RobotTruth& r : truth.robots) write_robot(out, r);
+  out.end_array();
+  write_command(out.key("referee"), referee.last_command());
+  out.member("phase", phase_name(referee.phase()));
+  write_score(out.key("score"), referee.score());
   if (!delivered_.empty()) {
-    frame["delivered"] = Json::array();
-    for (sim::wire::RefereeCommand c : delivered_) frame["delivered"].push_back(command_json(c));
+    out.key("delivered").begin_array();
+    for (sim::wire::RefereeCommand c : delivered_) write_command(out, c);
+    out.end_array();
     delivered_.clear();
   }
   const auto& events = referee.events();
   if (events_logged_ < events.size()) {
-    frame["events"] = Json::array();
+    out.key("events").begin_array();
     for (; events_logged_ < events.size(); ++events_logged_) {
-      frame["events"].push_back(to_json(events[events_logged_], world.rate()));
+      write_json(out, TimedEvent{events[events_logged_], world.rate()});
     }
+    out.end_array();
   }
   if (!beliefs.empty()) {
-    Json teams = Json::object();
-    for (const TeamBelief& b : beliefs)
-      teams[std::string(sim::wire::to_string(b.team))] = to_json(b);
-    frame["teams"] = std::move(teams);
+    out.key("teams").begin_object();
+    for (const TeamBelief& b : beliefs) write_json(out.key(sim::wire::to_string(b.team)), b);
+    out.end_object();
   }
-  write_line(frame);
+  out.end_object().raw("\n");
+  hash_.update(out.text());
+  sink_.write(out.text());
   ++frames_;
 }
 

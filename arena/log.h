@@ -66,16 +66,26 @@ class StringLogSink : public LogSink {
   std::string text_;
 };
 
-// Writes the log to a file; ok() tells whether every write so far succeeded.
+// Writes the log to a file; ok() tells whether every write so far succeeded (the file opened,
+// and no batch handed to it failed).
 class FileLogSink : public LogSink {
  public:
   explicit FileLogSink(const std::filesystem::path& path);
+  ~FileLogSink() override;  // writes what is still pending when close() was not called
+  FileLogSink(const FileLogSink&) = delete;
+  FileLogSink& operator=(const FileLogSink&) = delete;
   void write(std::string_view bytes) override;
   bool ok() const { return static_cast<bool>(out_); }
-  // Flushes and closes; false when anything failed.
+  // Writes what is pending, flushes and closes; false when anything failed.
   bool close();
 
  private:
+  void write_pending();
+
+  // Lines not yet handed to the stream, written in batches of about 256 kB: std::ofstream
+  // passes every write of 1 kB or more straight to the system, so a frame line of acting teams
+  // was a writev(2) of its own.
+  std::string pending_;
   std::ofstream out_;
 };
 

@@ -1,25 +1,58 @@
-// Play records, usage tables and the play part of frame lines as JSON (play_log.h).
+// Play records, usage tables and the play part of frame lines as JSON (play_log.h). The frame
+// line's part is streamed (json_writer.h); usage tables and the summary are built as Json.
 #include "arena/play_log.h"
 
 #include <algorithm>
 #include <cstdio>
 
+#include "arena/json_writer.h"
 #include "arena/log.h"
 
 namespace arena {
 
 namespace {
 
-Json roles_json(const std::vector<std::optional<int>>& roles) {
-  Json j = Json::array();
-  for (const std::optional<int>& r : roles) j.push_back(r ? Json(*r) : Json(nullptr));
-  return j;
+// to_json(PlayRecord) and to_json(PlayLine) read the writer's bytes back, so the frame line and
+// the summary's records share one definition (see log.cpp).
+
+void write_record(JsonWriter& out, const stp::plays::PlayRecord& r) {
+  out.begin_object();
+  out.member("play", r.name);
+  out.member("entry", r.play);
+  out.member("start_t", round_for_log(r.start_s));
+  out.member("probability", round_for_log(r.probability));
+  if (r.end_s) out.member("end_t", round_for_log(*r.end_s));
+  if (r.result) out.member("result", stp::plays::to_string(*r.result));
+  if (r.cause) out.member("cause", stp::plays::to_string(*r.cause));
+  out.member("credited", r.credited);
+  if (r.late_result) out.member("late_result", stp::plays::to_string(*r.late_result));
+  out.end_object();
 }
 
-Json weights_json(const std::vector<double>& weights) {
-  Json j = Json::array();
-  for (double w : weights) j.push_back(round_for_log(w));
-  return j;
+void write_records(JsonWriter& out, const std::vector<stp::plays::PlayRecord>& records) {
+  out.begin_array();
+  for (const stp::plays::PlayRecord& r : records) write_record(out, r);
+  out.end_array();
+}
+
+void write_running(JsonWriter& out, const std::optional<stp::PlayReport>& running) {
+  if (!running) {
+    out.null();
+    return;
+  }
+  out.begin_object();
+  out.member("play", running->name);
+  out.member("step", running->step);
+  out.key("roles").begin_array();
+  for (const std::optional<int>& r : running->roles) {
+    if (r) {
+      out.value(*r);
+    } else {
+      out.null();
+    }
+  }
+  out.end_array();
+  out.end_object();
 }
 
 Json records_json(const std::vector<stp::plays::PlayRecord>& records) {
@@ -31,33 +64,29 @@ Json records_json(const std::vector<stp::plays::PlayRecord>& records) {
 }  // namespace
 
 Json to_json(const stp::plays::PlayRecord& r) {
-  Json j = Json::object();
-  j["play"] = r.name;
-  j["entry"] = r.play;
-  j["start_t"] = round_for_log(r.start_s);
-  j["probability"] = round_for_log(r.probability);
-  if (r.end_s) j["end_t"] = round_for_log(*r.end_s);
-  if (r.result) j["result"] = stp::plays::to_string(*r.result);
-  if (r.cause) j["cause"] = stp::plays::to_string(*r.cause);
-  j["credited"] = r.credited;
-  if (r.late_result) j["late_result"] = stp::plays::to_string(*r.late_result);
-  return j;
+  JsonWriter out;
+  write_record(out, r);
+  return Json::parse(out.text());
+}
+
+void write_json(JsonWriter& out, const PlayLine& p) {
+  out.begin_object();
+  write_running(out.key("running"), p.running);
+  if (!p.started.empty()) write_records(out.key("started"), p.started);
+  if (!p.ended.empty()) write_records(out.key("ended"), p.ended);
+  if (!p.late_credits.empty()) write_records(out.key("late_credits"), p.late_credits);
+  if (!p.weights.empty()) {
+    out.key("weights").begin_array();
+    for (double w : p.weights) out.value(round_for_log(w));
+    out.end_array();
+  }
+  out.end_object();
 }
 
 Json to_json(const PlayLine& p) {
-  Json j = Json::object();
-  if (p.running) {
-    j["running"] = {{"play", p.running->name},
-                    {"step", p.running->step},
-                    {"roles", roles_json(p.running->roles)}};
-  } else {
-    j["running"] = nullptr;
-  }
-  if (!p.started.empty()) j["started"] = records_json(p.started);
-  if (!p.ended.empty()) j["ended"] = records_json(p.ended);
-  if (!p.late_credits.empty()) j["late_credits"] = records_json(p.late_credits);
-  if (!p.weights.empty()) j["weights"] = weights_json(p.weights);
-  return j;
+  JsonWriter out;
+  write_json(out, p);
+  return Json::parse(out.text());
 }
 
 Json usage_json(const std::vector<stp::plays::PlayUsage>& usage) {

@@ -15,6 +15,8 @@
 
 namespace arena {
 
+class JsonWriter;
+
 // What a team with a playbook did with its plays since the previous frame line: the play running
 // now, the plays that started and ended (with their results), the earlier plays a referee
 // outcome was credited to late (the blame window, play_engine.h), and the weights after these
@@ -40,6 +42,8 @@ struct TeamPlaySummary {
 };
 
 Json to_json(const PlayLine& plays);
+// The same as to_json(plays), streamed into a frame line (log.cpp; json_writer.h).
+void write_json(JsonWriter& out, const PlayLine& plays);
 Json to_json(const stp::plays::PlayRecord& record);
 // One row per playbook entry: play, weight, selections, selection %.
 Json usage_json(const std::vector<stp::plays::PlayUsage>& usage);

@@ -85,8 +85,12 @@ TEST_F(FullMatchTest, PlaysBothHalvesLogsEveryPlayWithItsOutcomeAndIsDeterminist
   std::istringstream lines(log);
   std::string line;
   std::getline(lines, line);  // header
+  int not_canonical = 0;
   while (std::getline(lines, line)) {
     const Json frame = Json::parse(line);
+    // The log's streaming writer (json_writer.h) writes each line as nlohmann's dump() of its
+    // values would: the digest is over these bytes.
+    if (frame.dump() != line && ++not_canonical == 1) ADD_FAILURE() << "not canonical: " << line;
     for (const auto& [colour, team] : frame.at("teams").items()) {
       ASSERT_TRUE(team.contains("plays")) << "a team with a playbook reports its plays";
       const Json& p = team.at("plays");
@@ -101,6 +105,7 @@ TEST_F(FullMatchTest, PlaysBothHalvesLogsEveryPlayWithItsOutcomeAndIsDeterminist
       }
     }
   }
+  EXPECT_EQ(not_canonical, 0);
   for (const TeamPlaySummary& t : a.plays) {
     const std::string colour(sim::wire::to_string(t.team));
     ASSERT_FALSE(t.history.empty()) << colour;
