@@ -86,23 +86,29 @@ Camera::Camera(const CameraConfig& config, const wire::FieldGeometry& field,
   }
   build_gain();
   build_background();
-  noise_ = NoiseTile(background_.size(), config_.noise_y_sigma, config_.noise_uv_sigma, stream_);
+  noise_ = NoiseTile(static_cast<std::size_t>(model_.width_px) * 2, config_.noise_y_sigma,
+                     config_.noise_uv_sigma, stream_);
   stream_.next_u64();  // the per-frame draws must not repeat the tile's
 }
 
 // Vignetting of a wide lens plus a light from one side: the gain falls quadratically toward
-// the corners and slopes gently across the image.
+// the corners and slopes gently across the image. It is a sum of a column term and a row term,
+// kept as two short tables: the object passes read the gain of scattered rows, and a table per
+// pixel (1.2 MB) would be out of the caches at every frame of a match.
 void Camera::build_gain() {
   const int w = model_.width_px, h = model_.height_px;
-  gain_.resize(static_cast<size_t>(w) * h);
   const double r2max = (w * w + h * h) / 4.0;
   const double g = config_.illumination_gradient;
+  gain_col_.resize(static_cast<size_t>(w));
+  for (int u = 0; u < w; ++u) {
+    const double du = u + 0.5 - w / 2.0;
+    gain_col_[static_cast<size_t>(u)] =
+        static_cast<float>(1.0 - g * du * du / r2max + 0.25 * g * du / (w / 2.0));
+  }
+  gain_row_.resize(static_cast<size_t>(h));
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const double du = u + 0.5 - w / 2.0, dv = v + 0.5 - h / 2.0;
-      gain_[static_cast<size_t>(v) * w + u] =
-          static_cast<float>(1.0 - g * (du * du + dv * dv) / r2max + 0.25 * g * du / (w / 2.0));
-    }
+    const double dv = v + 0.5 - h / 2.0;
+    gain_row_[static_cast<size_t>(v)] = static_cast<float>(-g * dv * dv / r2max);
   }
 }
 
@@ -212,9 +218,9 @@ void Camera::build_background() {
       const size_t i = static_cast<size_t>(v) * w + u;
       std::uint8_t* q = &background_[i * 2];
       q[0] = saturate((colour[i].u + colour[i + 1].u) / 2.0);
-      q[1] = saturate(colour[i].y * gain_[i]);
+      q[1] = saturate(colour[i].y * gain(u, v));
       q[2] = saturate((colour[i].v + colour[i + 1].v) / 2.0);
-      q[3] = saturate(colour[i + 1].y * gain_[i + 1]);
+      q[3] = saturate(colour[i + 1].y * gain(u + 1, v));
     }
   }
 }
@@ -241,7 +247,8 @@ Ink ink(const Ink& opaque, double a) {  // an opaque ink at coverage a
 struct Row {
   std::uint8_t* pixels;      // UYVY bytes of the row
   const std::int8_t* noise;  // the frame's noise for those bytes
-  const float* gain;         // illumination gain per pixel of the row
+  const float* gain_col;     // illumination gain: the column term (Camera::build_gain)
+  float gain_row;            // and this row's term
   float jitter;              // the frame's brightness offset on Y
 };
 
@@ -256,7 +263,7 @@ struct Row {
   if (i0.a <= 0 && i1.a <= 0) return;
   std::uint8_t* q = row.pixels + 2 * u0;
   const std::int8_t* n = row.noise + 2 * u0;
-  const float* g = row.gain + u0;
+  const float* g = row.gain_col + u0;
 #if defined(__SSE2__)
   static_assert(sizeof(Ink) == 4 * sizeof(float));
   const __m128 s0 = _mm_loadu_ps(&i0.y), s1 = _mm_loadu_ps(&i1.y);  // Y U V A
@@ -269,7 +276,9 @@ struct Row {
                             _mm_shuffle_ps(s0, s1, _MM_SHUFFLE(3, 3, 3, 3)));
   std::int64_t gains;
   std::memcpy(&gains, g, 8);
-  const __m128 gain = _mm_unpacklo_ps(_mm_setzero_ps(), _mm_castsi128_ps(_mm_cvtsi64_si128(gains)));
+  const __m128 gain = _mm_unpacklo_ps(
+      _mm_setzero_ps(),
+      _mm_add_ps(_mm_castsi128_ps(_mm_cvtsi64_si128(gains)), _mm_set1_ps(row.gain_row)));
   const __m128 colour =
       _mm_add_ps(_mm_and_ps(chroma, _mm_shuffle_ps(mean, mean, _MM_SHUFFLE(2, 2, 1, 1))),
                  _mm_mul_ps(_mm_shuffle_ps(s0, s1, _MM_SHUFFLE(0, 0, 0, 0)), gain));
@@ -296,7 +305,8 @@ struct Row {
 #else
   const float a = 0.5f * (i0.a + i1.a);
   const float alpha[4] = {a, i0.a, a, i1.a};
-  const float colour[4] = {0.5f * (i0.u + i1.u), i0.y * g[0], 0.5f * (i0.v + i1.v), i1.y * g[1]};
+  const float colour[4] = {0.5f * (i0.u + i1.u), i0.y * (g[0] + row.gain_row), 0.5f * (i0.v + i1.v),
+                           i1.y * (g[1] + row.gain_row)};
   const float noise[4] = {static_cast<float>(n[0]), n[1] + row.jitter, static_cast<float>(n[2]),
                           n[3] + row.jitter};
   for (int k = 0; k < 4; ++k) {
@@ -318,14 +328,16 @@ std::pair<int, int> rows(double top, double bottom, int height) {
 // What the object passes draw into: the frame, already holding background and noise, and
 // what an object pixel needs to look like the camera saw it (gain, the same noise, jitter).
 struct Camera::Canvas {
-  std::uint8_t* pixels;      // UYVY bytes
-  const float* gain;         // illumination gain per pixel
-  const std::int8_t* noise;  // this frame's noise, byte for byte with `pixels`
-  float jitter;              // this frame's brightness offset on Y
+  std::uint8_t* pixels;   // UYVY bytes
+  const float* gain_col;  // illumination gain, column and row terms (build_gain)
+  const float* gain_row;
+  const NoiseTile* noise;  // this frame's noise: the tile's rows from noise_offset
+  std::size_t noise_offset;
+  float jitter;  // this frame's brightness offset on Y
   int width, height;
   Row row(int v) const {
     const std::size_t px = static_cast<std::size_t>(v) * width;
-    return {pixels + 2 * px, noise + 2 * px, gain + px, jitter};
+    return {pixels + 2 * px, noise->row(noise_offset, v), gain_col, gain_row[v], jitter};
   }
 };
 
@@ -348,14 +360,19 @@ void Camera::render_empty_field(wire::Time now, wire::CameraFrame& frame) {
   frame.uyvy.resize(background_.size());
   noise_offset_ = noise_.draw_offset(stream_);
   jitter_ = static_cast<int>(std::lround(stream_.normal() * config_.brightness_jitter_sigma));
-  add_noise(background_.data(), noise_.window(noise_offset_), background_.size(), jitter_,
-            frame.uyvy.data());
+  const std::size_t row_bytes = static_cast<std::size_t>(model_.width_px) * 2;
+  for (int v = 0; v < model_.height_px; ++v) {
+    const std::size_t at = static_cast<std::size_t>(v) * row_bytes;
+    add_noise(background_.data() + at, noise_.row(noise_offset_, v), row_bytes, jitter_,
+              frame.uyvy.data() + at);
+  }
 }
 
 void Camera::render(const WorldTruth& truth, wire::CameraFrame& frame) {
   render_empty_field(truth.now, frame);
-  const Canvas canvas{frame.uyvy.data(),           gain_.data(),    noise_.window(noise_offset_),
-                      static_cast<float>(jitter_), model_.width_px, model_.height_px};
+  const Canvas canvas{frame.uyvy.data(), gain_col_.data(), gain_row_.data(),
+                      &noise_,           noise_offset_,    static_cast<float>(jitter_),
+                      model_.width_px,   model_.height_px};
   draw_ball(truth, canvas);
   // Layers from the carpet up: housings, then every robot's side, then every top. Tops are the
   // highest surfaces, so no robot's side may be painted over another robot's top.

@@ -70,6 +70,9 @@ class Camera {
   Sprite build_sprite(wire::TeamColour team, int id) const;
   void build_background();
   void build_gain();
+  float gain(int u, int v) const {
+    return gain_col_[static_cast<std::size_t>(u)] + gain_row_[static_cast<std::size_t>(v)];
+  }
   enum class Surface { kCarpet, kLine, kWallTop, kWallFace, kFloor };
   Surface static_paint(double u, double v, const wire::Mat3& to_world) const;
   Yuv surface_colour(Surface s) const;
@@ -88,7 +91,8 @@ class Camera {
   wire::CameraModel model_;
   wire::RandomStream stream_;
   std::vector<std::uint8_t> background_;  // clean UYVY of the static scene
-  std::vector<float> gain_;               // illumination gain per pixel
+  std::vector<float> gain_col_;           // illumination gain: column terms (build_gain)
+  std::vector<float> gain_row_;           // and row terms
   NoiseTile noise_;
   std::vector<std::optional<Sprite>> sprites_;  // by team and id, built on first use
   double nominal_metres_per_px_ = 0.006;

@@ -1,9 +1,11 @@
 // The camera's sensor noise without a random draw per pixel (issue 3): a tile of signed
-// Gaussian bytes a little longer than a frame, drawn once per camera from its own stream, with
-// the Y sigma on the Y bytes and the chroma sigma on the U and V bytes of UYVY. Each frame reads
-// the tile from a fresh random offset, a multiple of 4 so that byte roles keep, so every pixel
-// of a frame gets its own sample of the configured distribution and the pattern moves from
-// frame to frame; only the offset is drawn per frame.
+// Gaussian bytes, drawn once per camera from its own stream, with the Y sigma on the Y bytes and
+// the chroma sigma on the U and V bytes of UYVY. Each frame draws one offset; row v of the frame
+// reads the tile from that offset plus v times a fixed step (modulo the tile), always a multiple
+// of 4 so that byte roles keep. So every pixel of a frame gets its own sample of the configured
+// distribution, the pattern moves from frame to frame, and only the offset is drawn per frame.
+// The tile is 128 kB, not a frame's size: it stays in the caches between the frames of a match,
+// where a frame-sized tile (600 kB) was read from memory at every frame.
 //
 // The per-frame pass (add_noise) is the one full-frame pass of the renderer: cached background
 // plus noise plus the frame's brightness jitter on Y, saturated, 16 bytes at a time with SSE2
@@ -27,13 +29,17 @@ namespace sim {
 
 class NoiseTile {
  public:
-  static constexpr std::size_t kPadBytes = 1 << 16;  // room for the random offset
-  static constexpr int kLimit = 100;                 // grey levels; far beyond 4 sigma
+  static constexpr std::size_t kTileBytes = 1 << 17;
+  // Rows k apart start k * kRowStep apart: 7919 is prime, so the rows of a frame (fewer than
+  // kTileBytes / 4 of them) start at distinct offsets.
+  static constexpr std::size_t kRowStep = 4 * 7919;
+  static constexpr int kLimit = 100;  // grey levels; far beyond 4 sigma
 
   NoiseTile() = default;
-  // Draws the tile from a copy of `stream`: the tile is fixed per camera.
-  NoiseTile(std::size_t frame_bytes, double y_sigma, double uv_sigma, wire::RandomStream stream)
-      : tile_(frame_bytes + kPadBytes) {
+  // Draws the tile from a copy of `stream`: the tile is fixed per camera. `row_bytes`: the
+  // bytes of one image row, read from any offset in the tile.
+  NoiseTile(std::size_t row_bytes, double y_sigma, double uv_sigma, wire::RandomStream stream)
+      : tile_(kTileBytes + row_bytes) {
     for (std::size_t i = 0; i < tile_.size(); ++i) {
       const double sigma = (i % 2 == 1) ? y_sigma : uv_sigma;  // UYVY: odd bytes are Y
       const long n = std::clamp(std::lround(stream.normal() * sigma), -long{kLimit}, long{kLimit});
@@ -41,19 +47,23 @@ class NoiseTile {
     }
   }
 
-  // A frame's window into the tile, from a draw of the frame's stream.
+  // A frame's offset into the tile, from a draw of the frame's stream.
   std::size_t draw_offset(wire::RandomStream& stream) const {
-    return 4 * static_cast<std::size_t>(stream.below(kPadBytes / 4));
+    return 4 * static_cast<std::size_t>(stream.below(kTileBytes / 4));
   }
-  // The frame's noise, byte for byte, from `offset`.
-  const std::int8_t* window(std::size_t offset) const { return tile_.data() + offset; }
+  // The noise of row v of the frame with that offset, byte for byte.
+  const std::int8_t* row(std::size_t offset, int v) const {
+    return tile_.data() + (offset + static_cast<std::size_t>(v) * kRowStep) % kTileBytes;
+  }
+  std::size_t size() const { return tile_.size(); }
+  const std::int8_t* data() const { return tile_.data(); }
 
  private:
   std::vector<std::int8_t> tile_;
 };
 
-// out = clamp(clamp(background + noise) + jitter on the Y bytes) for a whole UYVY frame of `n`
-// bytes; jitter is clamped to +-127 grey levels.
+// out = clamp(clamp(background + noise) + jitter on the Y bytes) for `n` bytes of UYVY (n even:
+// whole pixels, starting on a U byte); jitter is clamped to +-127 grey levels.
 inline void add_noise(const std::uint8_t* background, const std::int8_t* noise, std::size_t n,
                       int jitter, std::uint8_t* out) {
   const int j = std::clamp(jitter, -127, 127);

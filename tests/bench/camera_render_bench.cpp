@@ -90,6 +90,41 @@ void BM_CameraRenderMatchScene(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraRenderMatchScene)->Unit(benchmark::kMicrosecond);
 
+// The same frames as a match renders them: between two captures of a camera the vision, the
+// tracking and the planners of both teams run and push the camera's buffers (background, noise
+// tile, gain, sprites: some 3 MB) out of the caches. Here 16 MB of other data is read between
+// frames, outside the timing.
+void BM_CameraRenderMatchSceneColdCache(benchmark::State& state) {
+  const sim::WorldConfig config;
+  sim::Camera yellow(config.camera, config.field, config.robot, config.ball, TeamColour::kYellow,
+                     sim::wire::RandomStream(1, "yellow/camera"));
+  sim::Camera blue(config.camera, config.field, config.robot, config.ball, TeamColour::kBlue,
+                   sim::wire::RandomStream(1, "blue/camera"));
+  constexpr int kFrames = 600;
+  std::vector<sim::WorldTruth> scenes;
+  for (int k = 0; k < kFrames; ++k) scenes.push_back(match_scene(k));
+  sim::wire::CameraFrame frames[2];
+  yellow.render(scenes[0], frames[0]);
+  blue.render(scenes[0], frames[1]);
+  std::vector<std::uint64_t> other(std::size_t{2} << 20, 1);
+  std::uint64_t sum = 0;
+  int k = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (std::size_t i = 0; i < other.size(); i += 8) sum += other[i]++;
+    benchmark::DoNotOptimize(sum);
+    state.ResumeTiming();
+    const sim::WorldTruth& truth = scenes[static_cast<size_t>(k / 2 % kFrames)];
+    sim::Camera& camera = k % 2 == 0 ? yellow : blue;
+    camera.render(truth, frames[k % 2]);
+    benchmark::DoNotOptimize(frames[k % 2].uyvy.data());
+    ++k;
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CameraRenderMatchSceneColdCache)->Unit(benchmark::kMicrosecond);
+
 void BM_CameraConstruct(benchmark::State& state) {
   const sim::WorldConfig config;
   for (auto _ : state) {
