@@ -5,6 +5,7 @@
 add_library(arena STATIC
   json_reader.cpp
   json_writer.cpp
+  shell_word.cpp
   config_json.cpp
   scenario.cpp
   sha256.cpp
@@ -36,6 +37,15 @@ add_library(arena STATIC
   journal.cpp
   statistics.cpp
   standings.cpp
+  html_escape.cpp
+  svg_plot.cpp
+  html_document.cpp
+  html_report_tables.cpp
+  team_totals_report.cpp
+  tournament_html_report.cpp
+  ab_html_report.cpp
+  regret_html_report.cpp
+  match_html_report.cpp
 )
 target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)

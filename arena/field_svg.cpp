@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "arena/html_escape.h"
+
 namespace arena {
 
 namespace {
@@ -33,29 +35,6 @@ std::string num(double v) {
   const double rounded = std::round(v * 10.0) / 10.0;
   std::snprintf(buffer, sizeof buffer, "%.1f", rounded == 0.0 ? 0.0 : rounded);  // no "-0.0"
   return buffer;
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // World metres to picture pixels: +x right, +y up, the field centred below the caption.
@@ -184,7 +163,7 @@ void draw_plan(std::ostream& out, const Canvas& c, const FieldPicture& picture,
         << c.y(robot->pos_m.y + picture.robot_radius_m)
         << "\" font-size=\"13\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\" "
            "fill=\""
-        << ink << "\">" << escape(text) << "</text>\n";
+        << ink << "\">" << xml_escaped(text) << "</text>\n";
   }
   out << "</g>\n";
 }
@@ -197,10 +176,10 @@ std::string field_svg(const FieldPicture& picture) {
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(c.width_px()) << "\" height=\""
       << num(c.height_px()) << "\" viewBox=\"0 0 " << num(c.width_px()) << " " << num(c.height_px())
       << "\" font-family=\"sans-serif\">\n";
-  out << "<title>" << escape(picture.caption) << "</title>\n";
+  out << "<title>" << xml_escaped(picture.caption) << "</title>\n";
   out << "<rect class=\"background\" width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  out << "<text class=\"caption\" x=\"8\" y=\"19\" font-size=\"15\">" << escape(picture.caption)
-      << "</text>\n";
+  out << "<text class=\"caption\" x=\"8\" y=\"19\" font-size=\"15\">"
+      << xml_escaped(picture.caption) << "</text>\n";
   draw_field(out, c, picture.field);
   for (const PictureRobot& r : picture.robots) draw_robot(out, c, r, picture.robot_radius_m);
   if (picture.ball_m) {

@@ -4,36 +4,11 @@
 #include <cstdio>
 #include <fstream>
 
+#include "arena/html_escape.h"
+
 namespace arena {
 
 namespace {
-
-// XML 1.0 text: the five entities, and control characters (not allowed in XML 1.0) dropped.
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
-}
 
 std::string seconds(double s) {
   char buffer[32];
@@ -51,14 +26,14 @@ std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& ca
     total += c.time_s;
   }
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  xml += "<testsuites>\n  <testsuite name=\"" + escaped(suite) + "\" tests=\"" +
+  xml += "<testsuites>\n  <testsuite name=\"" + xml_escaped(suite) + "\" tests=\"" +
          std::to_string(cases.size()) + "\" failures=\"" + std::to_string(failures) +
          "\" errors=\"0\" time=\"" + seconds(total) + "\">\n";
   for (const JunitCase& c : cases) {
-    xml += "    <testcase classname=\"" + escaped(c.classname) + "\" name=\"" + escaped(c.name) +
-           "\" time=\"" + seconds(c.time_s) + "\">\n";
-    if (c.failure) xml += "      <failure message=\"" + escaped(*c.failure) + "\"/>\n";
-    if (!c.output.empty()) xml += "      <system-out>" + escaped(c.output) + "</system-out>\n";
+    xml += "    <testcase classname=\"" + xml_escaped(c.classname) + "\" name=\"" +
+           xml_escaped(c.name) + "\" time=\"" + seconds(c.time_s) + "\">\n";
+    if (c.failure) xml += "      <failure message=\"" + xml_escaped(*c.failure) + "\"/>\n";
+    if (!c.output.empty()) xml += "      <system-out>" + xml_escaped(c.output) + "</system-out>\n";
     xml += "    </testcase>\n";
   }
   xml += "  </testsuite>\n</testsuites>\n";

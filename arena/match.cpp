@@ -1,8 +1,12 @@
 // A whole match as a scenario that starts with the referee's match procedure (match.h).
 #include "arena/match.h"
 
+#include <fstream>
+
 #include "arena/config_json.h"
 #include "arena/formation.h"
+#include "arena/match_html_report.h"
+#include "arena/match_report.h"
 #include "arena/team_config_json.h"
 
 namespace arena {
@@ -64,9 +68,31 @@ Scenario match_scenario(const MatchSetup& setup, std::uint64_t seed) {
   return s;
 }
 
+namespace {
+
+bool write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
 Result<MatchSummary> run_match_to_dir(const MatchSetup& setup, std::uint64_t seed,
                                       const std::filesystem::path& out_dir) {
-  return run_scenario_to_dir(match_scenario(setup, seed), seed, out_dir);
+  Result<MatchSummary> run = run_scenario_to_dir(match_scenario(setup, seed), seed, out_dir);
+  if (!run.ok()) return run;
+  // The resolved match config, so that the report's replay command needs nothing else (a
+  // tournament writes its DIR/match.json the same way).
+  const std::filesystem::path config = out_dir / "match.json";
+  if (!write_text(config, to_json(setup.config.world, setup.config.perception).dump(2) + "\n"))
+    return InputError(config.string() + ": write failed");
+  const std::filesystem::path report = out_dir / "report.html";
+  if (!write_text(report,
+                  match_html(setup, run.value(), match_replay_command(setup, seed, config))))
+    return InputError(report.string() + ": write failed");
+  return run;
 }
 
 }  // namespace arena

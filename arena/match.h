@@ -53,7 +53,8 @@ double match_duration_bound_s(const sim::RefereeConfig& referee);
 // The scenario that plays the match: name "match" (whoever plays), the formation, start kMatch.
 Scenario match_scenario(const MatchSetup& setup, std::uint64_t seed);
 
-// Plays the match into a folder: DIR/log.jsonl and DIR/summary.json.
+// Plays the match into a folder: DIR/log.jsonl, DIR/summary.json, DIR/match.json (the resolved
+// match config, which the replay command reads) and DIR/report.html.
 Result<MatchSummary> run_match_to_dir(const MatchSetup& setup, std::uint64_t seed,
                                       const std::filesystem::path& out_dir);
 

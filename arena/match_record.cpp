@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "arena/regret.h"
+
 namespace arena {
 
 namespace {
@@ -29,22 +31,48 @@ Json usage_rows(const std::vector<stp::plays::PlayUsage>& usage) {
 }
 
 // Each play the team ran and the result its weight was updated with (the late one when a
-// referee outcome was credited to it afterwards); breaks are left out.
-Json records_json(const TeamPlaySummary& p) {
+// referee outcome was credited to it afterwards), with the weight of the play and of every
+// playbook entry after the record's updates (the rule replayed, regret.h); breaks are left out.
+Json records_json(const TeamPlaySummary& p, const stp::TeamConfig& config) {
+  const std::vector<std::vector<double>> weights =
+      config.playbook
+          ? weights_after_each_record(config.plays.adaptation, *config.playbook, p.history)
+          : std::vector<std::vector<double>>{};
   Json rows = Json::array();
-  for (const stp::plays::PlayRecord& r : p.history) {
+  for (std::size_t i = 0; i < p.history.size(); ++i) {
+    const stp::plays::PlayRecord& r = p.history[i];
     if (!r.result || r.cause == stp::plays::PlayEndCause::kBreak) continue;
     const stp::plays::PlayResult result = r.late_result ? *r.late_result : *r.result;
-    rows.push_back({{"entry", r.play},
-                    {"play", r.name},
-                    {"result", stp::plays::to_string(result)},
-                    {"credited", r.credited || r.late_result.has_value()},
-                    {"t", round_for_log(r.start_s)}});
+    Json row = {{"entry", r.play},
+                {"play", r.name},
+                {"result", stp::plays::to_string(result)},
+                {"credited", r.credited || r.late_result.has_value()},
+                {"t", round_for_log(r.start_s)}};
+    if (i < weights.size() && r.play < weights[i].size()) {
+      Json all = Json::array();
+      for (double w : weights[i]) all.push_back(round_for_log(w));
+      row["weight"] = round_for_log(weights[i][r.play]);
+      row["weights"] = std::move(all);
+    }
+    rows.push_back(std::move(row));
   }
   return rows;
 }
 
-Json plays_json(const TeamPlaySummary& p, bool records) {
+// Table 11 of the team summed over its robots, compact: [skill, cause, transition, count] rows in
+// Table 11's order, so that a tournament report can sum them over matches.
+Json transitions_json(const TeamSkillSummary& t) {
+  stp::skills::TransitionStats team;
+  for (const stp::RobotSkillStats& r : t.robots) team.merge(r.transitions);
+  Json rows = Json::array();
+  for (const stp::skills::TransitionRow& r : team.rows()) {
+    rows.push_back(Json::array({stp::skills::to_string(r.skill), stp::skills::to_string(r.cause),
+                                stp::skills::to_string(r.to), r.count}));
+  }
+  return rows;
+}
+
+Json plays_json(const TeamPlaySummary& p, const stp::TeamConfig& config, bool records) {
   std::array<int, 4> results{};
   for (const stp::plays::PlayRecord& r : p.history)
     if (r.result) ++results[static_cast<std::size_t>(*r.result)];
@@ -56,7 +84,7 @@ Json plays_json(const TeamPlaySummary& p, bool records) {
             {"results", std::move(counts)},
             {"usage", usage_rows(p.end)}};
   if (records) {
-    j["records"] = records_json(p);
+    j["records"] = records_json(p, config);
     j["usage_half_time"] = p.half_time ? usage_rows(*p.half_time) : Json(nullptr);
   }
   return j;
@@ -79,9 +107,17 @@ Json match_entry(const TournamentSpec& spec, const MatchJob& job, const MatchSum
                                                  : "draw";
   j["sim_s"] = round_for_log(s.rate.seconds(s.ticks));
   Json plays = Json::object();
-  for (const TeamPlaySummary& p : s.plays)
-    plays[std::string(sim::wire::to_string(p.team))] = plays_json(p, spec.journal_records);
+  for (const TeamPlaySummary& p : s.plays) {
+    const bool yellow = p.team == sim::wire::TeamColour::kYellow;
+    const stp::TeamConfig& config = yellow ? spec.teams[job.yellow].as_yellow.setup.config
+                                           : spec.teams[job.blue].as_blue.setup.config;
+    plays[std::string(sim::wire::to_string(p.team))] = plays_json(p, config, spec.journal_records);
+  }
   j["plays"] = std::move(plays);
+  Json transitions = Json::object();
+  for (const TeamSkillSummary& t : s.skills)
+    transitions[std::string(sim::wire::to_string(t.team))] = transitions_json(t);
+  j["transitions"] = std::move(transitions);
   Json perception = Json::object();
   for (const PerceptionReport& r : s.perception)
     perception[std::string(sim::wire::to_string(r.team))] = perception_json(r);

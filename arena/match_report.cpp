@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
+
+#include "arena/shell_word.h"
 
 namespace arena {
 
@@ -91,7 +94,15 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
   out += "digest    " + s.log_digest + "\n";
   out += "out       " + out_dir.string() +
          " (log.jsonl; summary.json with Tables 9 and 10 under \"plays\")\n";
+  out += "report    " + (out_dir / "report.html").string() + "\n";
   return out;
+}
+
+std::string match_replay_command(const MatchSetup& setup, std::uint64_t seed,
+                                 const std::filesystem::path& config) {
+  return "arena match --yellow " + shell_word(setup.yellow.setup.source) + " --blue " +
+         shell_word(setup.blue.setup.source) + " --config " + shell_word(config.string()) +
+         " --seed " + std::to_string(seed);
 }
 
 }  // namespace arena

@@ -53,16 +53,75 @@ double result_reward(const std::string& word) {
   return r ? stp::plays::outcome_reward(*r) : 0.0;
 }
 
-SelectionRun run_of(const Json& plays, const std::set<std::string>& offensive) {
-  SelectionRun run;
+// The weights of the offensive entries from a record's "weights" (by playbook entry), or nothing
+// when the record has none (a journal written before they were recorded).
+std::optional<std::vector<double>> offensive_weights(const Json& record,
+                                                     const std::vector<std::size_t>& entries) {
+  if (!record.contains("weights") || !record.at("weights").is_array()) return std::nullopt;
+  const Json& w = record.at("weights");
+  std::vector<double> out;
+  for (std::size_t k : entries) {
+    if (k >= w.size() || !w[k].is_number()) return std::nullopt;
+    out.push_back(w[k].get<double>());
+  }
+  return out;
+}
+
+// A run's selections and, when every offensive record has them, the offensive plays' weights
+// after each offensive selection (in offensive_entries order; empty otherwise).
+struct WeightedRun {
+  SelectionRun selections;
+  std::vector<std::vector<double>> weights;
+};
+
+WeightedRun run_of(const Json& plays, const std::set<std::string>& offensive,
+                   const std::vector<std::size_t>& offensive_index) {
+  WeightedRun run;
   if (!plays.contains("records")) return run;
+  bool weighted = true;
   for (const Json& r : plays.at("records")) {
     const std::string name = r.at("play").get<std::string>();
     if (offensive.count(name) == 0) continue;
-    run.plays.push_back(name);
-    run.rewards.push_back(result_reward(r.at("result").get<std::string>()));
+    run.selections.plays.push_back(name);
+    run.selections.rewards.push_back(result_reward(r.at("result").get<std::string>()));
+    std::optional<std::vector<double>> w = offensive_weights(r, offensive_index);
+    weighted = weighted && w.has_value();
+    if (weighted) run.weights.push_back(std::move(*w));
   }
+  if (!weighted) run.weights.clear();
   return run;
+}
+
+// The mean trajectory of each offensive play over the runs (WeightTrajectory), up to the
+// shortest run; empty when a run has no weights.
+std::vector<WeightTrajectory> trajectories(const std::vector<WeightedRun>& runs,
+                                           const std::vector<std::string>& offensive,
+                                           const std::vector<double>& initial) {
+  if (runs.empty()) return {};
+  std::size_t k_max = runs.front().weights.size();
+  for (const WeightedRun& r : runs) {
+    if (r.weights.size() != r.selections.plays.size()) return {};
+    k_max = std::min(k_max, r.weights.size());
+  }
+  std::vector<WeightTrajectory> out;
+  for (std::size_t j = 0; j < offensive.size(); ++j) {
+    WeightTrajectory t;
+    t.play = offensive[j];
+    t.mean.push_back(initial[j]);
+    for (std::size_t k = 0; k < k_max; ++k) {
+      double sum = 0.0;
+      for (const WeightedRun& r : runs) sum += r.weights[k][j];
+      t.mean.push_back(sum / static_cast<double>(runs.size()));
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+std::vector<SelectionRun> selections_of(const std::vector<WeightedRun>& runs) {
+  std::vector<SelectionRun> out;
+  for (const WeightedRun& r : runs) out.push_back(r.selections);
+  return out;
 }
 
 std::vector<TableRow> table(const std::vector<const Json*>& usages,
@@ -97,6 +156,12 @@ Json curve_json(const RegretCurve& c) {
   return {{"runs", c.runs}, {"mean", c.mean}, {"low", c.low}, {"high", c.high}};
 }
 
+Json trajectories_json(const std::vector<WeightTrajectory>& trajectories) {
+  Json j = Json::array();
+  for (const WeightTrajectory& t : trajectories) j.push_back({{"play", t.play}, {"mean", t.mean}});
+  return j;
+}
+
 Json table_json(const std::vector<TableRow>& rows) {
   Json j = Json::array();
   for (const TableRow& r : rows) {
@@ -126,6 +191,23 @@ std::vector<std::size_t> offensive_entries(const Playbook& book) {
   for (std::size_t i = 0; i < book.entries.size(); ++i) {
     const auto& app = book.entries[i].play.applicable;
     if (!app.empty() && std::all_of(app.begin(), app.end(), requires_offense)) out.push_back(i);
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> weights_after_each_record(
+    const stp::plays::AdaptationConfig& adaptation, const Playbook& book,
+    const std::vector<stp::plays::PlayRecord>& history) {
+  if (adaptation.validate()) return {};
+  std::vector<double> initial;
+  for (const stp::plays::PlaybookEntry& e : book.entries) initial.push_back(e.weight);
+  stp::plays::AdaptationRule rule(adaptation, initial);
+  std::vector<std::vector<double>> out;
+  for (const stp::plays::PlayRecord& r : history) {
+    // A rejected update (a play out of range) changes nothing, as in the engine.
+    if (r.credited && r.result) rule.update(r.play, *r.result, r.probability);
+    if (r.late_result) rule.update(r.play, *r.late_result, r.probability);
+    out.push_back(rule.weights());
   }
   return out;
 }
@@ -227,14 +309,14 @@ std::vector<OpponentRegret> regret_report(const TournamentSpec& spec,
     }
   }
   // By opponent and team: the runs, and the usage tables.
-  std::map<std::string, std::map<std::string, std::vector<SelectionRun>>> runs;
+  std::map<std::string, std::map<std::string, std::vector<WeightedRun>>> runs;
   std::map<std::string, std::map<std::string, std::vector<const Json*>>> half, end;
   for (const Json& e : entries) {
     if (e.contains("error")) continue;
     const Side s = side_of(e, opponents);
     if (s.team.empty()) continue;
     const Json& plays = e.at("plays").at(s.colour);
-    runs[s.opponent][s.team].push_back(run_of(plays, offensive_set));
+    runs[s.opponent][s.team].push_back(run_of(plays, offensive_set, offensive_index));
     half[s.opponent][s.team].push_back(
         plays.contains("usage_half_time") ? &plays.at("usage_half_time") : nullptr);
     end[s.opponent][s.team].push_back(&plays.at("usage"));
@@ -247,9 +329,11 @@ std::vector<OpponentRegret> regret_report(const TournamentSpec& spec,
       PlayBaseline b;
       b.play = offensive[j];
       std::vector<double> rewards;
-      for (const SelectionRun& run : runs[opp]["fixed" + std::to_string(offensive_index[j])])
+      for (const WeightedRun& w : runs[opp]["fixed" + std::to_string(offensive_index[j])]) {
+        const SelectionRun& run = w.selections;
         for (std::size_t i = 0; i < run.plays.size(); ++i)
           if (run.plays[i] == b.play) rewards.push_back(run.rewards[i]);
+      }
       b.selections = static_cast<int>(rewards.size());
       b.mean_reward = mean(rewards).value_or(0.0);
       sim::wire::RandomStream rng(0, "regret/" + spec.digest + "/" + opp + "/" + b.play);
@@ -264,8 +348,12 @@ std::vector<OpponentRegret> regret_report(const TournamentSpec& spec,
       if (t.name.rfind("adaptive_", 0) != 0) continue;
       RuleResult rule;
       rule.rule = t.name.substr(9);
-      const std::vector<SelectionRun>& team_runs = runs[opp][t.name];
+      const std::vector<WeightedRun>& weighted_runs = runs[opp][t.name];
+      const std::vector<SelectionRun> team_runs = selections_of(weighted_runs);
       rule.regret = regret_curve(team_runs, best);
+      std::vector<double> initial;
+      for (std::size_t k : offensive_index) initial.push_back(playbook_of(t).entries[k].weight);
+      rule.weights = trajectories(weighted_runs, offensive, initial);
       std::vector<double> all;
       for (const SelectionRun& run : team_runs)
         all.insert(all.end(), run.rewards.begin(), run.rewards.end());
@@ -300,6 +388,7 @@ Json to_json(const std::vector<OpponentRegret>& report) {
                        {"regret", curve_json(rule.regret)},
                        {"final_regret",
                         rule.regret.mean.empty() ? Json(nullptr) : Json(rule.regret.mean.back())},
+                       {"weight_trajectories", trajectories_json(rule.weights)},
                        {"table_half_time", table_json(rule.half_time)},
                        {"table_end", table_json(rule.end)},
                        {"ranking", rule.ranking}});

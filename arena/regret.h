@@ -13,7 +13,9 @@
 // the best fixed arm, as in the bandit literature (Auer et al. 2002). The curve is the mean over
 // the runs (seeds x colours) with a 95 % normal band, up to the shortest run's length.
 // The report also gives each rule's Tables 9 and 10 (mean weight, selections, selection %, at
-// half time and at the end) and whether the rule ranks the plays as the baselines do.
+// half time and at the end), the trajectory of each offensive play's weight over the
+// selections (mean over the runs; the journal's records carry the weights after each play,
+// match_record.h) and whether the rule ranks the plays as the baselines do.
 #pragma once
 
 #include <filesystem>
@@ -25,6 +27,7 @@
 #include "arena/statistics.h"
 #include "arena/tournament_spec.h"
 #include "stp/plays/adaptation_rule.h"
+#include "stp/plays/play_engine.h"
 
 namespace arena {
 
@@ -36,6 +39,17 @@ struct SelectionRun {
   std::vector<std::string> plays;
   std::vector<double> rewards;
 };
+
+// The weight of every playbook entry after each play record's updates, by record: the rule
+// replayed over the history. The play engine (stp/plays/play_engine.h) keeps no weights in its
+// records, so the trajectory is reconstructed here from what it does keep, in the order the
+// engine applies the updates: a record's own result when it was credited, then the late result
+// a referee outcome credited to it, before the next record's; a record without either leaves the
+// weights as they were. The rule's update ignores the random stream, so the replay is exact.
+// Empty when the config does not validate.
+std::vector<std::vector<double>> weights_after_each_record(
+    const stp::plays::AdaptationConfig& adaptation, const stp::plays::Playbook& book,
+    const std::vector<stp::plays::PlayRecord>& history);
 
 struct RegretCurve {
   std::vector<double> mean;  // by selection k = 1 .. K
@@ -61,9 +75,19 @@ struct TableRow {
   double selection_percent = 0.0;
 };
 
+// An offensive play's weight against the number of offensive selections: mean[0] is its
+// playbook weight, mean[k] its weight after the adaptive team's k-th offensive selection, the
+// mean over the runs, up to the shortest run's length.
+struct WeightTrajectory {
+  std::string play;
+  std::vector<double> mean;
+};
+
 struct RuleResult {
   std::string rule;
   RegretCurve regret;
+  // One per offensive play, in playbook order; empty when the journal lines carry no weights.
+  std::vector<WeightTrajectory> weights;
   double mean_reward = 0.0;         // per offensive selection
   std::vector<TableRow> half_time;  // offensive plays only, like Tables 9 and 10
   std::vector<TableRow> end;

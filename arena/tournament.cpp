@@ -17,6 +17,7 @@
 #include "arena/match.h"
 #include "arena/match_record.h"
 #include "arena/profile.h"
+#include "arena/shell_word.h"
 
 namespace arena {
 
@@ -42,18 +43,6 @@ Json replay_config(const TournamentSpec& spec) {
   Json j = spec.match_json.is_object() ? spec.match_json : Json::object();
   j.erase("half_s");
   return j;
-}
-
-std::string shell_quoted(const std::string& s) {
-  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '.' || c == '_' ||
-           c == '-' || c == '+';
-  });
-  if (plain && !s.empty()) return s;
-  std::string out(1, '\'');
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  out += '\'';
-  return out;
 }
 
 std::filesystem::path log_path(const std::filesystem::path& out_dir, const MatchJob& job,
@@ -251,11 +240,11 @@ std::string replay_command(const TournamentSpec& spec, const Json& entry,
                            const std::filesystem::path& dir) {
   auto path_of = [&](const Json& name) {
     for (const SpecTeam& t : spec.teams)
-      if (t.name == name.get<std::string>()) return shell_quoted(t.path.string());
-    return shell_quoted(name.get<std::string>());
+      if (t.name == name.get<std::string>()) return shell_word(t.path.string());
+    return shell_word(name.get<std::string>());
   };
   return "arena match --yellow " + path_of(entry.at("yellow")) + " --blue " +
-         path_of(entry.at("blue")) + " --config " + shell_quoted((dir / "match.json").string()) +
+         path_of(entry.at("blue")) + " --config " + shell_word((dir / "match.json").string()) +
          " --half-s " + format_number(spec.match.world.referee.half_duration_s) + " --seed " +
          std::to_string(entry.at("seed").get<std::uint64_t>());
 }

@@ -7,12 +7,17 @@
 #include <thread>
 
 #include "arena/ab.h"
+#include "arena/ab_html_report.h"
 #include "arena/journal.h"
 #include "arena/junit.h"
 #include "arena/log.h"
 #include "arena/match.h"
+#include "arena/match_report.h"
 #include "arena/regret.h"
+#include "arena/regret_html_report.h"
+#include "arena/shell_word.h"
 #include "arena/tournament.h"
+#include "arena/tournament_html_report.h"
 
 namespace arena {
 
@@ -114,6 +119,56 @@ bool write_file(const std::filesystem::path& path, const std::string& text) {
   return static_cast<bool>(o);
 }
 
+// " --flag value" when the value is not empty.
+std::string flag(const std::string& name, const std::string& value) {
+  return value.empty() ? "" : " " + name + " " + shell_word(value);
+}
+
+std::string half_flag(std::optional<double> half_s) {
+  return half_s ? " --half-s " + format_number(*half_s) : "";
+}
+
+// The report's input shared by the commands: the journal's lines with their replay commands
+// (none when `spec` is null) and the facts every page gives. The command line leaves out
+// --jobs, --resume and --junit, which change nothing in the results, so that the page of a run
+// does not depend on them.
+TournamentHtmlInput html_input(const std::string& title, const std::string& command,
+                               const TournamentSpec* spec, const std::string& digest,
+                               const Standings& standings, const std::filesystem::path& dir) {
+  TournamentHtmlInput in;
+  in.title = title;
+  in.command = command;
+  in.standings = standings;
+  in.entries = journal_entries(dir);
+  int failed = 0;
+  for (const Json& e : in.entries) {
+    failed += e.contains("error") ? 1 : 0;
+    in.replay.push_back(spec != nullptr ? replay_command(*spec, e, dir) : "");
+  }
+  in.facts.emplace_back("spec digest", digest);
+  if (spec != nullptr) {
+    std::string teams;
+    for (const SpecTeam& t : spec->teams) teams += (teams.empty() ? "" : ", ") + t.name;
+    in.facts.emplace_back("teams", teams);
+    in.facts.emplace_back("seeds", std::to_string(spec->seeds.size()));
+    in.facts.emplace_back("halves",
+                          format_number(spec->match.world.referee.half_duration_s) + " s each");
+  }
+  in.facts.emplace_back("matches in the journal",
+                        std::to_string(in.entries.size()) +
+                            (failed > 0 ? " (" + std::to_string(failed) + " failed)" : ""));
+  in.facts.emplace_back("folder", dir.string());
+  return in;
+}
+
+// Writes DIR/report.html and prints its path, the command's last line; false when it cannot.
+bool write_report(const std::filesystem::path& dir, const std::string& html, std::ostream& out) {
+  const std::filesystem::path path = dir / "report.html";
+  if (!write_file(path, html)) return false;
+  out << "report    " << path.string() << "\n";
+  return true;
+}
+
 }  // namespace
 
 int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream& err) {
@@ -155,12 +210,20 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
   if (!write_file(o.out_dir / "spec.json", spec_copy(l.written, l.base).dump(2) + "\n"))
     return fail(err, (o.out_dir / "spec.json").string() + ": cannot write");
   print_result(r.value(), o.out_dir, out);
+  const std::string name = l.spec.name.empty() ? "tournament" : l.spec.name;
   if (!f.junit.empty()) {
-    const std::string name = l.spec.name.empty() ? "tournament" : l.spec.name;
     if (!write_junit(f.junit, "tournament " + name,
                      match_cases("tournament." + name, journal_entries(o.out_dir))))
       return fail(err, "--junit: " + f.junit + ": cannot write");
   }
+  const std::string command = "arena tournament" +
+                              (f.spec.empty() ? "" : " " + shell_word(f.spec)) +
+                              flag("--out", o.out_dir.string()) + flag("--shard", f.shard) +
+                              (f.logs != "none" ? flag("--logs", f.logs) : "");
+  const TournamentHtmlInput in = html_input("Tournament " + name, command, &l.spec, l.spec.digest,
+                                            r.value().standings, o.out_dir);
+  if (!write_report(o.out_dir, tournament_html(in), out))
+    return fail(err, (o.out_dir / "report.html").string() + ": cannot write");
   return r.value().failed > 0 ? kMismatch : 0;
 }
 
@@ -236,6 +299,14 @@ int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
     return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
   out << "\n" << format_regret(report);
   out << "\nout       " << o.out_dir.string() << " (regret.json, results.jsonl, match.json)\n";
+  const std::string command = "arena regret" + flag("--team", f.team) +
+                              flag("--opponent", f.opponents) + flag("--seeds", f.seeds) +
+                              flag("--rules", f.rules) + half_flag(f.half_s) +
+                              flag("--config", f.config) + flag("--out", o.out_dir.string());
+  const TournamentHtmlInput in = html_input("Adaptation regret: " + f.team, command, &spec.value(),
+                                            spec.value().digest, r.value().standings, o.out_dir);
+  if (!write_report(o.out_dir, regret_html(in, report), out))
+    return fail(err, (o.out_dir / "report.html").string() + ": cannot write");
   return r.value().failed > 0 ? kMismatch : 0;
 }
 
@@ -317,13 +388,27 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
     if (!write_junit(f.junit, "ab", cases))
       return fail(err, "--junit: " + f.junit + ": cannot write");
   }
-  if (r.value().failed > 0) return kMismatch;
-  if (f.gate && report.gate_fails) {
+  const std::string command = "arena ab" + flag("--a", f.a) + flag("--b", f.b) +
+                              flag("--opponents", f.opponents) + flag("--seeds", f.seeds) +
+                              half_flag(f.half_s) + flag("--config", f.config) +
+                              (f.logs != "none" ? flag("--logs", f.logs) : "") +
+                              (f.gate ? " --gate" : "") + flag("--out", o.out_dir.string());
+  TournamentHtmlInput in =
+      html_input("A/B comparison: B " + f.b + " against A " + f.a, command, &spec.value(),
+                 spec.value().digest, r.value().standings, o.out_dir);
+  const std::string html = ab_html(in, report, f.gate);
+  int code = 0;
+  if (r.value().failed > 0) {
+    code = kMismatch;
+  } else if (f.gate && report.gate_fails) {
     out << "gate      FAILED: B is significantly worse than A\n";
-    return kGateFailed;
+    code = kGateFailed;
+  } else if (f.gate) {
+    out << "gate      passed\n";
   }
-  if (f.gate) out << "gate      passed\n";
-  return 0;
+  if (!write_report(o.out_dir, html, out))
+    return fail(err, (o.out_dir / "report.html").string() + ": cannot write");
+  return code;
 }
 
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
@@ -355,6 +440,20 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   out << format_table(standings);
   out << "\nmerged    " << dirs.size() << " journals, " << entries.size() << " matches\n";
   out << "out       " << out_dir << " (results.jsonl, standings.json, match.json, spec.json)\n";
+  // The replay commands need the spec; a spec whose team files changed since cannot be loaded,
+  // and the page then goes without them.
+  const Result<TournamentSpec> spec =
+      load_tournament_spec(std::filesystem::path(out_dir) / "spec.json");
+  std::string command = "arena merge";
+  for (const std::string& d : dirs) command += " " + shell_word(d);
+  command += flag("--out", out_dir);
+  const std::string name =
+      spec.ok() && !spec.value().name.empty() ? spec.value().name : "tournament";
+  const TournamentHtmlInput in =
+      html_input("Tournament " + name + " (merged)", command, spec.ok() ? &spec.value() : nullptr,
+                 merged.value().header.spec_digest, standings, out_dir);
+  if (!write_report(out_dir, tournament_html(in), out))
+    return fail(err, out_dir + "/report.html: cannot write");
   return 0;
 }
 

@@ -19,6 +19,9 @@
 // and `merge` know what was played. `merge` merges shard folders into one (journal, match config,
 // spec, standings); `verify` re-plays a sample of a folder's journal lines (evenly spread, the
 // first and last included) and checks that each gives the same score and log digest.
+// `tournament`, `merge`, `ab` and `regret` also write DIR/report.html, a self-contained HTML page
+// with inline SVG plots (tournament_html_report.h, ab_html_report.h, regret_html_report.h), and
+// print "report: DIR/report.html" as their last line.
 // Each returns the exit code: 0, 2 for bad input or a refused merge, 1 when verify finds a
 // mismatch or a match failed.
 #pragma once

@@ -1,0 +1,174 @@
+// Per-team totals over a journal's matches (team_totals_report.h).
+#include "arena/team_totals_report.h"
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+#include "stp/plays/play.h"
+#include "stp/skills/cause.h"
+#include "stp/skills/skill.h"
+
+namespace arena {
+
+namespace {
+
+// The rank of a name in an enum's order; unknown names after every known one.
+class NameOrder {
+ public:
+  explicit NameOrder(std::vector<std::string> names) : names_(std::move(names)) {}
+  std::size_t rank(const std::string& name) const {
+    for (std::size_t i = 0; i < names_.size(); ++i)
+      if (names_[i] == name) return i;
+    return names_.size();
+  }
+
+ private:
+  std::vector<std::string> names_;
+};
+
+NameOrder skill_order() {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < stp::skills::kSkillCount; ++i)
+    names.emplace_back(stp::skills::to_string(static_cast<stp::skills::Skill>(i)));
+  return NameOrder(std::move(names));
+}
+
+NameOrder cause_order() {
+  std::vector<std::string> names;
+  for (int i = 0; i <= static_cast<int>(stp::skills::Cause::kBallMoving); ++i)
+    names.emplace_back(stp::skills::to_string(static_cast<stp::skills::Cause>(i)));
+  return NameOrder(std::move(names));
+}
+
+// A team's side of a line: "yellow", "blue", or both for a mirror match.
+std::vector<std::string> sides_of(const Json& e, const std::string& team) {
+  std::vector<std::string> sides;
+  for (const char* colour : {"yellow", "blue"})
+    if (e.contains(colour) && e.at(colour).is_string() && e.at(colour).get<std::string>() == team)
+      sides.emplace_back(colour);
+  return sides;
+}
+
+// e[key][side], when it is there.
+const Json* part(const Json& e, const char* key, const std::string& side) {
+  if (!e.contains(key) || !e.at(key).is_object() || !e.at(key).contains(side)) return nullptr;
+  return &e.at(key).at(side);
+}
+
+double number_or(const Json& j, const char* key, double fallback) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : fallback;
+}
+
+void add_plays(const Json& plays, TeamTotals& t, std::map<std::string, int>& weight_counts) {
+  if (t.rule.empty() && plays.contains("rule") && plays.at("rule").is_string())
+    t.rule = plays.at("rule").get<std::string>();
+  if (plays.contains("results") && plays.at("results").is_object()) {
+    for (std::size_t i = 0; i < t.results.size(); ++i) {
+      const char* word = stp::plays::to_string(static_cast<stp::plays::PlayResult>(i));
+      t.results[i] += static_cast<int>(number_or(plays.at("results"), word, 0.0));
+    }
+  }
+  if (!plays.contains("usage") || !plays.at("usage").is_array()) return;
+  for (const Json& u : plays.at("usage")) {
+    if (!u.contains("play") || !u.at("play").is_string()) continue;
+    const std::string name = u.at("play").get<std::string>();
+    PlayTotal* row = nullptr;
+    for (PlayTotal& p : t.plays)
+      if (p.play == name) row = &p;
+    if (row == nullptr) {
+      t.plays.push_back({name, 0, 0.0, 0.0});
+      row = &t.plays.back();
+    }
+    row->selections += static_cast<int>(number_or(u, "selections", 0.0));
+    row->mean_weight += number_or(u, "weight", 0.0);  // a sum until the end
+    ++weight_counts[name];
+  }
+}
+
+}  // namespace
+
+std::vector<TransitionTotal> sum_transitions(const std::vector<const Json*>& tables) {
+  const NameOrder skills = skill_order();
+  const NameOrder causes = cause_order();
+  // Keyed by (rank, name) so that unknown names sort by name after the known ones.
+  using Key =
+      std::tuple<std::size_t, std::string, std::size_t, std::string, std::size_t, std::string>;
+  std::map<Key, std::int64_t> counts;
+  std::map<std::string, std::int64_t> out_of;
+  for (const Json* table : tables) {
+    if (table == nullptr || !table->is_array()) continue;
+    for (const Json& row : *table) {
+      if (!row.is_array() || row.size() != 4 || !row[0].is_string() || !row[1].is_string() ||
+          !row[2].is_string() || !row[3].is_number_integer())
+        continue;
+      const std::string skill = row[0].get<std::string>();
+      const std::string cause = row[1].get<std::string>();
+      const std::string to = row[2].get<std::string>();
+      const std::int64_t n = row[3].get<std::int64_t>();
+      counts[{skills.rank(skill), skill, causes.rank(cause), cause, skills.rank(to), to}] += n;
+      out_of[skill] += n;
+    }
+  }
+  std::vector<TransitionTotal> rows;
+  for (const auto& [key, n] : counts) {
+    TransitionTotal r;
+    r.skill = std::get<1>(key);
+    r.cause = std::get<3>(key);
+    r.to = std::get<5>(key);
+    r.count = n;
+    const std::int64_t total = out_of[r.skill];
+    r.percent = total > 0 ? 100.0 * static_cast<double>(n) / static_cast<double>(total) : 0.0;
+    r.first_of_skill = rows.empty() || rows.back().skill != r.skill;
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::vector<TeamTotals> team_totals(const std::vector<Json>& entries,
+                                    const std::vector<std::string>& teams) {
+  std::vector<TeamTotals> out;
+  for (const std::string& team : teams) {
+    TeamTotals t;
+    t.team = team;
+    std::vector<const Json*> transitions;
+    std::map<std::string, int> weight_counts;
+    PerceptionMean perception;
+    for (const Json& e : entries) {
+      if (!e.is_object() || e.contains("error")) continue;
+      const std::vector<std::string> sides = sides_of(e, team);
+      if (sides.empty()) continue;
+      ++t.matches;
+      for (const std::string& side : sides) {
+        if (const Json* tr = part(e, "transitions", side)) transitions.push_back(tr);
+        if (const Json* p = part(e, "plays", side)) add_plays(*p, t, weight_counts);
+        if (const Json* p = part(e, "perception", side); p != nullptr && p->is_object()) {
+          ++perception.matches;
+          perception.ball_mm += number_or(*p, "ball_mm", 0.0);
+          perception.ball_seen_fraction += number_or(*p, "ball_seen_fraction", 0.0);
+          perception.own_mm += number_or(*p, "own_mm", 0.0);
+          perception.opponents_mm += number_or(*p, "opponents_mm", 0.0);
+        }
+      }
+    }
+    t.transitions = sum_transitions(transitions);
+    if (perception.matches > 0) {
+      const double n = perception.matches;
+      perception.ball_mm /= n;
+      perception.ball_seen_fraction /= n;
+      perception.own_mm /= n;
+      perception.opponents_mm /= n;
+      t.perception = perception;
+    }
+    int selections = 0;
+    for (const PlayTotal& p : t.plays) selections += p.selections;
+    for (PlayTotal& p : t.plays) {
+      p.mean_weight /= std::max(1, weight_counts[p.play]);
+      p.selection_percent = selections > 0 ? 100.0 * p.selections / selections : 0.0;
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace arena
