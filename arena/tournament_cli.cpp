@@ -112,6 +112,32 @@ std::vector<JunitCase> match_cases(const std::string& classname, const std::vect
   return cases;
 }
 
+// The matches, then a case per opponent and rule with its regret at the last selection: a
+// report, not a test, so it fails only when the rule had no selection to judge.
+std::vector<JunitCase> regret_cases(const std::vector<OpponentRegret>& report,
+                                    const std::vector<Json>& entries) {
+  std::vector<JunitCase> cases = match_cases("regret.matches", entries);
+  for (const OpponentRegret& o : report) {
+    for (const RuleResult& r : o.rules) {
+      JunitCase c;
+      c.classname = "regret." + o.opponent;
+      c.name = r.rule;
+      if (r.regret.mean.empty()) {
+        c.failure = "no offensive selection against " + o.opponent;
+      } else {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "regret %.2f after %zu selections (mean over %d runs), reward %.3f per "
+                      "selection",
+                      r.regret.mean.back(), r.regret.mean.size(), r.regret.runs, r.mean_reward);
+        c.output = text;
+      }
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
 bool write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream o(path, std::ios::binary | std::ios::trunc);
   o << text;
@@ -299,6 +325,9 @@ int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
     return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
   out << "\n" << format_regret(report);
   out << "\nout       " << o.out_dir.string() << " (regret.json, results.jsonl, match.json)\n";
+  if (!f.junit.empty() &&
+      !write_junit(f.junit, "regret", regret_cases(report, journal_entries(o.out_dir))))
+    return fail(err, "--junit: " + f.junit + ": cannot write");
   const std::string command = "arena regret" + flag("--team", f.team) +
                               flag("--opponent", f.opponents) + flag("--seeds", f.seeds) +
                               flag("--rules", f.rules) + half_flag(f.half_s) +
@@ -412,7 +441,7 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
 }
 
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
-                  std::ostream& out, std::ostream& err) {
+                  const std::string& junit, std::ostream& out, std::ostream& err) {
   if (dirs.empty()) return fail(err, "merge: name the shard folders to merge");
   std::vector<std::filesystem::path> journals;
   for (const std::string& d : dirs) journals.push_back(journal_path(d));
@@ -452,12 +481,16 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   const TournamentHtmlInput in =
       html_input("Tournament " + name + " (merged)", command, spec.ok() ? &spec.value() : nullptr,
                  merged.value().header.spec_digest, standings, out_dir);
+  if (!junit.empty() &&
+      !write_junit(junit, "merge " + name, match_cases("merge." + name, journal_entries(out_dir))))
+    return fail(err, "--junit: " + junit + ": cannot write");
   if (!write_report(out_dir, tournament_html(in), out))
     return fail(err, out_dir + "/report.html: cannot write");
   return 0;
 }
 
-int verify_command(const std::string& dir, int sample, std::ostream& out, std::ostream& err) {
+int verify_command(const std::string& dir, int sample, const std::string& junit, std::ostream& out,
+                   std::ostream& err) {
   if (sample < 1) return fail(err, "--sample: expected at least 1");
   const Result<Journal> journal = read_journal(journal_path(dir));
   if (!journal.ok()) return fail(err, journal.error().what());
@@ -475,6 +508,7 @@ int verify_command(const std::string& dir, int sample, std::ostream& out, std::o
   const std::vector<MatchJob> jobs = match_jobs(spec.value());
   const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(sample), entries.size());
   int mismatches = 0;
+  std::vector<JunitCase> cases;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t pick = n == 1 ? 0 : i * (entries.size() - 1) / (n - 1);
     const JournalEntry& e = entries[pick];
@@ -493,11 +527,23 @@ int verify_command(const std::string& dir, int sample, std::ostream& out, std::o
     const std::string want = e.value.value("log_digest", "");
     const bool same = s.log_digest == want;
     if (!same) ++mismatches;
+    JunitCase c;
+    c.classname = "verify";
+    c.name = e.key;
+    c.time_s = s.wall_time_s;
+    if (same) {
+      c.output = "log digest " + s.log_digest;
+    } else {
+      c.failure = "log digest " + s.log_digest + ", the journal's " + want;
+    }
+    cases.push_back(std::move(c));
     out << (same ? "ok        " : "MISMATCH  ") << e.key << "  " << s.log_digest.substr(0, 16)
         << (same ? "" : " (journal: " + want.substr(0, 16) + ")") << "\n";
   }
   out << "verified  " << n << " of " << entries.size() << " matches, " << mismatches
       << " mismatches\n";
+  if (!junit.empty() && !write_junit(junit, "verify " + dir, cases))
+    return fail(err, "--junit: " + junit + ": cannot write");
   return mismatches == 0 ? 0 : kMismatch;
 }
 

@@ -2,16 +2,18 @@
 //
 //   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume]
 //                    [--logs none|all|failures]
-//   arena merge DIR... --out DIR
-//   arena verify DIR [--sample N]
+//   arena merge DIR... --out DIR [--junit F]
+//   arena verify DIR [--sample N] [--junit F]
 //   arena regret --team T.json --opponent O1.json[,O2.json] --seeds RANGE [--rules r1,r2]
 //                [--out DIR] [--jobs N] [--half-s S] [--config M.json] [--resume]
 //   arena ab --a A.json --b B.json --opponents O1.json[,O2.json...] --seeds RANGE [--out DIR]
 //            [--jobs N] [--half-s S] [--config M.json] [--resume] [--gate]
 //
-// `tournament` and `ab` take --junit FILE: a JUnit XML summary (junit.h), a case per match or per
-// verdict, for CI systems. `ab` (ab.h) writes DIR/ab.json besides the tournament files and
-// prints the comparison; with --gate it exits 3 when B is significantly worse than A.
+// Every batch command takes --junit FILE: a JUnit XML summary (junit.h) for CI systems, a case
+// per match (tournament, merge), per re-played match (verify, failed on a digest mismatch), per
+// verdict (ab), or per opponent and rule besides the matches (regret). `ab` (ab.h) writes
+// DIR/ab.json besides the tournament files and prints the comparison; with --gate it exits 3 when B
+// is significantly worse than A.
 //
 // `tournament` plays a spec (the built-in default without one) into DIR (default
 // runs/tournaments/<spec name>), printing progress, then the standings and one replay command.
@@ -56,7 +58,7 @@ struct AbFlags {
 };
 
 struct RegretFlags {
-  std::string team, opponents, seeds, out, config, rules;
+  std::string team, opponents, seeds, out, config, rules, junit;
   int jobs = 0;
   std::optional<double> half_s;
   bool resume = false;
@@ -71,8 +73,10 @@ inline constexpr int kGateFailed = 3;
 int ab_command(const AbFlags& flags, std::ostream& out, std::ostream& err);
 
 int tournament_command(const TournamentFlags& flags, std::ostream& out, std::ostream& err);
+// `junit`: a JUnit XML file to write (a case per merged match, per re-played match), or empty.
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
-                  std::ostream& out, std::ostream& err);
-int verify_command(const std::string& dir, int sample, std::ostream& out, std::ostream& err);
+                  const std::string& junit, std::ostream& out, std::ostream& err);
+int verify_command(const std::string& dir, int sample, const std::string& junit, std::ostream& out,
+                   std::ostream& err);
 
 }  // namespace arena

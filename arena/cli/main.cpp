@@ -16,8 +16,8 @@
 //
 //   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume] [--logs ...]
 //   arena ab --a A.json --b B.json --opponents O1.json,... --seeds RANGE [--gate] [--junit F]
-//   arena merge DIR... --out DIR
-//   arena verify DIR [--sample N]
+//   arena merge DIR... --out DIR [--junit F]
+//   arena verify DIR [--sample N] [--junit F]
 //
 // run, merge and check batch tournaments (arena/tournament_cli.h).
 //
@@ -418,12 +418,15 @@ int run(int argc, char** argv) {
       regret->add_option("--half-s", regret_half_s, "Length of each half in seconds (default 600)");
   regret->add_option("--config", regret_flags.config, "Match config JSON");
   regret->add_flag("--resume", regret_flags.resume, "Continue the run in --out");
+  regret->add_option("--junit", regret_flags.junit, "Also write a JUnit XML summary to this file");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge = app.add_subcommand("merge", "Merge shard folders of one tournament.");
   merge->add_option("dirs", merge_dirs, "Shard output folders")->required();
   merge->add_option("--out", merge_out, "Folder for the merged journal and standings")->required();
+  std::string merge_junit;
+  merge->add_option("--junit", merge_junit, "Also write a JUnit XML summary to this file");
 
   std::string verify_dir;
   int verify_sample = 3;
@@ -431,6 +434,9 @@ int run(int argc, char** argv) {
       "verify", "Re-play a sample of a tournament's matches and check their log digests.");
   verify->add_option("dir", verify_dir, "Tournament output folder")->required();
   verify->add_option("--sample", verify_sample, "Matches to re-play (default 3)");
+  std::string verify_junit;
+  verify->add_option("--junit", verify_junit,
+                     "Also write a JUnit XML summary to this file (a case per re-played match)");
 
   FrameOptions frame_options;
   std::string frame_seed_text;
@@ -517,9 +523,10 @@ int run(int argc, char** argv) {
     if (regret_half->count() > 0) regret_flags.half_s = regret_half_s;
     return arena::regret_command(regret_flags, std::cout, std::cerr);
   }
-  if (merge->parsed()) return arena::merge_command(merge_dirs, merge_out, std::cout, std::cerr);
+  if (merge->parsed())
+    return arena::merge_command(merge_dirs, merge_out, merge_junit, std::cout, std::cerr);
   if (verify->parsed())
-    return arena::verify_command(verify_dir, verify_sample, std::cout, std::cerr);
+    return arena::verify_command(verify_dir, verify_sample, verify_junit, std::cout, std::cerr);
   if (frame->parsed()) {
     if (!read_seed(frame_seed, frame_seed_text, frame_options.seed)) return kExitBadInput;
     return run_frame_command(frame_options);

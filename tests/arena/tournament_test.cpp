@@ -53,6 +53,12 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 TEST(TournamentSpecTest, ListsEveryPairingSeedAndColourInAFixedOrder) {
   const Result<TournamentSpec> s =
       parse_tournament_spec(small_spec("{\"from\": 5, \"to\": 7}"), "t.json", ".");
@@ -208,9 +214,22 @@ TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
   testing::TempDir dir;
   const std::filesystem::path spec = dir.write("small.json", small_spec("[3]"));
   const std::filesystem::path out = dir.path() / "t";
-  const auto played = testing::run_arena("tournament " + testing::quoted(spec) +
-                                         " --jobs 1 --out " + testing::quoted(out));
+  const std::filesystem::path junit = dir.path() / "t.xml";
+  const auto played =
+      testing::run_arena("tournament " + testing::quoted(spec) + " --jobs 1 --out " +
+                         testing::quoted(out) + " --junit " + testing::quoted(junit));
   ASSERT_EQ(played.exit_code, 0) << played.output;
+  // The JUnit summary has a passed case per match, named by its key, with its score.
+  const std::string xml = read_text(junit);
+  EXPECT_EQ(count_of(xml, "<testcase "), 2) << xml;
+  EXPECT_EQ(count_of(xml, "<failure"), 0) << xml;
+  for (const std::string& line : journal_lines(out)) {
+    const Json e = Json::parse(line);
+    if (e.contains("key")) {
+      EXPECT_NE(xml.find("name=\"" + e.at("key").get<std::string>() + "\""), std::string::npos)
+          << xml;
+    }
+  }
 
   // The printed replay command plays the journal's first match again, with the same log.
   const std::size_t at_replay = played.output.find("replay    arena match ");
@@ -232,9 +251,15 @@ TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
   const std::size_t at = text.find("\"log_digest\":\"") + 14;
   text[at] = text[at] == '0' ? '1' : '0';
   std::ofstream(journal_path(out), std::ios::binary | std::ios::trunc) << text;
-  const auto bad = testing::run_arena("verify " + testing::quoted(out) + " --sample 2");
+  const std::filesystem::path verify_junit = dir.path() / "v.xml";
+  const auto bad = testing::run_arena("verify " + testing::quoted(out) + " --sample 2 --junit " +
+                                      testing::quoted(verify_junit));
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
   EXPECT_NE(bad.output.find("MISMATCH"), std::string::npos) << bad.output;
+  // One case per re-played match; the tampered one fails and names both digests.
+  const std::string verified = read_text(verify_junit);
+  EXPECT_EQ(count_of(verified, "<testcase "), 2) << verified;
+  EXPECT_EQ(count_of(verified, "<failure message=\"log digest "), 1) << verified;
 }
 
 TEST(TournamentMergeTest, MergeRefusesShardsOfDifferentSpecs) {
