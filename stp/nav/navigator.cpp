@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "stp/skills/skill_geometry.h"
+
 namespace stp::nav {
 
 namespace {
@@ -14,10 +16,28 @@ void add_circle_unless_inside(ObstacleSet& set, const Circle& c, Vec2 robot) {
   set.circles.push_back(c);
 }
 
-void add_box_unless_inside(ObstacleSet& set, const Box& b, Vec2 robot) {
-  const bool inside =
-      robot.x > b.min_m.x && robot.x < b.max_m.x && robot.y > b.min_m.y && robot.y < b.max_m.y;
-  if (!inside) set.boxes.push_back(b);
+bool inside(const Box& b, Vec2 p) {
+  return p.x > b.min_m.x && p.x < b.max_m.x && p.y > b.min_m.y && p.y < b.max_m.y;
+}
+
+// A forbidden area `core` grown into `b` by the robot's reach. A robot outside `b` has it as an
+// obstacle. A robot inside `b` but not in `core` (it was pushed, or the area grew with a ball on
+// its dribbler) keeps it too, with the side it is nearest moved to just beyond it: it may slide
+// along or leave, but not go deeper, where dropping the box would let it drive in. A robot in
+// `core` itself is let out: the box is left out.
+void add_keep_out_box(ObstacleSet& set, Box b, const Box& core, Vec2 robot) {
+  if (inside(core, robot)) return;
+  if (inside(b, robot)) {
+    constexpr double kClear = 1e-3;
+    const double to_side[4] = {robot.x - b.min_m.x, b.max_m.x - robot.x, robot.y - b.min_m.y,
+                               b.max_m.y - robot.y};
+    const int nearest = static_cast<int>(std::min_element(to_side, to_side + 4) - to_side);
+    if (nearest == 0) b.min_m.x = robot.x + kClear;
+    if (nearest == 1) b.max_m.x = robot.x - kClear;
+    if (nearest == 2) b.min_m.y = robot.y + kClear;
+    if (nearest == 3) b.max_m.y = robot.y - kClear;
+  }
+  set.boxes.push_back(b);
 }
 
 // The motion target for a way-point: the goal itself, or a point past an intermediate way-point
@@ -36,6 +56,12 @@ Vec2 motion_target(const PlanResult& plan, double lookahead_m) {
 
 }  // namespace
 
+bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
+                           const NavigatorConfig& config) {
+  return belief.ball.valid && command.avoid_our_defense_area &&
+         skills::in_defense_area(belief.field, belief.ball.pos_m, -1, config.goalie_ball_margin_m);
+}
+
 ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
                           const skills::RobotCommand& command, const NavigatorConfig& config) {
   const double r = belief.robot_radius_m;
@@ -50,18 +76,24 @@ ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
   for (const world::Opponent& o : belief.opponents)
     set.circles.push_back(inflated_circle(o.pos_m, r, r, config.robot_margin_m));
   if (belief.ball.valid) {
-    if (command.avoid_ball) {
+    const bool goalies_ball = keep_off_goalies_ball(belief, command, config);
+    if (command.avoid_ball || goalies_ball) {
+      const double margin = std::max(command.avoid_ball ? command.ball_margin_m : 0.0,
+                                     goalies_ball ? config.goalie_ball_margin_m : 0.0);
       add_circle_unless_inside(
-          set, inflated_circle(belief.ball.pos_m, belief.ball_radius_m, r, command.ball_margin_m),
-          at);
+          set, inflated_circle(belief.ball.pos_m, belief.ball_radius_m, r, margin), at);
     }
     if (command.ball_keep_out_m > 0.0)
       add_circle_unless_inside(set, {belief.ball.pos_m, command.ball_keep_out_m}, at);
   }
-  if (command.avoid_our_defense_area)
-    add_box_unless_inside(set, defense_area(belief.field, -1, r, config.defense_margin_m), at);
-  if (command.avoid_their_defense_area)
-    add_box_unless_inside(set, defense_area(belief.field, +1, r, config.defense_margin_m), at);
+  // With the ball on its dribbler the robot reaches further: the ball's centre must stay out of
+  // the area too (the referee judges where the ball is).
+  const double reach = command.dribble ? r + belief.ball_radius_m : r;
+  for (const int sign : {-1, +1}) {
+    if (!(sign < 0 ? command.avoid_our_defense_area : command.avoid_their_defense_area)) continue;
+    add_keep_out_box(set, defense_area(belief.field, sign, reach, config.defense_margin_m),
+                     defense_area(belief.field, sign, 0.0, 0.0), at);
+  }
   return set;
 }
 
@@ -83,7 +115,12 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
     return out;
   }
   Vec2 target = command.target_m;
-  if (command.mode == skills::CommandMode::kNavigate) {
+  // A direct move (a skill's last approach) is planned too when it could touch the goalie's
+  // ball: the plan keeps off it.
+  const bool planned = command.mode == skills::CommandMode::kNavigate ||
+                       (command.mode == skills::CommandMode::kMove &&
+                        keep_off_goalies_ball(belief, command, config_));
+  if (planned) {
     const ObstacleSet obstacles = obstacles_for(belief, robot_id_, command, config_);
     out.plan = planner_.plan(self->pos_m, command.target_m, obstacles);
     target = motion_target(*out.plan, config_.waypoint_lookahead_m);

@@ -90,6 +90,68 @@ TEST(NavigatorTest, AZoneTheRobotIsInsideIsLeftOutSoItCanLeave) {
   EXPECT_GT(set.boxes[0].min_m.x, 0.0);
 }
 
+TEST(NavigatorTest, ABallInOurDefenseAreaIsTheGoaliesAndOthersKeepClearOfIt) {
+  // Our defense area: x from -1.4 to -1.15, |y| <= 0.5. The ball lies inside, near its corner.
+  world::Belief b = belief_with({-0.8, 0.6});
+  b.ball.pos_m = {-1.25, 0.45};
+  RobotCommand c = command(CommandMode::kNavigate, b.ball.pos_m);  // a skill that wants the ball
+  c.avoid_ball = false;
+  c.avoid_their_defense_area = false;
+  const NavigatorConfig config;
+  const ObstacleSet field_robot = obstacles_for(b, 1, c, config);
+  ASSERT_EQ(field_robot.circles.size(), 1u);
+  EXPECT_DOUBLE_EQ(field_robot.circles[0].centre_m.x, -1.25);
+  EXPECT_DOUBLE_EQ(field_robot.circles[0].radius_m, 0.0215 + 0.09 + config.goalie_ball_margin_m);
+
+  // The goalie may take it.
+  RobotCommand goalie = c;
+  goalie.avoid_our_defense_area = false;
+  EXPECT_TRUE(obstacles_for(b, 1, goalie, config).circles.empty());
+
+  // Just outside the line (within the margin) it is still the goalie's; well outside it is not.
+  b.ball.pos_m = {-1.13, 0.0};
+  EXPECT_EQ(obstacles_for(b, 1, c, config).circles.size(), 1u);
+  b.ball.pos_m = {-0.9, 0.0};
+  EXPECT_TRUE(obstacles_for(b, 1, c, config).circles.empty());
+
+  // Driven at the ball, the field robot's plan ends short of touching it.
+  b.ball.pos_m = {-1.25, 0.45};
+  Navigator nav(1, config, stream());
+  const NavigationResult r = nav.drive(c, b);
+  ASSERT_TRUE(r.plan.has_value());
+  ASSERT_FALSE(r.plan->path.empty());
+  EXPECT_GT((r.plan->path.back() - b.ball.pos_m).norm(), 0.0215 + 0.09 + 0.02);
+  // So is a skill's direct last approach (kMove), which is planned in this case.
+  RobotCommand approach = c;
+  approach.mode = CommandMode::kMove;
+  const NavigationResult m = nav.drive(approach, b);
+  ASSERT_TRUE(m.plan.has_value());
+  EXPECT_GT((m.plan->path.back() - b.ball.pos_m).norm(), 0.0215 + 0.09 + 0.02);
+  approach.avoid_our_defense_area = false;  // the goalie's own approach goes straight
+  EXPECT_FALSE(nav.drive(approach, b).plan.has_value());
+}
+
+TEST(NavigatorTest, ARobotAtTheEdgeOfOurDefenseAreaMaySlideAlongOrLeaveButNotGoDeeper) {
+  // Our area ends at x = -1.15; grown by the radius and margin (0.11) the box ends at -1.04.
+  // A robot at x = -1.1 (pushed there) is inside the grown box, not in the area itself.
+  world::Belief b = belief_with({-1.1, 0.0});
+  b.ball.valid = false;
+  RobotCommand c = command(CommandMode::kNavigate);
+  c.avoid_their_defense_area = false;
+  const ObstacleSet set = obstacles_for(b, 1, c, NavigatorConfig{});
+  ASSERT_EQ(set.boxes.size(), 1u);
+  EXPECT_NEAR(set.boxes[0].max_m.x, -1.101, 1e-9);           // moved to just beyond the robot
+  EXPECT_FALSE(set.segment_free({-1.1, 0.0}, {-1.3, 0.0}));  // deeper: no
+  EXPECT_TRUE(set.segment_free({-1.1, 0.0}, {-1.1, 0.3}));   // along: yes
+  EXPECT_TRUE(set.segment_free({-1.1, 0.0}, {-0.5, 0.0}));   // out: yes
+
+  // With the ball on its dribbler the robot reaches further, and so does the box.
+  b.own[0].pos_m = {-1.03, 0.0};
+  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.04, 1e-9);
+  c.dribble = true;
+  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.031, 1e-9);
+}
+
 TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
   world::Belief b = belief_with({-1.0, 0.0});
   b.ball.valid = false;
