@@ -315,15 +315,15 @@ Result<TournamentResult> run_tournament(const TournamentSpec& spec, const Tourna
 }
 
 Result<TournamentSpec> default_tournament(const std::filesystem::path& root) {
-  // Short halves and four seeds: about two minutes on two cores, enough to see the opponent
-  // styles apart and to exercise every part of the harness.
+  // One-minute halves and four seeds (24 matches): under two minutes on two cores, enough to
+  // see the opponent styles apart and to exercise every part of the harness.
   constexpr std::string_view kSpec = R"({
     "name": "default",
     "teams": ["playbooks/teams/cmdragons.json", "playbooks/teams/wall.json",
               "playbooks/teams/man_to_man.json", "playbooks/teams/press.json"],
     "pairings": [["cmdragons", "wall"], ["cmdragons", "man_to_man"], ["cmdragons", "press"]],
-    "seeds": {"from": 1, "to": 2},
-    "match": {"half_s": 30, "referee": {"half_time_break_s": 2}}
+    "seeds": {"from": 1, "to": 4},
+    "match": {"half_s": 60, "referee": {"half_time_break_s": 2}}
   })";
   return parse_tournament_spec(kSpec, "<built-in default tournament>", root);
 }

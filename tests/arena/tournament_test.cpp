@@ -119,7 +119,7 @@ TEST(TournamentSpecTest, TheBuiltInDefaultIsTheShippedTeamAgainstTheThreeOpponen
   ASSERT_TRUE(s.ok()) << s.error().what();
   ASSERT_EQ(s.value().teams.size(), 4u);
   EXPECT_EQ(s.value().teams[0].name, "cmdragons");
-  EXPECT_EQ(match_jobs(s.value()).size(), 12u);
+  EXPECT_EQ(match_jobs(s.value()).size(), 24u);  // 3 pairings x 4 seeds x 2 colours
 }
 
 class TournamentRunTest : public ::testing::Test {
