@@ -92,6 +92,7 @@ Json plays_json(const TeamPlaySummary& p, const stp::TeamConfig& config, bool re
 
 Json perception_json(const PerceptionReport& r) {
   return {{"ball_mm", round_for_log(r.ball_seen_m.rms() * 1000)},
+          {"ball_median_mm", round_for_log(r.ball_seen_m.percentile(0.5) * 1000)},
           {"ball_seen_fraction", round_for_log(r.ball_seen_fraction())},
           {"own_mm", round_for_log(r.own_position_m.rms() * 1000)},
           {"opponents_mm", round_for_log(r.opponent_position_m.rms() * 1000)}};

@@ -84,7 +84,9 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
   }
   for (const PerceptionReport& r : s.perception) {
     out += "seeing    " + std::string(sim::wire::to_string(r.team)) + " ball " +
-           fixed(r.ball_seen_m.rms() * 1000, 1) + " mm RMS while seen (" +
+           fixed(r.ball_seen_m.rms() * 1000, 1) + " mm RMS (median " +
+           fixed(r.ball_seen_m.percentile(0.5) * 1000, 1) + ", 95 % " +
+           fixed(r.ball_seen_m.percentile(0.95) * 1000, 1) + ") while seen (" +
            fixed(r.ball_seen_fraction() * 100, 1) + " % of frames), own robots " +
            fixed(r.own_position_m.rms() * 1000, 1) + " mm, opponents " +
            fixed(r.opponent_position_m.rms() * 1000, 1) + " mm\n";

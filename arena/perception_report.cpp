@@ -43,6 +43,8 @@ Json stats_json(const ErrorStats& s, const char* unit) {
   Json j = Json::object();
   j[std::string("rms_") + unit] = round_for_log(s.rms());
   j[std::string("max_") + unit] = round_for_log(s.max);
+  j[std::string("median_") + unit] = round_for_log(s.percentile(0.5));
+  j[std::string("p95_") + unit] = round_for_log(s.percentile(0.95));
   j["samples"] = s.count;
   return j;
 }
@@ -79,6 +81,20 @@ void ErrorStats::add(double error) {
   ++count;
   sum_sq += error * error;
   max = std::max(max, std::abs(error));
+  if (histogram.empty()) histogram.assign(kBins + 1, 0);
+  const double bin = std::floor(std::abs(error) / kBin);
+  ++histogram[bin < kBins ? static_cast<std::size_t>(bin) : kBins];
+}
+
+double ErrorStats::percentile(double q) const {
+  if (count == 0) return 0.0;
+  const auto need = static_cast<std::int64_t>(std::ceil(q * static_cast<double>(count)));
+  std::int64_t seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += histogram[static_cast<std::size_t>(b)];
+    if (seen >= need) return std::min(max, (b + 1) * kBin);
+  }
+  return max;
 }
 
 double ErrorStats::rms() const {

@@ -47,13 +47,23 @@
 
 namespace arena {
 
-// Root mean square of errors (metres or radians), with their count and largest value.
+// Root mean square of errors (metres or radians), with their count, largest value and
+// percentiles. The RMS of a whole match is ruled by a few large errors (a kick or a ball the
+// referee placed, seen through the latency), so the median and the 95th percentile say what is
+// typical. They come from a histogram of 0.5 mm (or 0.5 mrad) bins up to 0.5: exact to a bin,
+// deterministic, and small; an error beyond the last bin counts as the largest error.
 struct ErrorStats {
+  static constexpr double kBin = 0.0005;
+  static constexpr int kBins = 1000;
   std::int64_t count = 0;
   double sum_sq = 0.0;
   double max = 0.0;
+  std::vector<std::int64_t> histogram;  // kBins + 1 counts once the first error is added
   void add(double error);
   double rms() const;  // 0 when there are no samples
+  // The smallest bin edge below which at least a fraction q of the errors lie (at most max);
+  // 0 when there are no samples.
+  double percentile(double q) const;
 };
 
 struct CalibrationCheck {

@@ -137,9 +137,10 @@ void print_perception(const arena::PerceptionReport& r) {
               << mm(r.calibration.position_error_m) << ", field at robot tops off by up to "
               << mm(r.calibration.field_error_max_m) << "\n";
   }
-  std::cout << "          ball " << mm(r.ball_seen_m.rms()) << " RMS while seen ("
-            << percent(r.ball_seen_fraction()) << " of frames), " << mm(r.ball_unseen_m.rms())
-            << " while not\n";
+  std::cout << "          ball " << mm(r.ball_seen_m.rms()) << " RMS (median "
+            << mm(r.ball_seen_m.percentile(0.5)) << ", 95 % " << mm(r.ball_seen_m.percentile(0.95))
+            << ") while seen (" << percent(r.ball_seen_fraction()) << " of frames), "
+            << mm(r.ball_unseen_m.rms()) << " while not\n";
   std::cout << "          own robots " << mm(r.own_position_m.rms()) << ", "
             << fixed(r.own_theta_rad.rms() * deg, 2) << " deg RMS, ids right in "
             << percent(r.own_ids_correct_fraction()) << " of frames ("

@@ -77,6 +77,24 @@ TEST(ErrorStatsTest, RootMeanSquareAndMax) {
   EXPECT_EQ(e.max, 4.0);
 }
 
+TEST(ErrorStatsTest, PercentilesSayWhatIsTypicalWhenAFewErrorsAreLarge) {
+  // 95 errors of 2.2 mm and 5 of 1.5 m (a ball placed by the referee, seen late): the RMS is
+  // ruled by the five, the median and the 95th percentile are not.
+  ErrorStats e;
+  EXPECT_EQ(e.percentile(0.5), 0.0);
+  for (int i = 0; i < 95; ++i) e.add(0.0022);
+  for (int i = 0; i < 5; ++i) e.add(-1.5);
+  EXPECT_NEAR(e.rms(), std::sqrt((95 * 0.0022 * 0.0022 + 5 * 2.25) / 100), 1e-12);
+  EXPECT_GT(e.rms(), 0.3);
+  EXPECT_DOUBLE_EQ(e.percentile(0.5), 0.0025);  // the upper edge of 2.2 mm's 0.5 mm bin
+  EXPECT_DOUBLE_EQ(e.percentile(0.95), 0.0025);
+  EXPECT_DOUBLE_EQ(e.percentile(0.96), 1.5);  // past the last bin: the largest error
+  EXPECT_DOUBLE_EQ(e.percentile(1.0), 1.5);
+  ErrorStats one;
+  one.add(0.0001);
+  EXPECT_DOUBLE_EQ(one.percentile(0.5), 0.0001);  // never above the largest error
+}
+
 TEST(PerceptionScorerTest, LinesBeforeTheSecondFrameAreWarmUp) {
   PerceptionScorer s(TeamColour::kYellow, PerceptionMode::kPixels, kRadius);
   const sim::WorldTruth t = truth_with_robots();
