@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "sim/wire/angle.h"
 #include "stp/tactics/tactic_geometry.h"
@@ -142,6 +144,146 @@ bool at_pose(const world::OwnRobot& robot, const KickerPose& pose, double tolera
              double tolerance_rad) {
   return (robot.pos_m - pose.pos_m).norm() <= tolerance_m &&
          std::abs(sim::wire::wrap_angle(robot.theta_rad - pose.theta_rad)) <= tolerance_rad;
+}
+
+bool our_restart(const world::GameState& game) {
+  return game.restart_pending() && game.restart_ours;
+}
+
+Vec2 kick_course(const world::Belief& belief, Vec2 ball, Vec2 dir,
+                 const RestartKickConfig& config) {
+  const sim::wire::FieldGeometry& f = belief.field;
+  const double r = belief.ball_radius_m;
+  // Distance along dir to each wall the ball's edge would meet (infinite when moving away).
+  const auto reach = [&](double p, double d, double half) {
+    if (std::abs(d) < 1e-9) return std::numeric_limits<double>::infinity();
+    return ((d > 0 ? half : -half) - (d > 0 ? r : -r) - p) / d;
+  };
+  const double tx = reach(ball.x, dir.x, f.half_length());
+  const double ty = reach(ball.y, dir.y, f.half_width());
+  if (std::min(tx, ty) > config.bank_m) return dir;
+  if (tx < ty) {
+    // The end wall, unless the ball meets it inside the goal mouth: then it is a shot.
+    const double y_at = ball.y + dir.y * tx;
+    if (std::abs(y_at) < f.goal_width_m / 2 - r) return dir;
+    return {-dir.x, dir.y};
+  }
+  return {dir.x, -dir.y};
+}
+
+namespace {
+
+bool inside_walls(const sim::wire::FieldGeometry& f, Vec2 p, double inset) {
+  return std::abs(p.x) <= f.half_length() - inset && std::abs(p.y) <= f.half_width() - inset;
+}
+
+// Inside the defense area at x = sign * length/2 grown by `grow` toward the field and to the
+// sides.
+bool in_grown_defense_area(const sim::wire::FieldGeometry& f, int sign, double grow, Vec2 p) {
+  const double depth = f.half_length() - sign * p.x;
+  return depth <= f.defense_area_depth_m + grow &&
+         std::abs(p.y) <= f.defense_area_width_m / 2 + grow;
+}
+
+double angle_between(Vec2 a, Vec2 b) {
+  return std::abs(sim::wire::wrap_angle(heading_of(a) - heading_of(b)));
+}
+
+}  // namespace
+
+bool kick_approach_clear(const world::Belief& belief, int robot_id, Vec2 ball, Vec2 dir,
+                         double back_m, const BallHandlingConfig& config, bool robots) {
+  const sim::wire::FieldGeometry& f = belief.field;
+  const PlacementRules& rules = config.placement;
+  const double r = belief.robot_radius_m;
+  // The robot's centre when the kicker fires: GotoBall aims touch_push_m (0.015 m) into the
+  // ball and Kick closes kick_push_m (0.02 m) more (skill_config.h), from the touch at 0.0965 m.
+  const double touch = kFrontDistance_m + belief.ball_radius_m - 0.02;
+  const double pose = std::max(back_m, touch);
+  const double stage = std::max(config.restart.stage_m, pose);
+  const double noise = config.restart.noise_margin_m;
+  // The touch point needs room for the body (out of the defense areas: the laws); where the
+  // robot stands and lines up, the margins the navigator and the placement rules keep.
+  const struct {
+    double back;
+    double wall_inset;
+    double defense_grow;
+  } points[] = {
+      {touch, r + 0.005, r},
+      {(touch + pose) / 2, r + 0.005, r},
+      {pose, r + rules.wall_margin_m + noise, r + rules.defense_margin_m},
+      {stage, r + rules.wall_margin_m + noise, r + rules.defense_margin_m},
+  };
+  const double clear = 2 * r + config.restart.robot_clearance_m;
+  for (const auto& pt : points) {
+    const Vec2 p = ball - dir * pt.back;
+    if (!inside_walls(f, p, pt.wall_inset)) return false;
+    if (in_grown_defense_area(f, +1, pt.defense_grow, p) ||
+        in_grown_defense_area(f, -1, pt.defense_grow, p))
+      return false;
+    if (!robots) continue;
+    for (const world::OwnRobot& o : belief.own) {
+      if (o.id != robot_id && (o.pos_m - p).norm() < clear) return false;
+    }
+    for (const world::Opponent& o : belief.opponents) {
+      if ((o.pos_m - p).norm() < clear) return false;
+    }
+  }
+  return true;
+}
+
+bool crosses_our_defense_area(const world::Belief& belief, Vec2 ball, Vec2 dir,
+                              const RestartKickConfig& config, double length_m) {
+  const sim::wire::FieldGeometry& f = belief.field;
+  const Vec2 course = kick_course(belief, ball, dir, config);
+  const double r = belief.ball_radius_m;
+  Vec2 p = ball;
+  Vec2 d = dir;
+  for (double s = 0.0; s < length_m; s += 0.02) {
+    p = p + d * 0.02;
+    if (std::abs(p.x) > f.half_length() - r || std::abs(p.y) > f.half_width() - r) d = course;
+    if (in_grown_defense_area(f, -1, r, p)) return true;
+  }
+  return false;
+}
+
+std::optional<RestartKick> restart_kick(const world::Belief& belief, int robot_id, Vec2 ball,
+                                        Vec2 want, double back_m,
+                                        const BallHandlingConfig& config) {
+  const RestartKickConfig& rk = config.restart;
+  if (want.squared_norm() <= 0.0) want = {1.0, 0.0};
+  want = want / want.norm();
+  // Robots move (teammates step aside, opponents must keep 500 mm): when they shut every
+  // direction, the kick the walls and defense areas leave is still the one to wait for.
+  for (const bool robots : {true, false}) {
+    if (kick_approach_clear(belief, robot_id, ball, want, back_m, config, robots)) {
+      return RestartKick{want, want, 0.0};
+    }
+    const double base = heading_of(want);
+    const int steps =
+        static_cast<int>(std::ceil(std::numbers::pi / std::max(rk.search_step_rad, 1e-3)));
+    std::optional<RestartKick> best;
+    double best_turn = 0.0;
+    for (int i = 1; i <= steps; ++i) {
+      for (const int side : {+1, -1}) {
+        const double turn = std::min(i * rk.search_step_rad, std::numbers::pi);
+        const double a = base + side * turn;
+        const Vec2 dir{std::cos(a), std::sin(a)};
+        if (!kick_approach_clear(belief, robot_id, ball, dir, back_m, config, robots)) continue;
+        const Vec2 course = kick_course(belief, ball, dir, rk);
+        // Never across the front of our own goal: better no kick (the referee forces play on).
+        if (crosses_our_defense_area(belief, ball, dir, rk, rk.own_area_check_m)) continue;
+        const double off = angle_between(course, want);
+        if (!best || off < best->off_rad - 1e-9 ||
+            (std::abs(off - best->off_rad) <= 1e-9 && turn < best_turn)) {
+          best = RestartKick{dir, course, off};
+          best_turn = turn;
+        }
+      }
+    }
+    if (best) return best;
+  }
+  return std::nullopt;
 }
 
 bool KickWatch::update(const world::Belief& belief, const world::OwnRobot& robot, Vec2 target_m,

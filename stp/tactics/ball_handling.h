@@ -12,7 +12,13 @@
 //    clear, active_def and charge_ball (section 5.3: the active tactic's success steps the play);
 //  - the run() of the tactics that move the ball without a kick (dribble_to_position,
 //    dribble_to_region, spin_to_region, steal) up to their success tests: each keeps only its
-//    target and what "done" means.
+//    target and what "done" means;
+//  - the kick of our restart (restart_kick): the kicker touches the ball once, with the kick
+//    (SSL laws: no second touch), so it can neither pull the ball off a wall nor dribble it
+//    clear first; the ball can go only where the kicker can stand behind it. Where the wanted
+//    direction is shut (a ball the referee placed 0.1 m from a wall, in a corner, beside a
+//    defense area, a robot behind it), the kick goes the open direction whose course, a bank
+//    off the nearest wall included, is nearest the wanted one.
 #pragma once
 
 #include <optional>
@@ -26,6 +32,29 @@
 #include "stp/world/belief.h"
 
 namespace stp::tactics {
+
+// Our restart's kick (restart_kick below).
+struct RestartKickConfig {
+  // GotoBall's staging point behind the ball (skill_config.h: touch 0.0965 m plus approach_gap
+  // 0.1 m): the skills line up there, so it must be reachable too.
+  double stage_m = 0.2;
+  double search_step_rad = 0.05;    // kick directions are tried this far apart (126 on a circle)
+  double bank_m = 0.6;              // a kick meeting a wall within this is judged by its rebound
+  double robot_clearance_m = 0.02;  // the approach keeps the kicker's body this far from others
+  // Added to the wall margin where the kicker stands and lines up: the skills judge the same
+  // points from a ball estimate a few millimetres off (GotoBall faces the wall, to pull the ball
+  // off it, when its staging point is within 0.11 m of a wall; ball_approach.h).
+  double noise_margin_m = 0.005;
+  // With no pass open after this long from the restart command, the kicker kicks anyway (a
+  // strong SSL team takes a free kick within a few seconds; the referee forces play on at 10 s).
+  double wait_s = 2.0;
+  double min_kick_mps = 2.0;  // a kick that is no pass leaves at least this fast
+  double here_rad = 0.35;     // a kicker facing the ball within this lines up its own kick
+  // A turned kick whose ball (its rebound included) runs through our defense area within this
+  // is never taken: it would cross the front of our own goal (an own goal, a foul).
+  double own_area_check_m = 1.5;
+  bool operator==(const RestartKickConfig&) const = default;
+};
 
 struct BallHandlingConfig {
   // Robot centre behind the ball's centre where the approach lines up: the front (0.075 m)
@@ -41,6 +70,7 @@ struct BallHandlingConfig {
   double aim_margin_rad = 0.02;
   double min_aim_tolerance_rad = 0.01;
   PlacementRules placement;
+  RestartKickConfig restart;
   bool operator==(const BallHandlingConfig&) const = default;
 };
 
@@ -102,6 +132,44 @@ skills::SkillRequest kicker_request(const world::Belief& belief, const KickerPos
 // The robot is within `tolerance_m` and `tolerance_rad` of the pose.
 bool at_pose(const world::OwnRobot& robot, const KickerPose& pose, double tolerance_m,
              double tolerance_rad);
+
+// Our restart is pending (set up or ready): the kicker's one touch is the kick.
+bool our_restart(const world::GameState& game);
+
+// Where a ball kicked from `ball` along `dir` (unit) goes: along `dir`, or its mirror image
+// when it meets a side or end wall (not a goal mouth) within config.bank_m.
+Vec2 kick_course(const world::Belief& belief, Vec2 ball, Vec2 dir, const RestartKickConfig& config);
+
+// Robot `robot_id` can kick the ball along `dir` (unit) with one touch: its centre at the
+// touch point (front on the ball), `back_m` behind it (its pose) and at config.stage_m behind
+// is inside the walls (the pose and staging point with the placement's wall margin), out of
+// both defense areas (the robot's body; the pose with the defense margin), and clear of every
+// other robot (unless `robots` is false). The pose and staging point keep
+// restart.noise_margin_m more from the walls.
+bool kick_approach_clear(const world::Belief& belief, int robot_id, Vec2 ball, Vec2 dir,
+                         double back_m, const BallHandlingConfig& config, bool robots = true);
+
+// A ball kicked from `ball` along `dir` (unit) runs through our defense area within
+// `length_m`, its rebound (kick_course) included: across the front of our own goal.
+bool crosses_our_defense_area(const world::Belief& belief, Vec2 ball, Vec2 dir,
+                              const RestartKickConfig& config, double length_m);
+
+// The restart's kick: `dir` (unit, from the ball) open to the kicker, its course, and how far
+// (radians) the course is from the wanted direction.
+struct RestartKick {
+  Vec2 dir;
+  Vec2 course;
+  double off_rad = 0.0;
+};
+
+// The kick nearest to `want` (unit, from the ball): `want` itself when it is open
+// (kick_approach_clear), else the open direction whose course is nearest `want` (ties: the
+// direction nearer `want`, then the first tried, counter-clockwise first); never one whose
+// course runs through our defense area (restart.own_area_check_m). When robots shut
+// every direction, the same search without them (they move; the kicker waits at that pose).
+// nullopt when the walls and defense areas leave no direction open.
+std::optional<RestartKick> restart_kick(const world::Belief& belief, int robot_id, Vec2 ball,
+                                        Vec2 want, double back_m, const BallHandlingConfig& config);
 
 struct KickWatchConfig {
   double near_m = 0.15;            // robot centre to ball centre: the robot is at the ball

@@ -13,7 +13,17 @@
 //  - a blocked lane: keep the ball (DribbleToPoint where it lies, facing the receiver) until a
 //    lane opens (the receiver's position_for_pass keeps moving to open one);
 //  - no receiver bound to the role: wait behind the ball facing it;
-//  - succeeded once the ball leaves the robot toward the receiver (ball_handling.h's KickWatch).
+//  - our restart (a free kick; the kicker touches the ball once, with the kick, so it never
+//    dribbles): the pass when its lane is open and the kicker can kick along it
+//    (ball_handling.h's kick_approach_clear); without one, it waits at the pose of the open kick
+//    nearest the receiver, and after restart.wait_s from the restart command it kicks: at the
+//    goal when a shot is open along a kickable line, else along the line it already stands on
+//    (position_for_kick's choice) when that kick is open, else the open kick nearest the
+//    receiver (often a bank off the wall, ball_handling.h's restart_kick), at least
+//    restart.min_kick_mps; either is kept once chosen (no oscillation between kicks; the receiver
+//    holds still for the pass);
+//  - succeeded once the ball leaves the robot toward the receiver (ball_handling.h's KickWatch),
+//    for a restart kick that is no pass in any direction.
 #pragma once
 
 #include <optional>
@@ -63,8 +73,26 @@ class Pass : public Tactic {
   double estimated_time_s(const TacticContext& ctx) const override;
 
  private:
+  enum class RestartMode { kUndecided, kPass, kKick };
+  std::optional<eval::AimResult> pass_aim(const world::Belief& b, const world::OwnRobot& me,
+                                          const world::OwnRobot& receiver) const;
+  double pass_speed(const world::Belief& b, Vec2 target) const;
+  // The MoveBall request that kicks at `target` (the pass's parameters).
+  void kick_request(Vec2 target, double speed_mps, double tolerance_rad, TacticOutput& out) const;
+  // The direction from the robot through the ball when it stands and faces there (within
+  // restart.stage_m + 0.05 m and restart.here_rad) and that kick is open and misses our defense
+  // area.
+  std::optional<Vec2> kick_from_here(const world::Belief& b, const world::OwnRobot& me) const;
+  TacticOutput run_restart(const TacticContext& ctx, const world::OwnRobot& me,
+                           const world::OwnRobot* receiver);
+
   RoleRef receiver_;
   PassConfig config_;
+  RestartMode restart_mode_ = RestartMode::kUndecided;
+  Vec2 restart_target_m_;  // the committed restart kick (kKick)
+  double restart_speed_mps_ = 0.0;
+  double restart_tolerance_rad_ = 0.0;
+  const char* restart_note_ = "";
   std::optional<Vec2> last_aim_;     // for the aim's hysteresis
   double last_tolerance_rad_ = 0.0;  // of last_aim_, for the kick watch
   KickWatch watch_;

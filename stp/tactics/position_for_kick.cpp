@@ -1,6 +1,8 @@
 // The position_for_kick tactic; see position_for_kick.h.
 #include "stp/tactics/position_for_kick.h"
 
+#include <algorithm>
+
 #include "stp/tactics/tactic_geometry.h"
 
 namespace stp::tactics {
@@ -9,6 +11,16 @@ TacticOutput run_kick_setup(const TacticContext& ctx, Vec2 ball, Vec2 aim,
                             const KickSetupConfig& config, const char* note) {
   const world::Belief& b = ctx.belief;
   TacticOutput out;
+  // Our restart: the kick is the kicker's one touch, so it stands where it can kick from
+  // (ball_handling.h's restart_kick): a corner or a wall can leave only a bank open.
+  const Vec2 want = aim - ball;
+  if (!ball_keep_out_applies(b, Placement::kFieldPlayer) && want.norm() > 1e-9 &&
+      !kick_approach_clear(b, ctx.robot_id, ball, want / want.norm(), config.back_m,
+                           config.handling)) {
+    if (const auto k = restart_kick(b, ctx.robot_id, ball, want, config.back_m, config.handling)) {
+      aim = ball + k->dir * std::max(want.norm(), config.handling.approach_m);
+    }
+  }
   const KickerPose pose = kicker_pose(b, ball, aim, config.back_m, config.handling.placement);
   out.request = kicker_request(b, pose, config.handling.placement);
   out.debug.target_m = pose.pos_m;

@@ -2,10 +2,13 @@
 // (free kick, kickoff): stand back_m behind the ball on the line from the aim through the ball,
 // facing the aim, without touching the ball. The aim is eval::aim from the ball through their
 // goal mouth past every other robot (with its hysteresis), the goal's centre when it is shut.
-// The Position machine with avoid_ball. While the 500 mm rule is in force (a stop, their
-// restart) the pose is moved out of the circle (position.h's rules). Succeeded when the robot
-// is in its pose and the restart is ours to take (ball_handling.h's restart_ready), or once the
-// game runs: the play steps on to the kick.
+// When that line is shut to a one-touch kick (the ball at a wall or in a corner, a defense area
+// or a robot behind it: ball_handling.h's restart_kick), the aim turns to the open direction
+// whose course (a bank off the wall included) is nearest, so the pose is always reachable and
+// the kick can follow from it. The Position machine with avoid_ball. While the 500 mm rule is in
+// force (a stop, their restart) the pose is moved out of the circle (position.h's rules). Succeeded
+// when the robot is in its pose and the restart is ours to take (ball_handling.h's restart_ready),
+// or once the game runs: the play steps on to the kick.
 #pragma once
 
 #include <optional>

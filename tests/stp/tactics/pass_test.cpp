@@ -1,7 +1,9 @@
 // The pass tactic (stp/tactics/pass.cpp; paper Table 2 and section 4.1) and its two-phase ball
 // model: speeds after a distance computed by hand, a kick speed that brings the ball to the
 // receiver at 1.25 m/s (checked against the simulator's own ball), the aim at the receiver's
-// reception segment, the blocked lane, the missing receiver, success after the kick, stoppages.
+// reception segment, the blocked lane, the missing receiver, success after the kick, stoppages;
+// at our free kick: the pass when it is open, else a wait at the kick's pose and then a kick
+// anyway, one touch, toward the open direction (in a corner, a bank).
 #include "stp/tactics/pass.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@ namespace stp::tactics {
 namespace {
 
 using active_test::kOnFront;
+using active_test::kPi;
 using active_test::Scene;
 using skills::KickMode;
 using skills::Machine;
@@ -152,6 +155,63 @@ TEST(PassTacticTest, WaitsDuringAStopAndPrefersTheNearerRobot) {
   EXPECT_EQ(out.request.machine, Machine::kPosition);
   EXPECT_GE(out.request.params.target_m.norm(), 0.61 - 1e-9);
   EXPECT_DOUBLE_EQ(out.request.params.ball_keep_out_m, 0.5);
+}
+
+// Our free kick in the corner (the ball's edge 0.1 m from both walls), the kicker at the pose
+// position_for_kick gave it, the receiver 0.7 m down the side wall with an opponent on the lane.
+Scene corner_free_kick() {
+  const Vec2 ball{1.4 - 0.1215, 1.15 - 0.1215};
+  Scene s(ball);
+  s.own(1, ball - Vec2{0.0, 0.15}, kPi / 2);
+  s.own(2, {0.58, 1.0285});
+  s.opponent(4, {0.9, 1.0});
+  s.bind(2, 2);
+  s.game(world::RunState::kRestartReady, world::Restart::kDirectFreeKick, true);
+  s.belief.game.since = sim::wire::Time{1000};
+  s.belief.time = s.belief.game.since;
+  return s;
+}
+
+TEST(PassTacticTest, AtOurFreeKickWithNoLaneItWaitsThenKicksAnyway) {
+  Scene s = corner_free_kick();
+  const Vec2 ball = s.belief.ball.pos_m;
+  Pass t(RoleRef{2});
+  PassConfig defaults;
+  const double wait_s = defaults.handling.restart.wait_s;
+  // Before the wait is over it stands off the ball at the pose of its kick: no touch.
+  s.belief.time = s.belief.game.since + s.belief.rate.ticks(wait_s - 0.5);
+  TacticOutput out = s.run(t, 1);
+  EXPECT_EQ(out.request.machine, Machine::kPosition);
+  EXPECT_TRUE(out.request.params.avoid_ball);
+  EXPECT_EQ(out.debug.note, "wait for lane");
+  EXPECT_NEAR((out.request.params.target_m - ball).norm(), defaults.handling.approach_m, 1e-9);
+  // Then it kicks: MoveBall, kick on, never a dribble, at least min_kick_mps, along a direction
+  // it can take with one touch; with the goal shut from the corner, into the side wall.
+  s.belief.time = s.belief.game.since + s.belief.rate.ticks(wait_s + 0.1);
+  out = s.run(t, 1);
+  EXPECT_EQ(out.request.machine, Machine::kMoveBall);
+  EXPECT_EQ(out.request.params.kick, KickMode::kKickIfWeCan);
+  EXPECT_GE(out.request.params.kick_speed_mps, defaults.handling.restart.min_kick_mps);
+  const Vec2 d = out.request.params.target_m - ball;
+  EXPECT_TRUE(kick_approach_clear(s.belief, 1, ball, d / d.norm(), 0.15, defaults.handling));
+  EXPECT_EQ(out.debug.note, "restart kick");
+  // The choice is kept: the lane opening now does not turn it into a pass.
+  s.move_opponent(4, {0.0, -0.5});
+  EXPECT_EQ(s.run(t, 1).debug.note, "restart kick");
+}
+
+TEST(PassTacticTest, AtOurFreeKickAnOpenKickableLaneIsPassedAtOnce) {
+  Scene s(Vec2{0.0, 1.15 - 0.1215});  // at the side wall; the receiver along it
+  s.own(1, {-0.15, 1.0285}, 0.0);
+  s.own(2, {0.8, 1.0285});
+  s.bind(2, 2);
+  s.game(world::RunState::kRestartReady, world::Restart::kDirectFreeKick, true);
+  Pass t(RoleRef{2});
+  const TacticOutput out = s.run(t, 1);
+  EXPECT_EQ(out.request.machine, Machine::kMoveBall);
+  EXPECT_EQ(out.request.params.kick, KickMode::kKickIfWeCan);
+  EXPECT_EQ(out.debug.note, "restart pass");
+  EXPECT_NEAR(out.request.params.target_m.y, 1.0285, 0.05);  // at the receiver
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The position_for_kick tactic (stp/tactics/position_for_kick.cpp; paper Table 2): 0.15 m behind
 // the ball on the line from the aim (eval::aim at their goal) through the ball, facing the aim,
 // around the ball without touching it; out of the circle while the 500 mm rule holds; success
-// in the pose once the restart is ours to take.
+// in the pose once the restart is ours to take; in a corner, a pose it can reach and kick from.
 #include "stp/tactics/position_for_kick.h"
 
 #include <gtest/gtest.h>
@@ -77,6 +77,31 @@ TEST(PositionForKickTacticTest, EstimatePrefersTheNearerRobot) {
   s.own(2, {-1.0, -0.9});
   PositionForKick t;
   EXPECT_LT(s.estimate(t, 1), s.estimate(t, 2));
+}
+
+TEST(PositionForKickTacticTest, InTheCornerItStandsWhereItCanKickFrom) {
+  // The referee's free kick spot in the corner: the ball's edge 0.1 m from both walls. Behind
+  // the ball on the line from their goal is outside the field; clamped inside, that pose would
+  // overlap the ball (0.03 m from it) and never be reached. The kick banks off the side wall.
+  const Vec2 ball{1.4 - 0.1215, 1.15 - 0.1215};
+  Scene s(ball);
+  s.own(1, {0.3, 0.3});
+  s.game(RunState::kRestartReady, Restart::kDirectFreeKick, true);
+  PositionForKick t;
+  const TacticOutput out = s.run(t, 1);
+  const Vec2 pose = out.request.params.target_m;
+  EXPECT_NEAR((pose - ball).norm(), 0.15, 1e-9);
+  // The robot's radius, the 0.02 m wall margin and 0.005 m for noise.
+  EXPECT_LE(pose.x, 1.4 - 0.115 + 1e-9);
+  EXPECT_LE(pose.y, 1.15 - 0.115 + 1e-9);
+  // Facing from the pose through the ball, toward the side wall.
+  const double through = active_test::heading(pose, ball);
+  EXPECT_NEAR(out.request.params.theta_rad, through, 1e-9);
+  EXPECT_GT(std::sin(through), 0.99);
+  // Standing there it is ready: the play can step on to the kick.
+  s.move_own(1, pose);
+  s.belief.own[0].theta_rad = through;
+  EXPECT_EQ(s.run(t, 1).status, TacticStatus::kSucceeded);
 }
 
 }  // namespace
