@@ -164,6 +164,7 @@ void fields(V& v, sim::RefereeConfig& c) {
   v("stuck_robot_distance_m", c.stuck_robot_distance_m);
   v("ball_in_play_distance_m", c.ball_in_play_distance_m);
   v("placement_wall_margin_m", c.placement_wall_margin_m);
+  v("placement_defense_margin_m", c.placement_defense_margin_m);
   v("stop_distance_m", c.stop_distance_m);
   v("placed_speed_mps", c.placed_speed_mps);
   v("penalty_clearance_m", c.penalty_clearance_m);
@@ -461,6 +462,8 @@ void check_referee(Checker& c, const sim::RefereeConfig& r, const sim::WorldConf
   c.above("referee.ball_in_play_distance_m", r.ball_in_play_distance_m, 0);
   c.within("referee.placement_wall_margin_m", r.placement_wall_margin_m, 0,
            std::min(w.field.half_length(), w.field.half_width()));
+  c.within("referee.placement_defense_margin_m", r.placement_defense_margin_m, 0,
+           w.field.half_length() - w.field.defense_area_depth_m);
   c.at_least("referee.stop_distance_m", r.stop_distance_m, 0);
   c.at_least("referee.placed_speed_mps", r.placed_speed_mps, 0);
   c.at_least("referee.penalty_clearance_m", r.penalty_clearance_m, 0);

@@ -551,12 +551,13 @@ Vec2 Referee::free_kick_spot(Vec2 p) const {
   return s;
 }
 
-// A ball overlapping the defense area (or its line) goes out by the shorter way: to the front
-// edge or to the side edge, with its whole body and the line width clear.
+// A ball within placement_defense_margin_m of the defense area (its line included) goes out by
+// the shorter way: in front of the area or beside it, its edge that margin clear of the line.
 Vec2 Referee::outside_defense_area(Vec2 p, int sign) const {
-  const double r = ball_radius_m_, lw = field_.line_width_m;
-  const double front = field_.defense_area_depth_m + r + lw;  // from the goal line
-  const double side = field_.defense_area_width_m / 2 + r + lw;
+  const double clear = ball_radius_m_ + field_.line_width_m + config_.placement_defense_margin_m;
+  const double front = field_.defense_area_depth_m + clear;  // from the goal line
+  const double side = field_.defense_area_width_m / 2 + clear;
+  const double r = ball_radius_m_;
   const double depth = field_.half_length() - sign * p.x;
   if (depth >= front || std::abs(p.y) >= side) return p;
   const double max_y = field_.half_width() - config_.placement_wall_margin_m - r;

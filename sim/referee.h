@@ -21,10 +21,10 @@
 //   near a wall (its edge within stuck_wall_margin_m of a wall, or in a goal mouth) or between
 //   robots (two robot centres within stuck_robot_distance_m), without a break in that
 //   condition. A ball resting in the open with nobody near is not stuck. Then 'S', the ball
-//   placed placement_wall_margin_m clear of every wall (edge to wall) and outside both defense
-//   areas, and a direct free kick ('f'/'F') to the team that did not touch the ball last;
-//   when nobody has touched it yet, to the team defending the half the ball is in (a goal
-//   kick, the safe choice);
+//   placed placement_wall_margin_m clear of every wall (edge to wall) and
+//   placement_defense_margin_m clear of both defense areas, and a direct free kick ('f'/'F') to the
+//   team that did not touch the ball last; when nobody has touched it yet, to the team defending
+//   the half the ball is in (a goal kick, the safe choice);
 // - a defense-area foul: a robot other than its team's goalie touches the ball while the ball
 //   centre is inside the defense area of the goal that robot defends: 'S', the ball on the
 //   penalty mark, 'p'/'P' for the attackers, ' ' once placed (the defending goalie in its
@@ -75,9 +75,14 @@ struct RefereeConfig {
   double stuck_robot_distance_m = 0.2;    // ... between robots: two robots this close to it
   double ball_in_play_distance_m = 0.05;  // a restart is taken once the ball moves this far
   double placement_wall_margin_m = 0.1;   // a free kick ball's edge is this far from walls
-  double stop_distance_m = 0.5;           // robots keep this far from the ball while stopped
-  double placed_speed_mps = 0.1;          // robots slower than this count as placed
-  double penalty_clearance_m = 0.4;       // 2004 rules: other robots 0.4 m behind the penalty mark
+  // ... and this far from a defense area's line: a robot's diameter and a margin, so that the
+  // kicker can stand behind the ball without entering the area (the 2004 rules do not say
+  // where such a free kick is taken; a ball just outside the line could only be kicked along
+  // it or across the goal).
+  double placement_defense_margin_m = 0.2;
+  double stop_distance_m = 0.5;      // robots keep this far from the ball while stopped
+  double placed_speed_mps = 0.1;     // robots slower than this count as placed
+  double penalty_clearance_m = 0.4;  // 2004 rules: other robots 0.4 m behind the penalty mark
   bool operator==(const RefereeConfig&) const = default;
 };
 

@@ -44,8 +44,12 @@ constexpr std::string_view kGoldenScenario = R"({
 //
 // Updated for log format version 4 (issue 5, plays): again only the header's "version" changed
 // (3 -> 4); with it put back the log hashes to the version 3 digest a8ca801f...5d40.
+//
+// Updated when the referee gained placement_defense_margin_m (free kicks placed clear of the
+// defense areas by a robot's diameter): the header's resolved config has the new key; the frame
+// lines are byte for byte those of the previous digest 299787ad...3029.
 constexpr std::string_view kGoldenDigest =
-    "299787ad10eb347972cd06f9f132ae54105d998fd11a30fafc60d1a615cb3029";
+    "d54ec6f00a63c99535198f8c53b551253e16c753fc16e7b7926de5a3a8d0691d";
 
 TEST(GoldenDigestTest, FixedScenarioGivesTheCommittedDigest) {
   const Result<Scenario> s = parse_scenario(kGoldenScenario, "golden.json");

@@ -349,9 +349,13 @@ TEST(RefereeTest, StuckBallInCornerIsPlacedClearOfWallsAndDefenseArea) {
   h.start_running();
   h.ball = {1.38, 0.4};  // at the +x end wall beside the goal, inside blue's defense area
   ASSERT_TRUE(h.run_until_command(RefereeCommand::kStop, 4.0));
-  // x clamped to 1.4 - 0.1215; then out by the side, the shorter way: y = 0.5 + 0.0215 + 0.01.
+  // x clamped to 1.4 - 0.1215; then out by the side, the shorter way, its edge a robot's
+  // diameter and a margin clear of the line: y = 0.5 + 0.01 + 0.0215 + 0.2.
   EXPECT_NEAR(h.ball.x, 1.2785, 1e-12);
-  EXPECT_NEAR(h.ball.y, 0.5315, 1e-12);
+  EXPECT_NEAR(h.ball.y, 0.7315, 1e-12);
+  // Its distance to the area's side line, less the ball's radius and the line: the margin.
+  EXPECT_NEAR(h.ball.y - 0.5 - 0.0215 - h.field.line_width_m,
+              RefereeConfig{}.placement_defense_margin_m, 1e-12);
   EXPECT_FALSE(h.field.in_defense_area(h.ball, 1));
   EXPECT_FALSE(h.field.in_defense_area(h.ball, -1));
   ASSERT_TRUE(h.run_until_command(RefereeCommand::kDirectFreeBlue, 1.5));  // untouched, +x half
@@ -362,7 +366,7 @@ TEST(RefereeTest, StuckBallInGoalMouthIsPlacedInFrontOfTheDefenseArea) {
   h.start_running();
   h.ball = {-1.41, 0.0};  // straddling the goal line, not a goal
   ASSERT_TRUE(h.run_until_command(RefereeCommand::kStop, 4.0));
-  EXPECT_NEAR(h.ball.x, -(1.4 - 0.25 - 0.0215 - 0.01), 1e-12);
+  EXPECT_NEAR(h.ball.x, -(1.4 - 0.25 - 0.0215 - 0.01 - 0.2), 1e-12);
   EXPECT_DOUBLE_EQ(h.ball.y, 0.0);
 }
 
