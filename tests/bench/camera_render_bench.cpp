@@ -65,7 +65,12 @@ sim::WorldTruth match_scene(int k) {
   return truth;
 }
 
-void BM_CameraRenderMatchScene(benchmark::State& state) {
+// Both teams' cameras in turn over the frames of 20 s of play. With `cold`, the frames are
+// rendered as in a match: between two captures of a camera the vision, the tracking and the
+// planners of both teams run and push the camera's buffers (background, noise tile, gain,
+// sprites: some 3 MB) out of the caches, so 16 MB of other data is read between frames,
+// outside the timing.
+void render_match_scenes(benchmark::State& state, bool cold) {
   const sim::WorldConfig config;
   sim::Camera yellow(config.camera, config.field, config.robot, config.ball, TeamColour::kYellow,
                      sim::wire::RandomStream(1, "yellow/camera"));
@@ -77,8 +82,16 @@ void BM_CameraRenderMatchScene(benchmark::State& state) {
   sim::wire::CameraFrame frames[2];
   yellow.render(scenes[0], frames[0]);  // builds the robot sprites
   blue.render(scenes[0], frames[1]);
+  std::vector<std::uint64_t> other(cold ? std::size_t{2} << 20 : 0, 1);
+  std::uint64_t sum = 0;
   int k = 0;
   for (auto _ : state) {
+    if (cold) {
+      state.PauseTiming();
+      for (std::size_t i = 0; i < other.size(); i += 8) sum += other[i]++;
+      benchmark::DoNotOptimize(sum);
+      state.ResumeTiming();
+    }
     const sim::WorldTruth& truth = scenes[static_cast<size_t>(k / 2 % kFrames)];
     sim::Camera& camera = k % 2 == 0 ? yellow : blue;
     camera.render(truth, frames[k % 2]);
@@ -88,40 +101,14 @@ void BM_CameraRenderMatchScene(benchmark::State& state) {
   state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_CameraRenderMatchScene(benchmark::State& state) {
+  render_match_scenes(state, false);
+}
 BENCHMARK(BM_CameraRenderMatchScene)->Unit(benchmark::kMicrosecond);
 
-// The same frames as a match renders them: between two captures of a camera the vision, the
-// tracking and the planners of both teams run and push the camera's buffers (background, noise
-// tile, gain, sprites: some 3 MB) out of the caches. Here 16 MB of other data is read between
-// frames, outside the timing.
 void BM_CameraRenderMatchSceneColdCache(benchmark::State& state) {
-  const sim::WorldConfig config;
-  sim::Camera yellow(config.camera, config.field, config.robot, config.ball, TeamColour::kYellow,
-                     sim::wire::RandomStream(1, "yellow/camera"));
-  sim::Camera blue(config.camera, config.field, config.robot, config.ball, TeamColour::kBlue,
-                   sim::wire::RandomStream(1, "blue/camera"));
-  constexpr int kFrames = 600;
-  std::vector<sim::WorldTruth> scenes;
-  for (int k = 0; k < kFrames; ++k) scenes.push_back(match_scene(k));
-  sim::wire::CameraFrame frames[2];
-  yellow.render(scenes[0], frames[0]);
-  blue.render(scenes[0], frames[1]);
-  std::vector<std::uint64_t> other(std::size_t{2} << 20, 1);
-  std::uint64_t sum = 0;
-  int k = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    for (std::size_t i = 0; i < other.size(); i += 8) sum += other[i]++;
-    benchmark::DoNotOptimize(sum);
-    state.ResumeTiming();
-    const sim::WorldTruth& truth = scenes[static_cast<size_t>(k / 2 % kFrames)];
-    sim::Camera& camera = k % 2 == 0 ? yellow : blue;
-    camera.render(truth, frames[k % 2]);
-    benchmark::DoNotOptimize(frames[k % 2].uyvy.data());
-    ++k;
-  }
-  state.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  render_match_scenes(state, true);
 }
 BENCHMARK(BM_CameraRenderMatchSceneColdCache)->Unit(benchmark::kMicrosecond);
 
