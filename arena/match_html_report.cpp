@@ -85,11 +85,7 @@ std::string skills_section(const MatchSetup& setup, const MatchSummary& s) {
   for (const TeamSkillSummary& t : s.skills) {
     stp::skills::TransitionStats team;
     for (const stp::RobotSkillStats& r : t.robots) team.merge(r.transitions);
-    std::vector<TransitionTotal> rows;
-    for (const stp::skills::TransitionRow& r : team.rows()) {
-      rows.push_back({stp::skills::to_string(r.skill), stp::skills::to_string(r.cause),
-                      stp::skills::to_string(r.to), r.count, r.percent, r.first_of_skill});
-    }
+    const std::vector<TransitionTotal> rows = transition_totals(team);
     const std::string who = team_title(setup, t.team);
     out += html_subsection(
         who, transition_table_html(rows, "Table 11 for " + who + ", " +

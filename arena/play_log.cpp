@@ -12,8 +12,8 @@ namespace arena {
 
 namespace {
 
-// to_json(PlayRecord) and to_json(PlayLine) read the writer's bytes back, so the frame line and
-// the summary's records share one definition (see log.cpp).
+// to_json(PlayRecord) reads the writer's bytes back, so the frame line and the summary's records
+// share one definition (see log.cpp).
 
 void write_record(JsonWriter& out, const stp::plays::PlayRecord& r) {
   out.begin_object();
@@ -81,12 +81,6 @@ void write_json(JsonWriter& out, const PlayLine& p) {
     out.end_array();
   }
   out.end_object();
-}
-
-Json to_json(const PlayLine& p) {
-  JsonWriter out;
-  write_json(out, p);
-  return Json::parse(out.text());
 }
 
 Json usage_json(const std::vector<stp::plays::PlayUsage>& usage) {

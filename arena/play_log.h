@@ -41,8 +41,7 @@ struct TeamPlaySummary {
   stp::plays::PlayEngineDiagnostics diagnostics;
 };
 
-Json to_json(const PlayLine& plays);
-// The same as to_json(plays), streamed into a frame line (log.cpp; json_writer.h).
+// The play part of a frame line, streamed into it (log.cpp; json_writer.h).
 void write_json(JsonWriter& out, const PlayLine& plays);
 Json to_json(const stp::plays::PlayRecord& record);
 // One row per playbook entry: play, weight, selections, selection %.

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <map>
-#include <tuple>
+#include <optional>
 
 #include "stp/plays/play.h"
 #include "stp/skills/cause.h"
@@ -13,32 +13,21 @@ namespace arena {
 
 namespace {
 
-// The rank of a name in an enum's order; unknown names after every known one.
-class NameOrder {
- public:
-  explicit NameOrder(std::vector<std::string> names) : names_(std::move(names)) {}
-  std::size_t rank(const std::string& name) const {
-    for (std::size_t i = 0; i < names_.size(); ++i)
-      if (names_[i] == name) return i;
-    return names_.size();
+// The enum value a journal names (the names to_string() gives); nothing for an unknown name.
+std::optional<stp::skills::Skill> skill_named(const std::string& name) {
+  for (std::size_t i = 0; i < stp::skills::kSkillCount; ++i) {
+    const auto skill = static_cast<stp::skills::Skill>(i);
+    if (name == stp::skills::to_string(skill)) return skill;
   }
-
- private:
-  std::vector<std::string> names_;
-};
-
-NameOrder skill_order() {
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < stp::skills::kSkillCount; ++i)
-    names.emplace_back(stp::skills::to_string(static_cast<stp::skills::Skill>(i)));
-  return NameOrder(std::move(names));
+  return std::nullopt;
 }
 
-NameOrder cause_order() {
-  std::vector<std::string> names;
-  for (int i = 0; i <= static_cast<int>(stp::skills::Cause::kBallMoving); ++i)
-    names.emplace_back(stp::skills::to_string(static_cast<stp::skills::Cause>(i)));
-  return NameOrder(std::move(names));
+std::optional<stp::skills::Cause> cause_named(const std::string& name) {
+  for (int i = 0; i <= static_cast<int>(stp::skills::Cause::kBallMoving); ++i) {
+    const auto cause = static_cast<stp::skills::Cause>(i);
+    if (name == stp::skills::to_string(cause)) return cause;
+  }
+  return std::nullopt;
 }
 
 // A team's side of a line: "yellow", "blue", or both for a mirror match.
@@ -88,41 +77,30 @@ void add_plays(const Json& plays, TeamTotals& t, std::map<std::string, int>& wei
 
 }  // namespace
 
+std::vector<TransitionTotal> transition_totals(const stp::skills::TransitionStats& stats) {
+  std::vector<TransitionTotal> rows;
+  for (const stp::skills::TransitionRow& r : stats.rows()) {
+    rows.push_back({stp::skills::to_string(r.skill), stp::skills::to_string(r.cause),
+                    stp::skills::to_string(r.to), r.count, r.percent, r.first_of_skill});
+  }
+  return rows;
+}
+
 std::vector<TransitionTotal> sum_transitions(const std::vector<const Json*>& tables) {
-  const NameOrder skills = skill_order();
-  const NameOrder causes = cause_order();
-  // Keyed by (rank, name) so that unknown names sort by name after the known ones.
-  using Key =
-      std::tuple<std::size_t, std::string, std::size_t, std::string, std::size_t, std::string>;
-  std::map<Key, std::int64_t> counts;
-  std::map<std::string, std::int64_t> out_of;
+  stp::skills::TransitionStats sum;
   for (const Json* table : tables) {
     if (table == nullptr || !table->is_array()) continue;
     for (const Json& row : *table) {
       if (!row.is_array() || row.size() != 4 || !row[0].is_string() || !row[1].is_string() ||
           !row[2].is_string() || !row[3].is_number_integer())
         continue;
-      const std::string skill = row[0].get<std::string>();
-      const std::string cause = row[1].get<std::string>();
-      const std::string to = row[2].get<std::string>();
-      const std::int64_t n = row[3].get<std::int64_t>();
-      counts[{skills.rank(skill), skill, causes.rank(cause), cause, skills.rank(to), to}] += n;
-      out_of[skill] += n;
+      const auto skill = skill_named(row[0].get<std::string>());
+      const auto cause = cause_named(row[1].get<std::string>());
+      const auto to = skill_named(row[2].get<std::string>());
+      if (skill && cause && to) sum.add(*skill, *cause, *to, row[3].get<std::int64_t>());
     }
   }
-  std::vector<TransitionTotal> rows;
-  for (const auto& [key, n] : counts) {
-    TransitionTotal r;
-    r.skill = std::get<1>(key);
-    r.cause = std::get<3>(key);
-    r.to = std::get<5>(key);
-    r.count = n;
-    const std::int64_t total = out_of[r.skill];
-    r.percent = total > 0 ? 100.0 * static_cast<double>(n) / static_cast<double>(total) : 0.0;
-    r.first_of_skill = rows.empty() || rows.back().skill != r.skill;
-    rows.push_back(std::move(r));
-  }
-  return rows;
+  return transition_totals(sum);
 }
 
 std::vector<TeamTotals> team_totals(const std::vector<Json>& entries,

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "arena/json_reader.h"
+#include "stp/skills/transition_stats.h"
 
 namespace arena {
 
@@ -34,8 +35,10 @@ struct TransitionTotal {
   bool operator==(const TransitionTotal&) const = default;
 };
 
-// [skill, cause, transition, count] rows of several matches summed into Table 11; malformed
-// rows are skipped.
+// Table 11's rows (stp/skills/transition_stats.h) with their names.
+std::vector<TransitionTotal> transition_totals(const stp::skills::TransitionStats& stats);
+// [skill, cause, transition, count] rows of several matches summed into Table 11; malformed rows
+// and rows naming a skill or cause this program does not know are skipped.
 std::vector<TransitionTotal> sum_transitions(const std::vector<const Json*>& tables);
 
 struct PerceptionMean {

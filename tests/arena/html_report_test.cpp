@@ -135,15 +135,14 @@ TEST(TeamTotalsTest, Table11SumsTheMatchesWithPercentsOfTheSkill) {
                                  ["broken", 2]])");
   const std::vector<TransitionTotal> rows = sum_transitions({&a, &b});
   // Table 11's order: skills GotoBall, StealBall, ..., Position; within GotoBall the causes
-  // Command, WithinDriveRange, CanSteal; an unknown skill last; the malformed row skipped.
-  ASSERT_EQ(rows.size(), 6u);
+  // Command, WithinDriveRange, CanSteal; the unknown skill and the malformed row skipped.
+  ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0], (TransitionTotal{"GotoBall", "Command", "Position", 4, 40.0, true}));
   EXPECT_EQ(rows[1],
             (TransitionTotal{"GotoBall", "WithinDriveRange", "DriveToGoal", 5, 50.0, false}));
   EXPECT_EQ(rows[2], (TransitionTotal{"GotoBall", "CanSteal", "StealBall", 1, 10.0, false}));
   EXPECT_EQ(rows[3], (TransitionTotal{"StealBall", "BallAwayFromMe", "GotoBall", 4, 100.0, true}));
   EXPECT_EQ(rows[4], (TransitionTotal{"Position", "Command", "GotoBall", 2, 100.0, true}));
-  EXPECT_EQ(rows[5].skill, "NewSkill");
 }
 
 TEST(TeamTotalsTest, ATeamsSidesAreSummedAcrossColoursAndFailedMatchesLeftOut) {
