@@ -315,7 +315,7 @@ Result<TournamentResult> run_tournament(const TournamentSpec& spec, const Tourna
 }
 
 Result<TournamentSpec> default_tournament(const std::filesystem::path& root) {
-  // One-minute halves and four seeds (24 matches): under two minutes on two cores, enough to
+  // One-minute halves and four seeds (24 matches): about 70 s on two cores, enough to
   // see the opponent styles apart and to exercise every part of the harness.
   constexpr std::string_view kSpec = R"({
     "name": "default",
