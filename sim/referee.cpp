@@ -179,8 +179,8 @@ void Referee::issue(RefereeCommand command, RefereeOutput& out) {
 }
 
 void Referee::record(Time time, std::string kind, std::optional<TeamColour> team,
-                     std::string detail) {
-  events_.push_back({time, std::move(kind), team, std::move(detail)});
+                     std::string detail, RefereeCause cause) {
+  events_.push_back({time, std::move(kind), team, std::move(detail), cause});
 }
 
 // The referee's hand puts the ball at rest on its spot (the world applies it before the next
@@ -265,7 +265,7 @@ bool Referee::judge_defense_foul(const WorldTruth& truth, RefereeOutput& out) {
     const TeamColour attackers = wire::opponent(t.team);
     const std::string why =
         robot_text(t) + " touched the ball in its defense area at " + point_text(b);
-    record(truth.now, "penalty", attackers, why);
+    record(truth.now, "penalty", attackers, why, RefereeCause::kDefenseAreaTouch);
     stop_for({RestartKind::kPenalty, attackers, field_.penalty_mark(goal),
               truth.now + rate_.ticks(config_.restart_delay_s), "penalty: " + why},
              out);
@@ -292,7 +292,8 @@ bool Referee::judge_stuck(const WorldTruth& truth, RefereeOutput& out) {
       point_text(b) + format(" for %.1f s", rate_.seconds(truth.now - stuck_since_));
   why += last_toucher_ ? ", last touched by " + robot_text(*last_toucher_)
                        : ", untouched, in the half " + team_text(team) + " defends";
-  record(truth.now, "free_kick", team, why);
+  record(truth.now, "free_kick", team, why,
+         at_wall ? RefereeCause::kStuckAtWall : RefereeCause::kStuckBetweenRobots);
   stop_for({RestartKind::kDirectFreeKick, team, free_kick_spot(b),
             truth.now + rate_.ticks(config_.restart_delay_s), "free kick: " + why},
            out);
@@ -308,7 +309,8 @@ void Referee::judge_restart_taken(const WorldTruth& truth, RefereeOutput& out) {
   if (truth.now - phase_since_ < rate_.ticks(config_.restart_timeout_s)) return;
   issue(RefereeCommand::kForceStart, out);
   record(truth.now, "force_start", std::nullopt,
-         format("restart not taken within %.1f s", config_.restart_timeout_s));
+         format("restart not taken within %.1f s", config_.restart_timeout_s),
+         RefereeCause::kRestartNotTaken);
   enter_running();
 }
 
@@ -320,7 +322,8 @@ void Referee::judge_placement(const WorldTruth& truth, RefereeOutput& out) {
   if (restart_spot_m_) place_on_spot(*restart_spot_m_, out);
   record(truth.now, "ready", restart_team_,
          placed ? std::string("robots placed")
-                : format("robots not placed after %.1f s", config_.ready_timeout_s));
+                : format("robots not placed after %.1f s", config_.ready_timeout_s),
+         placed ? RefereeCause::kRobotsPlaced : RefereeCause::kReadyTimeout);
   enter_restart_ready(restart_spot_m_, truth.now);
 }
 
@@ -575,34 +578,54 @@ TeamColour Referee::free_kick_team(Vec2 ball_m) const {
 }
 
 // Robot centres: each in its own half, the defenders outside the centre circle, all slow.
-bool Referee::robots_placed_for_kickoff(const WorldTruth& truth) const {
-  for (const RobotTruth& r : truth.robots) {
-    if (r.vel_mps.norm() >= config_.placed_speed_mps) return false;
-    if (defended_goal_sign(r.team) * r.pos_m.x < 0) return false;
-    if (r.team != restart_team_ && r.pos_m.norm() < field_.centre_circle_radius_m) return false;
-  }
-  return true;
+bool Referee::placed_for_kickoff(const RobotTruth& r) const {
+  if (r.vel_mps.norm() >= config_.placed_speed_mps) return false;
+  if (defended_goal_sign(r.team) * r.pos_m.x < 0) return false;
+  return r.team == restart_team_ || r.pos_m.norm() >= field_.centre_circle_radius_m;
 }
 
-// The defending goalie in its defense area, the kicker (the attacker nearest the mark)
-// anywhere, every other robot penalty_clearance_m behind the mark, all slow.
-bool Referee::robots_placed_for_penalty(const WorldTruth& truth) const {
-  const TeamColour defenders = wire::opponent(restart_team_);
-  const int goal = defended_goal_sign(defenders);
-  const Vec2 mark = field_.penalty_mark(goal);
+bool Referee::robots_placed_for_kickoff(const WorldTruth& truth) const {
+  return std::all_of(truth.robots.begin(), truth.robots.end(),
+                     [&](const RobotTruth& r) { return placed_for_kickoff(r); });
+}
+
+// The kicker: the attacker nearest the mark.
+const RobotTruth* Referee::penalty_kicker(const WorldTruth& truth) const {
+  const Vec2 mark = field_.penalty_mark(defended_goal_sign(wire::opponent(restart_team_)));
   const RobotTruth* kicker = nullptr;
   for (const RobotTruth& r : truth.robots) {
     if (r.team != restart_team_) continue;
     if (!kicker || (r.pos_m - mark).norm() < (kicker->pos_m - mark).norm()) kicker = &r;
   }
+  return kicker;
+}
+
+// The defending goalie in its defense area, the kicker anywhere, every other robot
+// penalty_clearance_m behind the mark, all slow.
+bool Referee::placed_for_penalty(const RobotTruth& r, const RobotTruth* kicker) const {
+  const TeamColour defenders = wire::opponent(restart_team_);
+  const int goal = defended_goal_sign(defenders);
+  const Vec2 mark = field_.penalty_mark(goal);
+  if (r.vel_mps.norm() >= config_.placed_speed_mps) return false;
+  if (&r == kicker) return true;
+  if (r.team == defenders && r.id == goalie_id(defenders))
+    return field_.in_defense_area(r.pos_m, goal);
+  return goal * (mark.x - r.pos_m.x) >= config_.penalty_clearance_m;
+}
+
+bool Referee::robots_placed_for_penalty(const WorldTruth& truth) const {
+  const RobotTruth* kicker = penalty_kicker(truth);
+  return std::all_of(truth.robots.begin(), truth.robots.end(),
+                     [&](const RobotTruth& r) { return placed_for_penalty(r, kicker); });
+}
+
+bool Referee::team_placed(const WorldTruth& truth, TeamColour team) const {
+  if (phase_ != GamePhase::kKickoff && phase_ != GamePhase::kPenalty) return false;
+  const RobotTruth* kicker = phase_ == GamePhase::kPenalty ? penalty_kicker(truth) : nullptr;
   for (const RobotTruth& r : truth.robots) {
-    if (r.vel_mps.norm() >= config_.placed_speed_mps) return false;
-    if (&r == kicker) continue;
-    if (r.team == defenders && r.id == goalie_id(defenders)) {
-      if (!field_.in_defense_area(r.pos_m, goal)) return false;
-      continue;
-    }
-    if (goal * (mark.x - r.pos_m.x) < config_.penalty_clearance_m) return false;
+    if (r.team != team) continue;
+    if (!(phase_ == GamePhase::kKickoff ? placed_for_kickoff(r) : placed_for_penalty(r, kicker)))
+      return false;
   }
   return true;
 }

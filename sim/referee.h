@@ -113,6 +113,19 @@ struct RefereeOutput {
   std::optional<wire::Vec2> place_ball_m;
 };
 
+// Why the referee made a decision, for the arena's game-quality figures (arena/game_quality.h),
+// so that they need not read the detail's words. kNone for decisions with one reason only
+// (kickoffs, half time, ...) and for operator commands.
+enum class RefereeCause {
+  kNone,
+  kStuckAtWall,         // free_kick: the ball stuck near a wall or in a goal mouth
+  kStuckBetweenRobots,  // free_kick: the ball stuck between two robots
+  kDefenseAreaTouch,    // penalty: a field robot touched the ball in its own defense area
+  kRobotsPlaced,        // ready: every robot placed for the kickoff or penalty
+  kReadyTimeout,        // ready: robots not placed after ready_timeout_s
+  kRestartNotTaken,     // force_start: the restart not taken within restart_timeout_s
+};
+
 // A judged event, for the match log and summary. Kinds: goal, kickoff, free_kick,
 // indirect_free_kick, penalty, ready, force_start, first_half, half_time, second_half, end,
 // timeout, and operator (any other injected command).
@@ -121,6 +134,7 @@ struct RefereeEvent {
   std::string kind;                      // "goal", "free_kick", "penalty", "half_time", "end", ...
   std::optional<wire::TeamColour> team;  // the team the decision favours
   std::string detail;                    // e.g. "blue/2 touched the ball in its defense area"
+  RefereeCause cause = RefereeCause::kNone;  // not in the log: the detail says it in words
 };
 
 class Referee {
@@ -153,6 +167,10 @@ class Referee {
   // Game time of the current half, in seconds (stops while halted, at half time and in timeouts).
   double half_elapsed_s() const;
   const std::vector<RefereeEvent>& events() const { return events_; }
+  // During a kickoff or penalty preparation: whether the robots of `team` stand where the ready
+  // check wants them (its per-team half: ' ' comes once both teams are placed). False in any
+  // other phase.
+  bool team_placed(const WorldTruth& truth, wire::TeamColour team) const;
 
  private:
   // What the referee restarts the game with once the stop after a decision is over.
@@ -171,7 +189,7 @@ class Referee {
   // Output and log.
   void issue(wire::RefereeCommand command, RefereeOutput& out);
   void record(wire::Time time, std::string kind, std::optional<wire::TeamColour> team,
-              std::string detail);
+              std::string detail, RefereeCause cause = RefereeCause::kNone);
   void place_on_spot(wire::Vec2 spot_m, RefereeOutput& out);
 
   // Per-tick bookkeeping.
@@ -213,6 +231,9 @@ class Referee {
   wire::TeamColour free_kick_team(wire::Vec2 ball_m) const;
   bool robots_placed_for_kickoff(const WorldTruth& truth) const;
   bool robots_placed_for_penalty(const WorldTruth& truth) const;
+  bool placed_for_kickoff(const RobotTruth& r) const;
+  bool placed_for_penalty(const RobotTruth& r, const RobotTruth* kicker) const;
+  const RobotTruth* penalty_kicker(const WorldTruth& truth) const;
 
   RefereeConfig config_;
   wire::FieldGeometry field_;
