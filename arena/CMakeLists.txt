@@ -19,6 +19,9 @@ add_library(arena STATIC
   perception_config.cpp
   perception_report.cpp
   perceiving_team.cpp
+  game_quality.cpp
+  game_quality_totals.cpp
+  game_quality_html.cpp
   scenario_run.cpp
   formation.cpp
   match.cpp

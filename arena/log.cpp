@@ -428,6 +428,7 @@ Json to_json(const MatchSummary& s) {
       plays[std::string(sim::wire::to_string(t.team))] = to_json(t);
     j["plays"] = std::move(plays);
   }
+  j["quality"] = to_json(s.quality);
   j["log"] = "log.jsonl";
   j["log_digest"] = s.log_digest;
   j["wall_time_s"] = round_for_log(s.wall_time_s);

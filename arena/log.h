@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arena/game_quality.h"
 #include "arena/json_reader.h"
 #include "arena/perception_config.h"
 #include "arena/perception_report.h"
@@ -45,6 +46,8 @@ inline constexpr std::string_view kLogFormat = "stp-arena-log";
 // Version 4 (issue 5): a team with a playbook gains "plays" in frame lines (the running play,
 // the plays started and ended, late credits, weights); the summary gains "plays" (the play
 // records and Tables 9 and 10 per team). Scenarios may start as a match.
+// Issue 12 added the summary's "quality" (the game-quality figures judged from the truth,
+// game_quality.h): an added key, so no new version (docs/log-format.md).
 inline constexpr int kLogVersion = 4;
 inline constexpr std::string_view kSummaryFormat = "stp-arena-summary";
 inline constexpr int kSummaryVersion = 4;
@@ -169,6 +172,7 @@ struct MatchSummary {
   std::vector<TeamSkillSummary> skills;
   // Play records and Tables 9 and 10, for each team with a playbook.
   std::vector<TeamPlaySummary> plays;
+  GameQuality quality;       // judged from the truth (game_quality.h)
   RunProfile profile;        // wall time by part; never part of the log
   double wall_time_s = 0.0;  // the whole run; never part of the log
 

@@ -84,7 +84,8 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
       end_tick_(last_frame_tick(s.config, s.duration_s)),
       schedule_(s.events, world_.rate()),
       radio_(period_),
-      log_(sink) {
+      log_(sink),
+      quality_(GameQualityConfig{}, s.config) {
   place_everything(s, world_, schedule_);
   for (TeamColour colour : sim::wire::kBothTeams) {
     if (!s.teams.of(colour).has_team()) continue;
@@ -154,6 +155,7 @@ void ScenarioRun::step() {
   const sim::TickEvents events = world_.step();
   profile_.physics_s += watch.lap_s();
   log_.add_tick(events);
+  observe_quality();
   for (auto& t : teams_) {
     for (sim::wire::RefereeCommand c : events.referee) {
       t->on_referee(c);
@@ -166,6 +168,30 @@ void ScenarioRun::step() {
         world_.referee().phase() == sim::GamePhase::kEnded && !end_heard_)
       end_heard_ = world_.now();
   }
+}
+
+// The tick's truth, the referee's phase and new decisions, and (when a team has reported a new
+// frame) its tactics.
+void ScenarioRun::observe_quality() {
+  const sim::Referee& referee = world_.referee();
+  world_.fill_truth(tick_truth_);
+  for (auto& t : teams_) {
+    const stp::TeamReport& report = t->team().report();
+    std::int64_t& seen = report_frames_[sim::wire::index(t->colour())];
+    if (report.frames == seen) continue;
+    seen = report.frames;
+    quality_.set_tactics(t->colour(), robot_tactics(report));
+  }
+  QualityContext context;
+  context.phase = referee.phase();
+  context.last_command = referee.last_command();
+  context.events = std::span(referee.events()).subspan(quality_events_);
+  quality_events_ = referee.events().size();
+  for (TeamColour team : sim::wire::kBothTeams) {
+    context.defended_goal_sign[sim::wire::index(team)] = referee.defended_goal_sign(team);
+    context.placed[sim::wire::index(team)] = referee.team_placed(tick_truth_, team);
+  }
+  quality_.observe(tick_truth_, context);
 }
 
 bool ScenarioRun::at_end() const {
@@ -193,6 +219,7 @@ MatchSummary ScenarioRun::finish() {
     summary.radio[sim::wire::index(team)] = world_.radio(team).stats();
   }
   summary.log_digest = log_.digest();
+  summary.quality = quality_.result();
   summary.teams = setups_of(scenario_.teams);
   RunProfile profile = profile_;
   for (const auto& t : teams_) {

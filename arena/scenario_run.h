@@ -21,8 +21,10 @@
 //      those robots with their commands, as it would with its own);
 //   5. at a camera tick: the frame line, with each perceiving team's belief at now, is written
 //      and the beliefs are scored against the truth (perception_report.h).
-// and step() runs one physics tick and hands the RefBox characters it delivered to every
-// perceiving team, in order. A frame captured at tick c with a latency of L ticks is therefore
+// and step() runs one physics tick, hands the RefBox characters it delivered to every
+// perceiving team, in order, and shows the tick's truth to the game-quality tracker
+// (game_quality.h; nothing flows back from it into the world or the teams, so the log is the
+// same without it). A frame captured at tick c with a latency of L ticks is therefore
 // used at tick c + L, before that tick's frame line; with no latency, in its own tick.
 #pragma once
 
@@ -33,6 +35,7 @@
 #include <optional>
 #include <vector>
 
+#include "arena/game_quality.h"
 #include "arena/log.h"
 #include "arena/perceiving_team.h"
 #include "arena/profile.h"
@@ -103,6 +106,7 @@ class ScenarioRun {
 
  private:
   void apply(const ScenarioEvent& event);
+  void observe_quality();
 
   Stopwatch total_;  // first: the whole run, setup included
   const Scenario& scenario_;
@@ -115,7 +119,11 @@ class ScenarioRun {
   MatchLog log_;
   std::vector<std::unique_ptr<PerceivingTeam>> teams_;  // yellow first
   RunProfile profile_;
-  std::optional<sim::wire::Time> end_heard_;  // when the teams were told the match ended
+  GameQualityTracker quality_;
+  sim::WorldTruth tick_truth_;                         // reused every tick
+  std::size_t quality_events_ = 0;                     // referee events the tracker has seen
+  std::array<std::int64_t, 2> report_frames_{-1, -1};  // a team's last report the tracker read
+  std::optional<sim::wire::Time> end_heard_;           // when the teams were told the match ended
 };
 
 }  // namespace arena
