@@ -1,6 +1,7 @@
 // The HTML report of a match (match_html_report.h).
 #include "arena/match_html_report.h"
 
+#include "arena/game_quality_html.h"
 #include "arena/html_document.h"
 #include "arena/html_report_tables.h"
 #include "arena/tournament_html_report.h"
@@ -123,6 +124,9 @@ std::string match_html(const MatchSetup& setup, const MatchSummary& s, const std
   sections.add("plays", "Plays (Tables 9 and 10)", plays_section(setup, s));
   sections.add("skills", "Skill transitions (Table 11)", skills_section(setup, s));
   sections.add("perception", "Perception errors", perception_section(setup, s));
+  sections.add("quality", "Game quality",
+               match_quality_html(s.quality, team_title(setup, sim::wire::TeamColour::kYellow),
+                                  team_title(setup, sim::wire::TeamColour::kBlue)));
   HtmlPage page;
   page.title = "Match: " + team_title(setup, sim::wire::TeamColour::kYellow) + " vs " +
                team_title(setup, sim::wire::TeamColour::kBlue) + ", seed " + std::to_string(s.seed);

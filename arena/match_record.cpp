@@ -123,6 +123,7 @@ Json match_entry(const TournamentSpec& spec, const MatchJob& job, const MatchSum
   for (const PerceptionReport& r : s.perception)
     perception[std::string(sim::wire::to_string(r.team))] = perception_json(r);
   j["perception"] = std::move(perception);
+  j["quality"] = to_json(s.quality);
   j["log_digest"] = s.log_digest;
   j["wall"] = {{"wall_time_s", round_for_log(s.wall_time_s)},
                {"speed_factor", round_for_log(s.speed_factor())}};

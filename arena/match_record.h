@@ -1,8 +1,9 @@
 // One finished tournament match as its journal line (issue 6, section 1): who played with which
 // colour and seed, the score and outcome, each team's plays (results, selections, final weights;
 // with spec.journal_records every play record with the weights after it), its skill transitions
-// (Table 11 summed over its robots, "transitions": [[skill, cause, transition, count], ...]) and
-// perception error, the log digest, and, under
+// (Table 11 summed over its robots, "transitions": [[skill, cause, transition, count], ...]),
+// perception error and game-quality figures ("quality", as in summary.json: game_quality.h), the
+// log digest, and, under
 // their own key "wall", the wall-clock figures (the only values that differ between identical
 // runs, so that journals compare byte for byte without them).
 #pragma once

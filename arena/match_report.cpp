@@ -65,6 +65,29 @@ const MatchTeam& team_of(const MatchSetup& setup, sim::wire::TeamColour c) {
   return c == sim::wire::TeamColour::kYellow ? setup.yellow : setup.blue;
 }
 
+std::string of_text(int part, int whole) {
+  return std::to_string(part) + "/" + std::to_string(whole);
+}
+
+// "yellow possession 54.1 %, shots 12 (7 on target), saves 3, goals 2+1+0+0 (open play, restart,
+// deflection, opponent's own), passes 5/9 completed (4 to the receiver), restarts placed 6/10,
+// free kicks taken 5/6, defense-area fouls 1"
+std::string quality_line(const GameQuality& q, sim::wire::TeamColour c) {
+  const TeamQuality& t = q.of(c);
+  return std::string(sim::wire::to_string(c)) + " possession " +
+         fixed(q.in_play_s > 0 ? 100 * t.possession_s / q.in_play_s : 0.0, 1) + " %, shots " +
+         std::to_string(t.shots) + " (" + std::to_string(t.shots_on_target) +
+         " on target), saves " + std::to_string(t.saves) + ", goals " +
+         std::to_string(t.goals.open_play) + "+" + std::to_string(t.goals.restart) + "+" +
+         std::to_string(t.goals.deflection) + "+" + std::to_string(t.goals.own_goal) +
+         " (open play+restart+deflection+own goal), passes " +
+         of_text(t.passes.completed, t.passes.tried) + " completed (" +
+         std::to_string(t.passes.to_receiver) + " to the receiver), restarts placed " +
+         of_text(t.restarts.placed, t.restarts.prepared) + ", free kicks taken " +
+         of_text(t.restarts.free_kicks_taken, t.restarts.free_kicks) + ", defense-area fouls " +
+         std::to_string(t.defense_area_fouls) + "\n";
+}
+
 }  // namespace
 
 std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
@@ -82,6 +105,13 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
         "plays     " + colour + " " + team_of(setup, p.team).name + ": " + results_line(p) + "\n";
     out += "          most selected: " + most_selected(p, 4) + "\n";
   }
+  const GameQuality& q = s.quality;
+  out += "quality   " + quality_line(q, sim::wire::TeamColour::kYellow);
+  out += "          " + quality_line(q, sim::wire::TeamColour::kBlue);
+  out += "          stuck-ball free kicks " + std::to_string(q.stuck_at_wall) + " at a wall, " +
+         std::to_string(q.stuck_between_robots) + " between robots; kickoffs and penalties " +
+         of_text(q.ready_placed, q.ready_restarts) + " with every robot placed; in play " +
+         fixed(q.in_play_s, 0) + " s of " + fixed(q.game_time_s, 0) + " s\n";
   for (const PerceptionReport& r : s.perception) {
     out += "seeing    " + std::string(sim::wire::to_string(r.team)) + " ball " +
            fixed(r.ball_seen_m.rms() * 1000, 1) + " mm RMS (median " +

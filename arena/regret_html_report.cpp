@@ -128,6 +128,7 @@ std::string regret_html(const TournamentHtmlInput& in, const std::vector<Opponen
     s.add("opponent-" + std::to_string(i + 1), "Against " + r.opponent, content);
   }
   s.add("ranking", "Ranking of the plays", ranking_section(report));
+  add_quality_section(in, s);
   add_match_rows_section(in, s);
   return batch_page(in, s);
 }

@@ -4,7 +4,8 @@
 // the best fixed play, and per rule a line plot of each offensive play's weight against the
 // number of offensive selections (mean over the runs), its Tables 9 and 10 at half time and at
 // the end, and its ranking of the plays; then whether the ranking differs between the opponents
-// (the paper's point: different opponents need different plays), and the per-match rows with
+// (the paper's point: different opponents need different plays), each team's game-quality
+// figures with their intervals (game_quality_html.h), and the per-match rows with
 // their replay commands (tournament_html_report.h).
 #pragma once
 

@@ -8,6 +8,7 @@
 
 #include "arena/ab.h"
 #include "arena/ab_html_report.h"
+#include "arena/game_quality_totals.h"
 #include "arena/journal.h"
 #include "arena/junit.h"
 #include "arena/log.h"
@@ -195,6 +196,19 @@ bool write_report(const std::filesystem::path& dir, const std::string& html, std
   return true;
 }
 
+// DIR/quality.json and DIR/quality.txt: each team's game-quality figures against each opponent
+// and over all its matches (game_quality_totals.h), e.g. for scripts/game-quality.
+bool write_quality(const std::filesystem::path& dir, const std::vector<Json>& entries,
+                   const Standings& standings, std::ostream& out) {
+  const std::vector<QualityTotals> totals =
+      quality_totals(entries, report_teams(standings, entries), true);
+  if (!write_file(dir / "quality.json", to_json(totals).dump(2) + "\n") ||
+      !write_file(dir / "quality.txt", quality_totals_text(totals)))
+    return false;
+  out << "quality   " << (dir / "quality.txt").string() << " (and quality.json)\n";
+  return true;
+}
+
 }  // namespace
 
 int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream& err) {
@@ -246,6 +260,8 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
                               (f.spec.empty() ? "" : " " + shell_word(f.spec)) +
                               flag("--out", o.out_dir.string()) + flag("--shard", f.shard) +
                               (f.logs != "none" ? flag("--logs", f.logs) : "");
+  if (!write_quality(o.out_dir, journal_entries(o.out_dir), r.value().standings, out))
+    return fail(err, (o.out_dir / "quality.txt").string() + ": cannot write");
   const TournamentHtmlInput in = html_input("Tournament " + name, command, &l.spec, l.spec.digest,
                                             r.value().standings, o.out_dir);
   if (!write_report(o.out_dir, tournament_html(in), out))
@@ -469,6 +485,8 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   out << format_table(standings);
   out << "\nmerged    " << dirs.size() << " journals, " << entries.size() << " matches\n";
   out << "out       " << out_dir << " (results.jsonl, standings.json, match.json, spec.json)\n";
+  if (!write_quality(out_dir, entries, standings, out))
+    return fail(err, out_dir + "/quality.txt: cannot write");
   // The replay commands need the spec; a spec whose team files changed since cannot be loaded,
   // and the page then goes without them.
   const Result<TournamentSpec> spec =

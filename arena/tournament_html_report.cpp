@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "arena/game_quality_html.h"
 #include "arena/html_document.h"
 #include "arena/html_report_tables.h"
 #include "arena/team_totals_report.h"
@@ -148,7 +149,14 @@ void add_tournament_sections(const TournamentHtmlInput& in, HtmlSections& s) {
   s.add("plays", "Plays (Tables 9 and 10)", plays_section(totals));
   s.add("skills", "Skill transitions (Table 11)", transitions_section(totals));
   s.add("perception", "Perception errors", perception_section(totals));
+  add_quality_section(in, s);
   add_match_rows_section(in, s);
+}
+
+void add_quality_section(const TournamentHtmlInput& in, HtmlSections& s) {
+  s.add("quality", "Game quality",
+        quality_totals_html(
+            quality_totals(in.entries, report_teams(in.standings, in.entries), true)));
 }
 
 void add_match_rows_section(const TournamentHtmlInput& in, HtmlSections& s) {

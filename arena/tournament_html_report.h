@@ -4,7 +4,8 @@
 //   - the standings table with its intervals and the pairings table (standings.h);
 //   - per team: play usage in the form of Tables 9 and 10 (selections summed over its matches,
 //     final weight averaged) and its play results; Table 11 summed over its matches; its
-//     perception errors averaged over its matches (team_totals_report.h);
+//     perception errors averaged over its matches (team_totals_report.h); its game-quality
+//     figures against each opponent and over all, with 95 % intervals (game_quality_totals.h);
 //   - one row per match: index, yellow, blue, seed, score, log digest prefix, wall time (the
 //     journal's "wall", the only value that differs between identical runs) and the command that
 //     replays it (tournament.h, replay_command), or the error of a match that failed.
@@ -38,8 +39,10 @@ struct HtmlSections {
 // The teams of the journal: the standings' order, then teams only in mirror matches.
 std::vector<std::string> report_teams(const Standings& standings, const std::vector<Json>& entries);
 
-// Standings, pairings, plays, Table 11, perception and matches, in that order.
+// Standings, pairings, plays, Table 11, perception, game quality and matches, in that order.
 void add_tournament_sections(const TournamentHtmlInput& input, HtmlSections& sections);
+// Each team's game-quality figures against each opponent and over all (game_quality_html.h).
+void add_quality_section(const TournamentHtmlInput& input, HtmlSections& sections);
 // Only the per-match rows (the regret page's last section).
 void add_match_rows_section(const TournamentHtmlInput& input, HtmlSections& sections);
 
