@@ -16,6 +16,37 @@ std::string share_text(int part, int whole) {
          (whole > 0 ? " (" + percent_text(static_cast<double>(part) / whole, 0) + ")" : "");
 }
 
+// A table per team: its blocks are consecutive (quality_totals' order).
+std::string team_tables(const std::vector<QualityTotals>& totals) {
+  std::string out;
+  for (std::size_t begin = 0; begin < totals.size();) {
+    std::size_t end = begin;
+    while (end < totals.size() && totals[end].team == totals[begin].team) ++end;
+    HtmlTable t;
+    t.caption = "Game quality of " + totals[begin].team;
+    t.header = {"figure"};
+    t.header_kinds = {CellKind::kText};
+    for (std::size_t i = begin; i < end; ++i) {
+      t.header.push_back((totals[i].opponent.empty() ? "all" : "vs " + totals[i].opponent) + " (" +
+                         std::to_string(totals[i].matches) + ")");
+      t.header_kinds.push_back(CellKind::kNumber);
+    }
+    for (std::size_t f = 0; f < totals[begin].figures.size(); ++f) {
+      const QualityFigure& first = totals[begin].figures[f];
+      std::vector<HtmlCell> cells = {first.target ? heading_cell("* " + first.figure)
+                                                  : text_cell(first.figure)};
+      for (std::size_t i = begin; i < end; ++i) {
+        const QualityFigure& x = totals[i].figures[f];
+        cells.push_back(number_cell(quality_value_text(x) + " n=" + std::to_string(x.n)));
+      }
+      t.rows.push_back(std::move(cells));
+    }
+    out += html_table(t);
+    begin = end;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string match_quality_html(const GameQuality& q, const std::string& yellow,
@@ -73,33 +104,11 @@ std::string quality_totals_html(const std::vector<QualityTotals>& totals) {
       "are means per 20 min of game time with the bootstrap 95 % interval over the matches; "
       "rates are pooled proportions with Wilson's 95 % interval over the trials; n is matches or "
       "trials. * marks the targets of issue 12.");
-  if (totals.empty()) return out + html_paragraph("No matches with game-quality figures.");
-  for (std::size_t begin = 0; begin < totals.size();) {
-    std::size_t end = begin;
-    while (end < totals.size() && totals[end].team == totals[begin].team) ++end;
-    HtmlTable t;
-    t.caption = "Game quality of " + totals[begin].team;
-    t.header = {"figure"};
-    t.header_kinds = {CellKind::kText};
-    for (std::size_t i = begin; i < end; ++i) {
-      t.header.push_back((totals[i].opponent.empty() ? "all" : "vs " + totals[i].opponent) + " (" +
-                         std::to_string(totals[i].matches) + ")");
-      t.header_kinds.push_back(CellKind::kNumber);
-    }
-    for (std::size_t f = 0; f < totals[begin].figures.size(); ++f) {
-      const QualityFigure& first = totals[begin].figures[f];
-      std::vector<HtmlCell> cells = {first.target ? heading_cell("* " + first.figure)
-                                                  : text_cell(first.figure)};
-      for (std::size_t i = begin; i < end; ++i) {
-        const QualityFigure& x = totals[i].figures[f];
-        cells.push_back(number_cell(quality_value_text(x) + " n=" + std::to_string(x.n)));
-      }
-      t.rows.push_back(std::move(cells));
-    }
-    out += html_table(t);
-    begin = end;
-  }
-  return out;
+  std::vector<QualityTotals> shown;  // journals written before the figures have none
+  for (const QualityTotals& t : totals)
+    if (t.matches > 0) shown.push_back(t);
+  if (shown.empty()) return out + html_paragraph("No matches with game-quality figures.");
+  return out + team_tables(shown);
 }
 
 }  // namespace arena

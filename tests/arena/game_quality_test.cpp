@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arena/game_quality_html.h"
 #include "arena/game_quality_totals.h"
 #include "arena/match.h"
 #include "arena/scenario_run.h"
@@ -331,6 +332,8 @@ TEST(GameQualityMatchTest, ASummaryCarriesConsistentFiguresAndIsDeterministic) {
     EXPECT_LE(t.restarts.placed, t.restarts.prepared);
     EXPECT_LE(t.restarts.free_kicks_taken, t.restarts.free_kicks);
     EXPECT_LE(t.saves, q.of(c == kY ? kB : kY).shots_on_target);
+    // Every goal but an own goal or a deflection was a kick on target.
+    EXPECT_GE(t.shots_on_target, t.goals.open_play + t.goals.restart);
   }
   EXPECT_NEAR(shares, q.in_play_s, 1e-9);
   EXPECT_GT(q.of(kY).kicks + q.of(kB).kicks, 0);
@@ -379,6 +382,14 @@ TEST(QualityTotalsTest, MeansPer20MinutesAndPooledProportionsWithIntervals) {
   EXPECT_LT(passes.ci->low, 0.5);
   EXPECT_GT(passes.ci->high, 0.5);
   EXPECT_NE(quality_totals_text(t).find("pass completion"), std::string::npos);
+  // The pages' table: a column per opponent and one over all, the targets marked.
+  const std::string html = quality_totals_html(t);
+  EXPECT_NE(html.find("<caption>Game quality of a</caption>"), std::string::npos) << html;
+  EXPECT_NE(html.find("vs b (2)"), std::string::npos);
+  EXPECT_NE(html.find("* pass completion"), std::string::npos);
+  EXPECT_NE(html.find("50.0% ["), std::string::npos);
+  EXPECT_EQ(html.find("nan"), std::string::npos);
+  EXPECT_NE(quality_totals_html({}).find("No matches"), std::string::npos);
 }
 
 }  // namespace
