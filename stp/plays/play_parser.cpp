@@ -5,6 +5,7 @@
 #include "stp/plays/play_parser.h"
 
 #include "stp/tactics/spelling.h"
+#include "stp/tactics/tactic_references.h"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 namespace stp::plays {
 
@@ -88,6 +90,7 @@ class Parser {
   bool argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens, std::size_t& i,
                 int line, int end_column, Literal& out);
   void close_role_if_open(int line, const char* before);
+  void check_references();
 
   std::string file_;
   Play play_;
@@ -96,6 +99,16 @@ class Parser {
   std::optional<std::size_t> open_role_;  // index into play_.roles
   int open_role_line_ = 0;
   bool role_had_error_ = false;  // a bad tactic line: "has no tactic" would only repeat it
+  // Every teammate or opponent role a tactic names, where it is written, checked against the
+  // ROLE and OROLE lines once the whole file is read (a role may be defined after its use).
+  struct Reference {
+    bool opponent = false;  // OpponentRoleRef (an OROLE), else RoleRef (a ROLE)
+    int number = 0;
+    int line = 0;
+    int column = 0;
+    std::string tactic;
+  };
+  std::vector<Reference> references_;
   std::vector<ParseError> errors_;
 };
 
@@ -160,7 +173,38 @@ void Parser::tactic(std::string_view text, std::size_t start, int line) {
     role_had_error_ = true;
     return;
   }
+  const std::vector<int> columns = tactics::role_reference_columns(body);
+  std::size_t k = 0;
+  for (const tactics::TacticParam& param : p.spec->params) {
+    const auto* role = std::get_if<tactics::RoleRef>(&param);
+    const auto* orole = std::get_if<tactics::OpponentRoleRef>(&param);
+    if (role == nullptr && orole == nullptr) continue;
+    const int column = k < columns.size() ? columns[k] : 1;
+    ++k;
+    references_.push_back({orole != nullptr, role != nullptr ? role->role : orole->orole, line,
+                           static_cast<int>(start) + column, p.spec->name});
+  }
   play_.roles[*open_role_].tactics.push_back(*p.spec);
+}
+
+void Parser::check_references() {
+  for (const Reference& r : references_) {
+    if (r.opponent) {
+      const bool defined = std::any_of(play_.oroles.begin(), play_.oroles.end(),
+                                       [&](const OpponentRole& o) { return o.index == r.number; });
+      if (!defined)
+        error(r.line, r.column,
+              "'" + r.tactic + "' names opponent role " + std::to_string(r.number) +
+                  ", but no OROLE " + std::to_string(r.number) + " defines it");
+    } else {
+      const bool defined = std::any_of(play_.roles.begin(), play_.roles.end(),
+                                       [&](const Role& o) { return o.number == r.number; });
+      if (!defined)
+        error(r.line, r.column,
+              "'" + r.tactic + "' names role " + std::to_string(r.number) + ", but no ROLE " +
+                  std::to_string(r.number) + " defines it");
+    }
+  }
 }
 
 bool Parser::argument(const world::PredicateSpec& spec, const std::vector<Token>& tokens,
@@ -387,6 +431,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
 
 PlayParse Parser::finish(int last_line) {
   close_role_if_open(last_line, "the end of the file");
+  check_references();
   if (play_.name.empty() && errors_.empty())
     error(0, 0, "no PLAY line (a play file starts with PLAY <name>)");
   if (!play_.name.empty()) {

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "stp/tactics/spelling.h"
+#include "stp/tactics/tactic_references.h"
 #include "stp/tactics/tactic_spec.h"
 
 namespace stp::tactics {
@@ -247,15 +248,18 @@ std::optional<TacticParseError> read_region(Reader& r, Region& out) {
   return r.expect("}", "to close the region");
 }
 
-std::optional<TacticParseError> read_role(Reader& r, int& out, const char* what) {
+std::optional<TacticParseError> read_role(Reader& r, int& out, const char* what,
+                                          std::vector<int>& columns) {
   const int col = r.column();
+  columns.push_back(col);
   if (auto e = r.integer(out, what)) return e;
   if (out < 0)
     return TacticParseError{col, std::string("expected ") + what + ", found a negative number"};
   return std::nullopt;
 }
 
-std::optional<TacticParseError> read_shoot_mode(Reader& r, std::vector<TacticParam>& params) {
+std::optional<TacticParseError> read_shoot_mode(Reader& r, std::vector<TacticParam>& params,
+                                                std::vector<int>& columns) {
   if (r.done())
     return r.error(std::string("expected ") + describe(Kind::kShootMode) +
                    ", found the end of the line");
@@ -268,7 +272,7 @@ std::optional<TacticParseError> read_shoot_mode(Reader& r, std::vector<TacticPar
   } else if (w == "d" || w == "deflect") {
     params.push_back(Keyword{"deflect"});
     int role = 0;
-    if (auto e = read_role(r, role, "the role to deflect to")) return e;
+    if (auto e = read_role(r, role, "the role to deflect to", columns)) return e;
     params.push_back(RoleRef{role});
   } else {
     return TacticParseError{t.column, std::string("expected ") + describe(Kind::kShootMode) +
@@ -295,7 +299,8 @@ std::optional<TacticParseError> read_mark_mode(Reader& r, std::vector<TacticPara
       t.column, std::string("expected ") + describe(Kind::kMarkMode) + ", found '" + t.text + "'"};
 }
 
-std::optional<TacticParseError> read_param(Reader& r, Kind kind, std::vector<TacticParam>& params) {
+std::optional<TacticParseError> read_param(Reader& r, Kind kind, std::vector<TacticParam>& params,
+                                           std::vector<int>& columns) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   double v = 0.0;
   switch (kind) {
@@ -332,18 +337,18 @@ std::optional<TacticParseError> read_param(Reader& r, Kind kind, std::vector<Tac
     }
     case Kind::kRole: {
       int role = 0;
-      if (auto e = read_role(r, role, describe(kind))) return e;
+      if (auto e = read_role(r, role, describe(kind), columns)) return e;
       params.push_back(RoleRef{role});
       return std::nullopt;
     }
     case Kind::kOpponentRole: {
       int role = 0;
-      if (auto e = read_role(r, role, describe(kind))) return e;
+      if (auto e = read_role(r, role, describe(kind), columns)) return e;
       params.push_back(OpponentRoleRef{role});
       return std::nullopt;
     }
     case Kind::kShootMode:
-      return read_shoot_mode(r, params);
+      return read_shoot_mode(r, params, columns);
     case Kind::kMarkMode:
       return read_mark_mode(r, params);
   }
@@ -393,7 +398,10 @@ std::string format_param(const TacticParam& p, Kind kind) {
 
 }  // namespace
 
-TacticParse parse_tactic_line(std::string_view line) {
+namespace {
+
+// parse_tactic_line, collecting the column of every role reference into `columns`.
+TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
   std::vector<Token> tokens = tokenise(line);
   const int end_column = static_cast<int>(line.size()) + 1;
   if (tokens.empty())
@@ -415,13 +423,26 @@ TacticParse parse_tactic_line(std::string_view line) {
       return {std::nullopt, r.error("'" + spec.name + "' expects " + std::to_string(sig->required) +
                                     " parameter(s); missing " + describe(sig->kinds[i]))};
     }
-    if (auto e = read_param(r, sig->kinds[i], spec.params)) return {std::nullopt, e};
+    if (auto e = read_param(r, sig->kinds[i], spec.params, columns)) return {std::nullopt, e};
   }
   if (!r.done()) {
     return {std::nullopt, r.error("unexpected '" + r.peek()->text + "' after the parameters of '" +
                                   spec.name + "'")};
   }
   return {std::move(spec), std::nullopt};
+}
+
+}  // namespace
+
+TacticParse parse_tactic_line(std::string_view line) {
+  std::vector<int> columns;
+  return parse_line(line, columns);
+}
+
+std::vector<int> role_reference_columns(std::string_view line) {
+  std::vector<int> columns;
+  if (!parse_line(line, columns).spec) return {};
+  return columns;
 }
 
 std::string to_string(const TacticSpec& spec) {

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "run_arena.h"
 #include "stp/plays/play_parser.h"
 #include "temp_dir.h"
 
@@ -40,6 +41,19 @@ TEST(PlaybookCliTest, CheckFailsWithTheErrorsOfEveryBadFile) {
   EXPECT_EQ(r.err, "arena: error: " + bad.string() +
                        ":4:3: unknown tactic 'shot' (did you mean 'shoot'?)\n");
   EXPECT_FALSE(check_playbook_files({dir.path() / "missing.play"}).ok);
+}
+
+TEST(PlaybookCliTest, CheckRejectsARoleNoRoleDefinesAtItsLineAndColumnWithExitTwo) {
+  const testing::TempDir dir;
+  const fs::path bad = dir.path() / "dangling.play";
+  std::ofstream(bad) << "PLAY x\nAPPLICABLE offense\nROLE 1\n  pass 7\n  none\n";
+  const std::string message = bad.string() + ":4:8: 'pass' names role 7, but no ROLE 7 defines it";
+  const PlaybookCommandResult r = check_playbook_files({bad});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.err, "arena: error: " + message + "\n");
+  const testing::Outcome o = testing::run_arena("playbook check " + testing::quoted(bad));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find(message), std::string::npos) << o.output;
 }
 
 TEST(PlaybookCliTest, ShowPrintsCanonicalTextThatParsesBack) {

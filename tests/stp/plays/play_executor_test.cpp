@@ -563,9 +563,12 @@ TEST(PlayExecutorTest, WithoutOroleLinesOpponentRoleNIsTheNthClosestToTheBall) {
   // Ball at the centre: 10 at (0.3, 0) is 0.3 m away, 11 at (-0.5, 0.5) 0.707 m, 12 at
   // (1.0, -0.5) 1.118 m. `mark 1 ball` follows 11: 0.225 m from it toward the ball,
   // (-0.5, 0.5) + (0.5, -0.5) / 0.7071 * 0.225 = (-0.3409, 0.3409).
-  const Play play = parse(
-      "PLAY Second\nAPPLICABLE defense\n"
+  // The play checker wants an OROLE for every opponent role a tactic names; a play built in
+  // code may still leave them out, and the executor then binds them by distance to the ball.
+  Play play = parse(
+      "PLAY Second\nAPPLICABLE defense\nOROLE 1 closest_to_ball\n"
       "ROLE 1\n mark 1 ball\n none\n");
+  play.oroles.clear();
   Frames f;
   f.ball({0.0, 0.0}).opponent(12, {1.0, -0.5}).opponent(10, {0.3, 0.0});
   f.opponent(11, {-0.5, 0.5}).own(1, {-0.5, -0.5});

@@ -103,15 +103,17 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
             "t.play:2:12: unknown predicate 'ofense' (did you mean 'offense'?)");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot A\n"),
             "t.play:4:1: ROLE 1 (line 3) is not ended by 'none' before the end of the file");
-  EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot A\nROLE 2\n  goalie\n  none\n"),
-            "t.play:5:1: ROLE 1 (line 3) is not ended by 'none' before ROLE");
+  EXPECT_EQ(
+      first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot A\nROLE 2\n  goalie\n  none\n"),
+      "t.play:5:1: ROLE 1 (line 3) is not ended by 'none' before ROLE");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\n"), "t.play: play 'p' has no ROLE");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nDONE won offense\n" + ok_roles),
             "t.play:3:6: unknown result 'won' (expected succeeded, completed, aborted or failed)");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot_ball A\n  none\n"),
             "t.play:4:3: unknown tactic 'shoot_ball' (did you mean 'shoot'?)");
-  EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  defend_point {-1400 250} 0\n  none\n"),
-            "t.play:4:29: 'defend_point' expects 3 parameter(s); missing a distance in millimetres");
+  EXPECT_EQ(
+      first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  defend_point {-1400 250} 0\n  none\n"),
+      "t.play:4:29: 'defend_point' expects 3 parameter(s); missing a distance in millimetres");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE ball_x_gt\n" + ok_roles),
             "t.play:2:21: predicate 'ball_x_gt' expects a distance in millimetres, found the end "
             "of the line");
@@ -136,6 +138,23 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
   EXPECT_EQ(first_error(""), "t.play: no PLAY line (a play file starts with PLAY <name>)");
 }
 
+TEST(PlayParserTest, RoleReferencesNeedARoleOrOroleThatDefinesThem) {
+  const std::string head = "PLAY p\nAPPLICABLE offense\nOROLE 0 closest_to_ball\n";
+  // `pass 7` with roles 1 and 2 only: the error points at the 7.
+  EXPECT_EQ(first_error(head + "ROLE 1\n  pass 7\n  none\nROLE 2\n  receive_pass\n  none\n"),
+            "t.play:5:8: 'pass' names role 7, but no ROLE 7 defines it");
+  // `mark 3 ball` with only OROLE 0.
+  EXPECT_EQ(first_error(head + "ROLE 1\n  shoot A\n  mark 3 ball\n  none\n"),
+            "t.play:6:8: 'mark' names opponent role 3, but no OROLE 3 defines it");
+  // The deflection's role, after its keyword.
+  EXPECT_EQ(first_error(head + "ROLE 1\n    shoot Deflect 5\n  none\n"),
+            "t.play:5:19: 'shoot' names role 5, but no ROLE 5 defines it");
+  // A role defined after the line that names it is fine, and so is every shipped form.
+  const PlayParse ok = parse_play(
+      head + "ROLE 1\n  pass 2\n  mark 0 shot\n  none\nROLE 2\n  shoot D 1\n  none\n", "t.play");
+  EXPECT_TRUE(ok.play.has_value()) << (ok.errors.empty() ? "" : ok.errors[0].what());
+}
+
 TEST(PlayParserTest, CommentsAndBlankLinesAreIgnored) {
   const PlayParse p = parse_play(
       "# a comment \xC3\xA9 with any bytes\n\n\tPLAY  Spaced Name  # trailing\nAPPLICABLE "
@@ -152,9 +171,9 @@ TEST(PlayParserTest, ArbitraryBytesNeverCrash) {
     std::string text;
     const int n = static_cast<int>(rng.uniform(0, 300));
     for (int k = 0; k < n; ++k) {
-      text += rng.uniform() < 0.8
-                  ? alphabet[static_cast<std::size_t>(rng.uniform(0, static_cast<double>(alphabet.size())))]
-                  : static_cast<char>(rng.uniform(0, 256));
+      text += rng.uniform() < 0.8 ? alphabet[static_cast<std::size_t>(
+                                        rng.uniform(0, static_cast<double>(alphabet.size())))]
+                                  : static_cast<char>(rng.uniform(0, 256));
     }
     const PlayParse p = parse_play(text, "fuzz");
     EXPECT_NE(p.play.has_value(), !p.errors.empty());
