@@ -15,6 +15,12 @@ Vec2 DribbleToPosition::target(const world::Belief& belief) const {
 }
 
 TacticOutput DribbleToPosition::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput DribbleToPosition::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
   const Vec2 to = target(b);
   const CarryRequest carry{.machine = skills::Machine::kDribbleToPoint,

@@ -4,12 +4,14 @@
 // walls, out of the defense areas). Succeeded when the robot has the ball (ball_handling.h), the
 // ball is within arrived_m of the point and the robot's heading within heading_tolerance_rad of
 // theta. Waits off the ball during stoppages.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <string_view>
 
 #include "stp/eval/dribble_target.h"
 #include "stp/tactics/ball_handling.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
 #include "stp/tactics/tactic_params.h"
 
@@ -32,11 +34,14 @@ class DribbleToPosition : public Tactic {
   double estimated_time_s(const TacticContext& ctx) const override;
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   Vec2 target(const world::Belief& belief) const;
 
   Coordinate c_;
   double theta_rad_;
   DribbleToPositionConfig config_;
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

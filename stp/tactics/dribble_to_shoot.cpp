@@ -11,6 +11,12 @@ DribbleToShoot::DribbleToShoot(Region region, DribbleToShootConfig config)
     : region_(region), config_(config) {}
 
 TacticOutput DribbleToShoot::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput DribbleToShoot::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
   TacticOutput out;
   const world::OwnRobot* me = b.robot(ctx.robot_id);

@@ -7,6 +7,7 @@
 // (eval::aim from the point). Succeeded when the robot has the ball (ball_handling.h) and the
 // ball is in the region or at the point (a point made legal may lie just outside the region),
 // which steps the play to its shot. Waits off the ball during stoppages.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <optional>
@@ -15,6 +16,7 @@
 #include "stp/eval/aim.h"
 #include "stp/eval/dribble_target.h"
 #include "stp/tactics/ball_handling.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
 #include "stp/tactics/tactic_params.h"
 
@@ -37,9 +39,12 @@ class DribbleToShoot : public Tactic {
   double estimated_time_s(const TacticContext& ctx) const override;
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   Region region_;
   DribbleToShootConfig config_;
   std::optional<Vec2> last_target_;
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

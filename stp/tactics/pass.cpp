@@ -21,6 +21,21 @@ double ball_speed_after(double kick_mps, double distance_m, const BallModel& mod
   return v2 > 0.0 ? std::sqrt(v2) : 0.0;
 }
 
+double ball_travel_m(double speed_mps, double t_s, double max_kick_mps, const BallModel& model) {
+  double v = std::max(0.0, speed_mps);
+  double t = std::max(0.0, t_s);
+  double d = 0.0;
+  const double v_roll = model.roll_ratio * max_kick_mps;
+  if (v > v_roll) {
+    const double slide_t = std::min(t, (v - v_roll) / model.slide_decel_mps2);
+    d += v * slide_t - 0.5 * model.slide_decel_mps2 * slide_t * slide_t;
+    v -= model.slide_decel_mps2 * slide_t;
+    t -= slide_t;
+  }
+  const double roll_t = std::min(t, v / model.roll_decel_mps2);
+  return d + v * roll_t - 0.5 * model.roll_decel_mps2 * roll_t * roll_t;
+}
+
 double kick_speed_for_arrival(double distance_m, double arrival_mps, double max_kick_mps,
                               const BallModel& model) {
   const double d = std::max(0.0, distance_m);
@@ -40,6 +55,12 @@ Pass::Pass(RoleRef receiver, PassConfig config)
     : receiver_(receiver), config_(config), watch_(config.kick_watch) {}
 
 TacticOutput Pass::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput Pass::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
   TacticOutput out;
   const world::OwnRobot* me = b.robot(ctx.robot_id);
@@ -76,13 +97,24 @@ TacticOutput Pass::run(const TacticContext& ctx) {
   skills::SkillParams& p = out.request.params;
   p.tactic = skills::TacticKind::kPass;
   if (!aim) {
-    // Keep the ball where it is, turned toward the receiver, until a lane opens.
+    lane_open_since_.reset();
+    committed_ = false;
+  } else if (!committed_) {
+    if (!lane_open_since_) lane_open_since_ = b.time;
+    const bool settled = receiver->vel_mps.norm() <= config_.ready_speed_mps;
+    if (settled || b.seconds_since(*lane_open_since_) + 1e-9 >= config_.max_wait_s) {
+      committed_ = true;
+    }
+  }
+  if (!aim || !committed_) {
+    // Keep the ball where it is, turned toward the receiver, until a lane opens and the
+    // receiver is ready for it.
     last_aim_.reset();
     out.request.machine = skills::Machine::kDribbleToPoint;
     p.target_m = ball;
     p.theta_rad = heading_of(to - ball);
     p.kick = skills::KickMode::kNoKick;
-    out.debug.note = "lane blocked";
+    out.debug.note = aim ? "wait for receiver" : "lane blocked";
   } else {
     last_aim_ = aim->target_m;
     last_tolerance_rad_ = aim_tolerance(aim->width_rad, config_.handling);

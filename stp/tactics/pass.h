@@ -12,6 +12,11 @@
 //    0.35 m/s^2), capped by the kicker's 4 m/s;
 //  - a blocked lane: keep the ball (DribbleToPoint where it lies, facing the receiver) until a
 //    lane opens (the receiver's position_for_pass keeps moving to open one);
+//  - a receiver still on its way (faster than ready_speed_mps): keep the ball the same way
+//    until it settles (a pass at a moving robot goes where it was, and receive_pass holds where
+//    it is when the pass comes), for at most max_wait_s of open lane: then pass anyway, the
+//    receiver meets the ball on its line. Once the kick is decided it is kept while the lane
+//    stays open;
 //  - no receiver bound to the role: wait behind the ball facing it;
 //  - our restart (a free kick; the kicker touches the ball once, with the kick, so it never
 //    dribbles): the pass when its lane is open and the kicker can kick along it
@@ -24,6 +29,7 @@
 //    holds still for the pass);
 //  - succeeded once the ball leaves the robot toward the receiver (ball_handling.h's KickWatch),
 //    for a restart kick that is no pass in any direction.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <optional>
@@ -31,6 +37,7 @@
 
 #include "stp/eval/aim.h"
 #include "stp/tactics/ball_handling.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
 #include "stp/tactics/tactic_params.h"
 
@@ -48,6 +55,13 @@ struct BallModel {
 // before.
 double ball_speed_after(double kick_mps, double distance_m, const BallModel& model = {});
 
+// How far a ball moving at `speed_mps` now travels in `t_s` (then it lies still). A ball of
+// unknown history is taken to slide only while it is faster than the roll speed of the
+// fastest kick (roll_ratio * max_kick_mps: nothing slower can still be sliding after a full
+// kick) and to roll below it: a slowly sliding ball is then predicted a little too far.
+double ball_travel_m(double speed_mps, double t_s, double max_kick_mps,
+                     const BallModel& model = {});
+
 // The kick speed that makes the ball arrive at `arrival_mps` after `distance_m`, capped at
 // `max_kick_mps`. The inverse of ball_speed_after: with the arrival in the rolling phase
 // v0^2 = (va^2 + 2 a_r d) / (k^2 + (1 - k^2) a_r / a_s) (k the roll ratio), else (still
@@ -57,6 +71,12 @@ double kick_speed_for_arrival(double distance_m, double arrival_mps, double max_
 
 struct PassConfig {
   double arrival_speed_mps = 1.25;
+  // A receiver slower than this stands where the pass is aimed (tracking noise on a robot
+  // standing still is a few cm/s; one still braking is faster).
+  double ready_speed_mps = 0.3;
+  // The longest the passer keeps an open lane waiting for the receiver to settle: a second
+  // lets a defender close the lane.
+  double max_wait_s = 0.6;
   BallModel ball;
   BallHandlingConfig handling;
   eval::AimConfig aim;
@@ -73,6 +93,8 @@ class Pass : public Tactic {
   double estimated_time_s(const TacticContext& ctx) const override;
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   enum class RestartMode { kUndecided, kPass, kKick };
   std::optional<eval::AimResult> pass_aim(const world::Belief& b, const world::OwnRobot& me,
                                           const world::OwnRobot& receiver) const;
@@ -93,9 +115,12 @@ class Pass : public Tactic {
   double restart_speed_mps_ = 0.0;
   double restart_tolerance_rad_ = 0.0;
   const char* restart_note_ = "";
-  std::optional<Vec2> last_aim_;     // for the aim's hysteresis
-  double last_tolerance_rad_ = 0.0;  // of last_aim_, for the kick watch
+  std::optional<sim::wire::Time> lane_open_since_;  // the lane open, the pass not yet decided
+  bool committed_ = false;                          // the kick is decided (the receiver ready)
+  std::optional<Vec2> last_aim_;                    // for the aim's hysteresis
+  double last_tolerance_rad_ = 0.0;                 // of last_aim_, for the kick watch
   KickWatch watch_;
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

@@ -12,6 +12,12 @@ ReceiveDeflection::ReceiveDeflection(ReceiveDeflectionConfig config)
     : config_(config), receive_(config.receive), watch_(config.kick_watch) {}
 
 TacticOutput ReceiveDeflection::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput ReceiveDeflection::decide(const TacticContext& ctx) {
   TacticOutput out = receive_.run(ctx);
   const world::Belief& b = ctx.belief;
   const world::OwnRobot* me = b.robot(ctx.robot_id);

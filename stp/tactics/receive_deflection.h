@@ -8,6 +8,7 @@
 // Succeeded when the ball is at the robot (as receive_pass), or when it leaves the robot fast
 // toward their goal (the deflection itself, which may pass between two frames); failed as
 // receive_pass when the ball has passed it.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "stp/eval/aim.h"
 #include "stp/tactics/ball_handling.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/receive_pass.h"
 #include "stp/tactics/tactic.h"
 
@@ -36,10 +38,13 @@ class ReceiveDeflection : public Tactic {
   double estimated_time_s(const TacticContext& ctx) const override;
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   ReceiveDeflectionConfig config_;
   ReceivePass receive_;
   std::optional<Vec2> last_aim_;
   KickWatch watch_;
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

@@ -30,6 +30,12 @@ std::optional<PathView> path_view(const world::BallView& ball, Vec2 robot) {
 ReceivePass::ReceivePass(ReceiveConfig config) : config_(config) {}
 
 TacticOutput ReceivePass::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput ReceivePass::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
   const PlacementRules& rules = config_.handling.placement;
   TacticOutput out;

@@ -13,12 +13,14 @@
 //    and slow relative to it, or on its dribbler); failed when the ball, after the pass was seen,
 //    is passed_m beyond the robot along the pass and still moving.
 // During a stoppage it holds its position outside the 500 mm circle.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <optional>
 #include <string_view>
 
 #include "stp/tactics/ball_handling.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
 
 namespace stp::tactics {
@@ -44,10 +46,13 @@ class ReceivePass : public Tactic {
   bool ball_coming() const { return coming_; }
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   ReceiveConfig config_;
   std::optional<Vec2> hold_m_;  // where the robot waits for the pass
   bool coming_ = false;
   std::optional<Vec2> pass_dir_;  // the ball's direction while it was coming
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

@@ -14,6 +14,12 @@ Shoot::Shoot(ShootMode mode, std::optional<RoleRef> deflect_to, ShootConfig conf
     : mode_(mode), deflect_to_(deflect_to), config_(config), watch_(config.kick_watch) {}
 
 TacticOutput Shoot::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput Shoot::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
   TacticOutput out;
   const world::OwnRobot* me = b.robot(ctx.robot_id);

@@ -22,6 +22,7 @@
 // own hysteresis. The Kick skill's tolerance is the chosen interval's half-width less a margin.
 // Succeeded once the ball has left the robot fast toward the chosen target (KickWatch).
 // While the laws keep robots off the ball it waits behind the ball outside the 500 mm circle.
+// Failed when an opponent takes the ball (possession_loss.h).
 #pragma once
 
 #include <optional>
@@ -32,6 +33,7 @@
 #include "stp/eval/dribble_target.h"
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/pass.h"
+#include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
 #include "stp/tactics/tactic_params.h"
 
@@ -78,12 +80,15 @@ class Shoot : public Tactic {
   const std::optional<Choice>& last_choice() const { return last_; }
 
  private:
+  // run() without the possession-loss failure (possession_loss.h).
+  TacticOutput decide(const TacticContext& ctx);
   ShootMode mode_;
   std::optional<RoleRef> deflect_to_;
   ShootConfig config_;
   std::optional<Choice> last_;
   std::optional<Choice> last_kick_;  // the last kick choice, for the kick watch
   KickWatch watch_;
+  PossessionLoss loss_;
 };
 
 }  // namespace stp::tactics

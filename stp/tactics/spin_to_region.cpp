@@ -16,17 +16,67 @@ double half_extent(const eval::Region& region) {
   return std::get<eval::CircleRegion>(region).disc.radius_m;
 }
 
+// Distance from p to the segment a-b.
+double to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 e = b - a;
+  const double len2 = e.squared_norm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + e * t)).norm();
+}
+
 }  // namespace
+
+double spin_region_value(Vec2 p, const world::Belief& b, int robot_id,
+                         const SpinToRegionConfig& config) {
+  double own = 1e9, opp = 1e9;
+  for (const world::OwnRobot& r : b.own) {
+    if (r.id != robot_id) own = std::min(own, (r.pos_m - p).norm());
+  }
+  double value = 0.0;
+  for (const world::Opponent& o : b.opponents) {
+    opp = std::min(opp, (o.pos_m - p).norm());
+    if (config.lane_m > 0.0) {
+      const double near = 1.0 - to_segment(o.pos_m, b.ball.pos_m, p) / config.lane_m;
+      if (near > 0.0) value -= config.lane_weight * near;
+    }
+  }
+  // Without anyone on a side, its distance is the field's length: nobody gets there soon.
+  const double far = b.field.length_m;
+  own = std::min(own, far);
+  opp = std::min(opp, far);
+  if (config.race_m > 0.0)
+    value += config.race_weight * std::clamp((opp - own) / config.race_m, -1.0, 1.0);
+  if (far > 0.0) value += config.progress_weight * (p.x - b.ball.pos_m.x) / far;
+  value -= config.distance_weight_per_m * (p - b.ball.pos_m).norm();
+  return value;
+}
 
 SpinToRegion::SpinToRegion(Region region, SpinToRegionConfig config)
     : region_(region), config_(config), watch_(config.kick_watch) {}
 
 Vec2 SpinToRegion::target(const world::Belief& belief) const {
-  return eval::legal_dribble_point(region_.centre(belief), belief.field, config_.legal);
+  return eval::legal_dribble_point(last_target_ ? *last_target_ : region_.centre(belief),
+                                   belief.field, config_.legal);
 }
 
 TacticOutput SpinToRegion::run(const TacticContext& ctx) {
+  TacticOutput out = decide(ctx);
+  fail_on_loss(loss_, ctx.belief, out);
+  return out;
+}
+
+TacticOutput SpinToRegion::decide(const TacticContext& ctx) {
   const world::Belief& b = ctx.belief;
+  if (b.ball.valid && b.robot(ctx.robot_id) != nullptr && may_touch_ball(b.game)) {
+    const eval::Objective objective = [&](Vec2 p) {
+      return spin_region_value(eval::legal_dribble_point(p, b.field, config_.legal), b,
+                               ctx.robot_id, config_);
+    };
+    if (const auto s = eval::sample_target(region_.resolve(b), objective, config_.sampling,
+                                           ctx.decisions, last_target_)) {
+      last_target_ = s->target_m;
+    }
+  }
   const Vec2 to = target(b);
   // MoveBall holds SpinAtBall; the ball's heading comes from the spin, not from theta.
   const CarryRequest carry{.machine = skills::Machine::kMoveBall,
