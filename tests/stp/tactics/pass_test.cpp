@@ -118,6 +118,30 @@ TEST(PassTacticTest, BlockedLaneKeepsTheBallFacingTheReceiver) {
   EXPECT_EQ(out.debug.note, "lane blocked");
 }
 
+TEST(PassTacticTest, AReceiverOnItsWayIsWaitedForThenPassedToAnyway) {
+  Scene s = pass_scene();
+  s.belief.own[1].vel_mps = {0.0, 1.0};  // robot 2 still running to its spot
+  Pass t(RoleRef{3});
+  TacticOutput out = s.run(t, 1);
+  EXPECT_EQ(out.request.machine, Machine::kDribbleToPoint);
+  EXPECT_EQ(out.request.params.kick, KickMode::kNoKick);
+  EXPECT_EQ(out.debug.note, "wait for receiver");
+  // 0.5 s later it still runs: still waiting; at 0.6 s of open lane the pass goes anyway.
+  s.belief.time = sim::wire::Time{120};
+  EXPECT_EQ(s.run(t, 1).debug.note, "wait for receiver");
+  s.belief.time = sim::wire::Time{144};
+  out = s.run(t, 1);
+  EXPECT_EQ(out.request.machine, Machine::kMoveBall);
+  EXPECT_EQ(out.request.params.kick, KickMode::kKickIfWeCan);
+  // Once decided, the kick stays decided while the lane is open.
+  s.belief.time = sim::wire::Time{152};
+  EXPECT_EQ(s.run(t, 1).request.machine, Machine::kMoveBall);
+  // A receiver that has stopped is passed to at once.
+  Scene still = pass_scene();
+  Pass u(RoleRef{3});
+  EXPECT_EQ(still.run(u, 1).request.machine, Machine::kMoveBall);
+}
+
 TEST(PassTacticTest, WithoutAReceiverItWaitsBehindTheBall) {
   Scene s = pass_scene();
   Pass t(RoleRef{2});  // role 2 is bound to nobody
