@@ -9,8 +9,12 @@ namespace stp::world {
 
 std::optional<int> OpponentControlTracker::raw(const Belief& b) const {
   if (!b.ball.valid || b.game.run != RunState::kRunning) return std::nullopt;
-  if (b.ball.on_dribbler_of && b.ball.on_dribbler_of->side == tracking::Side::kOpponent)
+  if (b.ball.on_dribbler_of) {
+    // Tracking's occlusion model says whose dribbler hides the ball; on ours it is ours, however
+    // near an opponent its estimate sits.
+    if (b.ball.on_dribbler_of->side == tracking::Side::kOwn) return std::nullopt;
     return b.ball.on_dribbler_of->id;
+  }
   const BallProximity& p = b.proximity;
   if (!p.closest_opponent_track) return std::nullopt;
   const Opponent* o = b.opponent(*p.closest_opponent_track);

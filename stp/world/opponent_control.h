@@ -4,7 +4,8 @@
 // within a tenth of a second for the play predicates. A tactic that gives up on it must not give up
 // on a touch, a bounce off an opponent or a scrum, so a frame counts only when one opponent clearly
 // has the ball:
-//   - tracking believes the unseen ball sits on an opponent's dribbler; or
+//   - tracking believes the unseen ball sits on an opponent's dribbler (on one of ours: never,
+//     whatever opponent stands near the estimate); or
 //   - on its front: the ball within contact_m of the opponent's centre and moving with it
 //     (relative speed under with_mps); or
 //   - driven: the ball within drive_m, moving with the opponent, the opponent moving faster

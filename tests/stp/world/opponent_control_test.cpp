@@ -81,6 +81,19 @@ TEST(OpponentControlTest, AnOpponentDrivingTheBallAheadOfItHoldsIt) {
   for (int f = 0; f < 20; ++f) EXPECT_FALSE(u.update(s.at(f)).held);
 }
 
+TEST(OpponentControlTest, ABallOnOurDribblerIsOursHoweverNearAnOpponent) {
+  OpponentControlTracker t;
+  BeliefBuilder s = held();
+  s.b.ball.seen = false;
+  s.b.ball.on_dribbler_of = tracking::RobotRef{tracking::Side::kOwn, 1};
+  for (int f = 0; f < 40; ++f) EXPECT_FALSE(t.update(s.at(f)).held);
+  // On the opponent's dribbler it is theirs.
+  OpponentControlTracker u;
+  s.b.ball.on_dribbler_of = tracking::RobotRef{tracking::Side::kOpponent, 5};
+  for (int f = 0; f < 15; ++f) u.update(s.at(f));
+  EXPECT_EQ(u.update(s.at(15)).track, 5);
+}
+
 TEST(OpponentControlTest, NothingIsHeldWhileTheGameIsStopped) {
   OpponentControlTracker t;
   BeliefBuilder s = held();
