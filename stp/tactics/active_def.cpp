@@ -128,8 +128,12 @@ TacticOutput ActiveDef::run(const TacticContext& ctx) {
   const bool near = (b.ball.pos_m - me->pos_m).norm() <= config_.near_ball_m;
   std::optional<Intercept> meet;
   if (holder) {
+    // Near the holder a challenge now beats walking around it: the StealBall skill comes in
+    // from the side anyway. From farther the robot first gets goal-side.
     const bool was = mode_ == Mode::kChallenge;
-    mode_ = goal_side(b, *me, was) ? Mode::kChallenge : Mode::kGuard;
+    const double reach = config_.challenge_m + (was ? config_.challenge_slack_m : 0.0);
+    const bool close = (b.ball.pos_m - me->pos_m).norm() <= reach;
+    mode_ = close || goal_side(b, *me, was) ? Mode::kChallenge : Mode::kGuard;
   } else if (moving_ && !near && (meet = intercept_point(b, me->id, config_))) {
     mode_ = Mode::kIntercept;
   } else {

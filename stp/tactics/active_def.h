@@ -11,8 +11,9 @@
 //    than us, until it is farther than holder_leave_m or we are closer): first stand between
 //    the ball and our goal (guard_point: guard_m from the ball on the line to our goal's
 //    centre), facing the ball; once there (goal-side: within goal_side_enter_m of that line and
-//    behind the ball, until goal_side_leave_m), close in with the MoveBall machine, whose GotoBall
-//    steals the ball (Table 11's CanSteal -> StealBall) and which clears it when it comes free;
+//    behind the ball, until goal_side_leave_m), or from anywhere within challenge_m of the ball,
+//    close in with the MoveBall machine, whose GotoBall steals the ball (Table 11's CanSteal ->
+//    StealBall) and which clears it when it comes free;
 //  - clear: otherwise the MoveBall machine with TacticKind::kClear and KickMode::kKickIfWeCan:
 //    it kicks when the kick toward the target is lined up and pushes the ball that way otherwise.
 //
@@ -64,6 +65,11 @@ struct ActiveDefConfig {
   // Goal-side: within this of the ball-to-goal line, and behind the ball (toward our goal).
   double goal_side_enter_m = 0.12;
   double goal_side_leave_m = 0.3;
+  // Within this of the ball (centre to ball) the holder is challenged from wherever the robot
+  // is: GotoBall's steal_engage_m (0.45 m, skill_config.h) and a little; a challenge goes on
+  // out to challenge_m + challenge_slack_m.
+  double challenge_m = 0.5;
+  double challenge_slack_m = 0.15;
   BallModel ball;
   ClearConfig clear;  // the default target, the handling numbers and the kick watch
   bool operator==(const ActiveDefConfig&) const = default;

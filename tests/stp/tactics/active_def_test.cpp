@@ -104,7 +104,9 @@ TEST(ActiveDefTacticTest, GuardsBetweenTheHeldBallAndOurGoalThenClosesIn) {
   Scene s({-0.3, 0.4});
   s.opponent(5, {-0.2, 0.4}).own(1, {0.3, -0.3});
   near(s);
-  const ActiveDefConfig config;
+  // A short challenge reach, so that only being goal-side starts one here.
+  ActiveDefConfig config;
+  config.challenge_m = 0.2;
   const Vec2 g = guard_point(s.belief, config);
   // guard_m from the ball on the line from the ball to our goal's centre (-1.4, 0).
   const Vec2 to_goal = Vec2{-1.4, 0.0} - Vec2{-0.3, 0.4};
@@ -112,7 +114,7 @@ TEST(ActiveDefTacticTest, GuardsBetweenTheHeldBallAndOurGoalThenClosesIn) {
   EXPECT_NEAR(to_goal.cross(g - s.belief.ball.pos_m), 0.0, 1e-9);
   EXPECT_GT((g - s.belief.ball.pos_m).dot(to_goal), 0.0);
 
-  ActiveDef t(std::nullopt);
+  ActiveDef t(std::nullopt, config);
   TacticOutput out = s.run(t, 1);
   EXPECT_EQ(t.mode(), ActiveDef::Mode::kGuard);
   EXPECT_EQ(out.request.machine, Machine::kPosition);
@@ -131,9 +133,19 @@ TEST(ActiveDefTacticTest, GuardsBetweenTheHeldBallAndOurGoalThenClosesIn) {
   near(s);
   s.run(t, 1);
   EXPECT_EQ(t.mode(), ActiveDef::Mode::kChallenge);
-  ActiveDef fresh(std::nullopt);
+  ActiveDef fresh(std::nullopt, config);
   s.run(fresh, 1);
   EXPECT_EQ(fresh.mode(), ActiveDef::Mode::kGuard);
+}
+
+TEST(ActiveDefTacticTest, NearTheHolderItChallengesFromWhereverItIs) {
+  // 0.4 m from the held ball on the far side from our goal: within challenge_m (0.5 m).
+  Scene s({-0.3, 0.4});
+  s.opponent(5, {-0.2, 0.4}).own(1, {0.1, 0.4});
+  near(s);
+  ActiveDef t(std::nullopt);
+  EXPECT_EQ(s.run(t, 1).request.machine, Machine::kMoveBall);
+  EXPECT_EQ(t.mode(), ActiveDef::Mode::kChallenge);
 }
 
 TEST(ActiveDefTacticTest, TheHolderIsKeptWithHysteresis) {
