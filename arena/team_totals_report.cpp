@@ -23,7 +23,7 @@ std::optional<stp::skills::Skill> skill_named(const std::string& name) {
 }
 
 std::optional<stp::skills::Cause> cause_named(const std::string& name) {
-  for (int i = 0; i <= static_cast<int>(stp::skills::Cause::kBallMoving); ++i) {
+  for (std::size_t i = 0; i < stp::skills::kCauseCount; ++i) {
     const auto cause = static_cast<stp::skills::Cause>(i);
     if (name == stp::skills::to_string(cause)) return cause;
   }

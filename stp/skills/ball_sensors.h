@@ -3,7 +3,8 @@
 // unnecessary duplication of effort"): where the ball is relative to the robot's front, whether
 // it is on the front or the dribbler, whether the robot can kick and the shot is lined up
 // (Table 4's ball_on_front, can_kick, shot_is_good, ball_is_visible, robot_distance_from_wall),
-// whether an opponent holds the ball, and whether the robot is stuck.
+// whether an opponent holds the ball, whether the robot is stuck, and whether the ball is
+// pinned at the robot (by a wall or an opponent) so that pushing does not move it.
 //
 // Predicates that decide transitions both ways carry hysteresis (section 2.2.2: "each boolean
 // function incorporates empirically determined hysteresis"): the last frame's sensors are an
@@ -47,6 +48,16 @@ struct BallSensors {
   std::optional<int> opponent_on_ball;  // track id of an opponent holding the ball
   double opponent_ball_gap_m = 1e9;     // nearest opponent's surface to the ball's surface
   bool ball_in_our_defense_area = false;
+  // The ball has stayed within ball_still_m of ball_still_ref_m since ball_still_since, for
+  // ball_still_s (what the referee's stuck rule times, seen by the team).
+  Vec2 ball_still_ref_m;
+  std::optional<sim::wire::Time> ball_still_since;
+  double ball_still_s = 0.0;
+  bool ball_at_wall = false;  // the ball's surface within pinned_wall_gap_m of a wall
+  // The ball at this robot (on the front, or its surface within spin_near_ball_m), held from
+  // the other side by a wall or an opponent on it, and still for pinned_s: pushing does not
+  // move it (a ball stuck at the wall, a scrum).
+  bool ball_pinned = false;
   std::optional<sim::wire::Time> slow_since;  // the robot has not moved since
   bool robot_stuck = false;                   // ... for stuck_s
   bool operator==(const BallSensors&) const = default;

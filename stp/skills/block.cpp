@@ -2,6 +2,7 @@
 #include "stp/skills/block.h"
 
 #include "stp/skills/position.h"
+#include "stp/skills/skill_geometry.h"
 
 namespace stp::skills {
 
@@ -19,7 +20,12 @@ RobotCommand block_command(const SkillContext& ctx) {
   RobotCommand c = base_command(ctx);
   c.target_m = ctx.params.target_m;
   c.theta_rad = holding_heading(ctx);
-  c.mode = (c.target_m - ctx.robot.pos_m).norm() <= ctx.config.block_move_m
+  // Straight there when near and nobody is in the way; a blocker driving straight into a
+  // teammate at the ball pins the ball against the wall (the referee's stuck rule).
+  const bool near = (c.target_m - ctx.robot.pos_m).norm() <= ctx.config.block_move_m;
+  const double clearance = 2.0 * ctx.belief.robot_radius_m + ctx.config.block_robot_margin_m;
+  c.mode = near && segment_clear_of_robots(ctx.belief, ctx.robot.id, ctx.robot.pos_m, c.target_m,
+                                           clearance)
                ? CommandMode::kMove
                : CommandMode::kNavigate;
   return c;

@@ -53,6 +53,8 @@ const char* to_string(Cause c) {
       return "BallLeftDefenseArea";
     case Cause::kBallMoving:
       return "BallMoving";
+    case Cause::kBallPinned:
+      return "BallPinned";
   }
   return "Command";
 }

@@ -6,6 +6,8 @@
 // begins at the first skill in the state machine" (section 3.2, Table 1).
 #pragma once
 
+#include <cstddef>
+
 namespace stp::skills {
 
 enum class Cause {
@@ -35,7 +37,10 @@ enum class Cause {
   kBallInDefenseArea,    // Block (Goalie): the ball lies still in our defense area: clear it
   kBallLeftDefenseArea,  // GotoBall (Goalie): the ball is out of our defense area
   kBallMoving,           // GotoBall (Goalie): the ball moves fast: block instead
+  kBallPinned,  // DriveToGoal, StealBall, GotoBall: the ball still between us and an opponent
 };
+
+inline constexpr std::size_t kCauseCount = static_cast<std::size_t>(Cause::kBallPinned) + 1;
 
 const char* to_string(Cause c);
 

@@ -13,6 +13,11 @@ std::optional<Transition> dribble_to_position_transition(const SkillContext& ctx
   if (ctx.sensors.robot_stuck && ctx.time_in_skill_s >= ctx.config.stuck_s &&
       ball_approach(ctx).against_wall)
     return Transition{Skill::kPullOffWall, Cause::kBallOnWall};
+  // Short of the target with the ball held still by an opponent (or a wall): spin it free. At
+  // the target a still ball is the point of the skill.
+  const bool arrived =
+      (ctx.params.target_m - ctx.sensors.ball_m).norm() <= ctx.config.dribble_arrive_m;
+  if (!arrived) return spin_if_pinned(ctx);
   return std::nullopt;
 }
 

@@ -8,6 +8,7 @@
 // Transitions (DribbleToPoint):
 //   the ball off the front or slid to the side -> GotoBall (BallTooFarToSide, BallLost)
 //   stuck with the ball at a wall               -> PullOffWall (BallOnWall)
+//   short of the target, the ball pinned       -> SpinAtBall (SpinOffWall, BallPinned)
 #pragma once
 
 #include <optional>

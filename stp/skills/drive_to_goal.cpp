@@ -31,7 +31,7 @@ std::optional<Transition> drive_to_goal_transition(const SkillContext& ctx) {
   if (ctx.machine == Machine::kMoveBall && s.robot_distance_from_wall_m < cfg.spin_wall_m &&
       s.robot_stuck && ctx.time_in_skill_s >= cfg.stuck_s)
     return Transition{Skill::kSpinAtBall, Cause::kSpinOffWall};
-  return std::nullopt;
+  return spin_if_pinned(ctx);
 }
 
 RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m,

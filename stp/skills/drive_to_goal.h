@@ -7,6 +7,8 @@
 //                                                                     (BallTooFarToSide)
 //      the ball neither seen nor believed held for ball_lost_s       -> GotoBall (BallLost)
 //   3. robot_distance_from_wall < spin_wall_m AND the robot stuck     -> SpinAtBall (SpinOffWall)
+//   4. the ball pinned for pinned_s (ball_sensors.h): against a wall   -> SpinAtBall (SpinOffWall)
+//      between us and an opponent (a scrum)                           -> SpinAtBall (BallPinned)
 // After a kick that did not fire (Kick's Timeout) it drives kick_retry_s before trying again.
 //
 // Command generation (Table 4's calculateTarget): the heading turns toward the target at the

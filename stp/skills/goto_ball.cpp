@@ -40,6 +40,31 @@ bool can_bump(const SkillContext& ctx, const BallApproach& a) {
          std::abs(heading_err) <= cfg.bump_cone_rad && s.ball_front_gap_m <= cfg.bump_reach_m;
 }
 
+// GotoBall came back from `s` (not by the tactic's command) less than reentry_hold_s ago: the
+// predicate that handed over to `s` may flicker on a ball at the edge of its threshold.
+bool just_left(const SkillContext& ctx, Skill s) {
+  return ctx.entry.from == s && ctx.entry.cause != Cause::kCommand &&
+         ctx.time_in_skill_s < ctx.config.reentry_hold_s;
+}
+
+// After a spin that did not free the ball (SpinAtBall's Timeout), back off first.
+bool backing_off(const SkillContext& ctx) {
+  return ctx.entry.from == Skill::kSpinAtBall && ctx.entry.cause == Cause::kTimeout &&
+         ctx.time_in_skill_s < ctx.config.spin_backoff_s;
+}
+
+RobotCommand back_off_command(const SkillContext& ctx) {
+  RobotCommand c = base_command(ctx);
+  const Vec2 ball = ctx.sensors.ball_m;
+  const Vec2 away = normalized_or(ctx.robot.pos_m - ball, -unit_vector(ctx.robot.theta_rad));
+  c.mode = CommandMode::kMove;
+  c.target_m = ball + away * (touch_distance(ctx) + ctx.config.spin_backoff_m);
+  c.theta_rad = heading_of(-away);
+  c.avoid_ball = false;
+  c.ball_margin_m = 0.0;
+  return c;
+}
+
 double coming_speed(const SkillContext& ctx) {
   const Vec2 to_robot = normalized_or(ctx.robot.pos_m - ctx.sensors.ball_m, Vec2{});
   return ctx.sensors.ball_vel_mps.dot(to_robot);
@@ -67,22 +92,30 @@ std::optional<Transition> goto_ball_transition(const SkillContext& ctx) {
   switch (ctx.machine) {
     case Machine::kMoveBall: {
       if (s.can_kick && s.shot_is_good) return Transition{Skill::kKick, Cause::kGotAShot};
+      if (backing_off(ctx)) return std::nullopt;
       const BallApproach a = ball_approach(ctx);
-      if (s.ball_on_front && a.against_wall)
+      if (s.ball_on_front && a.against_wall) {
+        if (just_left(ctx, Skill::kPullOffWall)) return std::nullopt;
         return Transition{Skill::kPullOffWall, Cause::kBallOnWall};
+      }
       if (centred_on_front(ctx)) return Transition{Skill::kDriveToGoal, Cause::kWithinDriveRange};
-      if (s.opponent_on_ball && !s.ball_on_front && s.ball_dist_m <= cfg.steal_engage_m)
+      if (s.opponent_on_ball && !s.ball_on_front && s.ball_dist_m <= cfg.steal_engage_m &&
+          !just_left(ctx, Skill::kStealBall))
         return Transition{Skill::kStealBall, Cause::kCanSteal};
       if (stuck_at_wall_by_ball(ctx)) return Transition{Skill::kSpinAtBall, Cause::kSpinOffWall};
+      if (const std::optional<Transition> spin = spin_if_pinned(ctx)) return spin;
       if (can_bump(ctx, a)) return Transition{Skill::kBumpToGoal, Cause::kCanBump};
       return std::nullopt;
     }
     case Machine::kDribbleToPoint: {
+      if (backing_off(ctx)) return std::nullopt;
       const BallApproach a = ball_approach(ctx);
-      if (s.ball_on_front && a.against_wall)
+      if (s.ball_on_front && a.against_wall) {
+        if (just_left(ctx, Skill::kPullOffWall)) return std::nullopt;
         return Transition{Skill::kPullOffWall, Cause::kBallOnWall};
+      }
       if (centred_on_front(ctx)) return Transition{Skill::kDribbleToPosition, Cause::kGotBall};
-      return std::nullopt;
+      return spin_if_pinned(ctx);
     }
     case Machine::kReceive:
       if (coming_speed(ctx) >= cfg.receive_coming_mps)
@@ -114,6 +147,7 @@ RobotCommand goto_ball_command(const SkillContext& ctx) {
   // Receiving, GotoBall is where the ball ends: hold it on the bar, do not push it on.
   if (ctx.machine == Machine::kReceive && ctx.sensors.ball_on_dribbler)
     return hold_ball_command(ctx);
+  if (backing_off(ctx)) return back_off_command(ctx);
   const BallApproach a = ball_approach(ctx);
   c.theta_rad = heading_of(a.dir);
   const double heading_err = sim::wire::wrap_angle(c.theta_rad - ctx.robot.theta_rad);

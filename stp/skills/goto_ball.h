@@ -5,11 +5,20 @@
 // into it straight (kMove) at reduced speed with the dribbler on, aiming a little further back
 // the further it is off the line so that it slides onto the line before it touches the ball.
 // In the Receive machine, where GotoBall is the last skill, a ball on the dribbler is held.
+// After a spin that did not free the ball (SpinAtBall's Timeout) it first backs off from the
+// ball for spin_backoff_s, spin_backoff_m clear of touching (a pinned ball is let go, an
+// opponent pressing on it moves it), making no transition but a shot meanwhile.
+//
+// Back from StealBall or PullOffWall (not by the tactic's command), it does not hand over to
+// the same skill again for reentry_hold_s (hysteresis in time against a flickering predicate).
 //
 // Transitions, by machine (in priority order; Table 11 for MoveBall):
 //   MoveBall:       GotAShot -> Kick, BallOnWall -> PullOffWall, WithinDriveRange -> DriveToGoal,
-//                   CanSteal -> StealBall, SpinOffWall -> SpinAtBall, CanBump -> BumpToGoal
-//   DribbleToPoint: BallOnWall -> PullOffWall, GotBall -> DribbleToPosition
+//                   CanSteal -> StealBall, SpinOffWall -> SpinAtBall (stuck beside the
+//                   ball at a wall, or the ball pinned there), BallPinned -> SpinAtBall (the
+//                   ball pinned between us and an opponent), CanBump -> BumpToGoal
+//   DribbleToPoint: BallOnWall -> PullOffWall, GotBall -> DribbleToPosition,
+//                   SpinOffWall, BallPinned -> SpinAtBall
 //   Receive:        BallComing, BallAwayFromMe -> ReceiveBall
 //   Goalie:         GotAShot -> Kick, BallLeftDefenseArea, BallMoving -> Block
 #pragma once

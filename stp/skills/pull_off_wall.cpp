@@ -14,6 +14,9 @@ std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx) {
   if (!s.ball_on_front && s.ball_lost) return Transition{Skill::kGotoBall, Cause::kBallLost};
   if (ball_approach(ctx).line_behind_wall_m >= cfg.wall_clearance_m + cfg.pull_clear_margin_m)
     return Transition{Skill::kGotoBall, Cause::kBallOffWall};
+  // Something holds the ball (a corner the dribbler cannot pull out of, an opponent on it, a
+  // teammate pushing us into the wall): spin it along the wall instead.
+  if (const std::optional<Transition> spin = spin_if_pinned(ctx)) return spin;
   if (ctx.time_in_skill_s > cfg.pull_timeout_s)
     return Transition{Skill::kGotoBall, Cause::kTimeout};
   return std::nullopt;
@@ -22,12 +25,19 @@ std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx) {
 RobotCommand pull_off_wall_command(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
   RobotCommand c = base_command(ctx);
-  // Straight away from the wall(s) by the ball; straight back if no wall is near any more.
-  const Vec2 out = wall_normal(ctx.belief.field, ctx.sensors.ball_m, 0.5);
-  const Vec2 away = out.norm() > 0.5 ? -out : -unit_vector(ctx.robot.theta_rad);
   c.mode = CommandMode::kMove;
-  c.target_m = ctx.robot.pos_m + away * cfg.pull_step_m;
   c.theta_rad = ctx.entry.robot_theta_rad;
+  // The bar grips the ball only within dribbler_reach_m of the front (sim/robot.h): a ball on
+  // the front but short of the bar is closed in on first, or the robot backs away without it.
+  if (!ctx.sensors.ball_on_dribbler) {
+    c.target_m = ctx.sensors.ball_m -
+                 unit_vector(ctx.robot.theta_rad) * (touch_distance(ctx) - cfg.touch_push_m);
+  } else {
+    // Straight away from the wall(s) by the ball; straight back if no wall is near any more.
+    const Vec2 out = wall_normal(ctx.belief.field, ctx.sensors.ball_m, 0.5);
+    const Vec2 away = out.norm() > 0.5 ? -out : -unit_vector(ctx.robot.theta_rad);
+    c.target_m = ctx.robot.pos_m + away * cfg.pull_step_m;
+  }
   c.avoid_ball = false;
   c.ball_margin_m = 0.0;
   c.dribble = true;

@@ -38,7 +38,16 @@ struct SkillConfig {
   double stuck_speed_mps = 0.05;          // slower than this, and turning slower than
   double stuck_omega_radps = 0.3;         // this, the robot is not moving
   double stuck_s = 0.5;                   // not moving this long: stuck
-  double clear_tolerance_rad = 0.6;       // KickAnywhere and the goalie: "roughly toward target"
+  // The ball is still while it stays within ball_still_m of one point (the referee's stuck rule
+  // uses 3 cm; 2 cm is above the ~3 mm tracking noise and below it).
+  double ball_still_m = 0.02;
+  // Pinned: the ball at our robot, held from the other side by a wall (its surface within
+  // pinned_wall_gap_m of one) or an opponent (on the ball, opponent_on_ball_gap_m), and still
+  // for pinned_s. The referee frees a ball stuck for 3 s; 0.6 s of pushing without result
+  // leaves time for a spin (spin_timeout_s) and a second try before that.
+  double pinned_wall_gap_m = 0.03;
+  double pinned_s = 0.6;
+  double clear_tolerance_rad = 0.6;  // KickAnywhere and the goalie: "roughly toward target"
   // The goalie clears along the line from our goal through the ball, aiming this far past it.
   double goalie_clear_distance_m = 1.0;
 
@@ -57,6 +66,10 @@ struct SkillConfig {
   // The staging point must leave this between the robot's centre and a wall (the navigator
   // keeps the centre 0.1 m off the walls); otherwise the ball is approached facing the wall.
   double wall_clearance_m = 0.11;
+  // Back from StealBall or PullOffWall, GotoBall waits this long before handing over to it
+  // again: the opponent-on-ball and on-front predicates flicker on a ball at their thresholds
+  // (a dribbled ball bounces on the bar), and ten frames tell a ball that left from noise.
+  double reentry_hold_s = 0.35;
   double drive_enter_side_m = 0.03;  // the ball within this of the front's centre: drive it
   double drive_exit_side_m = 0.045;  // DriveToGoal gives up beyond this (hysteresis)
 
@@ -65,6 +78,15 @@ struct SkillConfig {
   double steal_release_m = 0.6;  // StealBall gives up beyond this
   double steal_speed_mps = 1.0;
   double steal_through_m = 0.06;  // drive this far past the ball's centre
+  // Within this of the ball (centre to centre; a robot length and a half of room to turn in),
+  // unless coming at the opponent's front or from the target's side (the push within
+  // acos(steal_front_cos) of the line back into its dribbler, or of the way back from the
+  // target), StealBall drives straight into the ball from where it is.
+  double steal_direct_m = 0.35;
+  double steal_front_cos = 0.5;
+  // A steal that has not got the ball after this goes back to GotoBall to approach anew (an
+  // opponent shielding the ball keeps turning it away; the referee's stuck rule fires at 3 s).
+  double steal_timeout_s = 2.0;
 
   // --- DriveToGoal and DribbleToPosition ---
   double pivot_rad = 0.35;        // aim error above this: turn about the ball before driving
@@ -89,11 +111,20 @@ struct SkillConfig {
   double kick_approach_speed_mps = 0.5;
 
   // --- SpinAtBall ---
+  // The ball's contacts are frictionless (sim/ball.h), so the robot's round side slides past a
+  // ball without moving it: only the edge of the flat front, swept round, pushes the ball
+  // sideways. The robot therefore presses toward the ball while it spins, so that the front's
+  // edge meets the ball as it comes round (the front lies 15 mm inside the body's circle).
   double spin_wall_m = 0.2;        // robot centre this close to a wall, stuck: spin
   double spin_near_ball_m = 0.05;  // ... with the ball's surface this close to the robot's
-  double spin_omega_radps = 8.0;
-  double spin_moved_m = 0.05;  // the ball moved this far: free
-  double spin_timeout_s = 0.6;
+  double spin_omega_radps = 8.0;   // a turn in 0.8 s: the front's edge meets the ball within it
+  double spin_press_mps = 0.4;     // toward the ball while spinning
+  double spin_moved_m = 0.05;      // the ball moved this far: free
+  double spin_timeout_s = 1.0;     // more than a full turn at spin_omega_radps
+  // After a spin that did not free the ball, GotoBall first backs off this far from the ball (a
+  // pinned ball is let go, an opponent pressing on it moves it), for at most spin_backoff_s.
+  double spin_backoff_m = 0.12;
+  double spin_backoff_s = 0.5;
 
   // --- PullOffWall ---
   double pull_clear_margin_m = 0.03;  // behind the ball reachable with this to spare: done
@@ -124,6 +155,7 @@ struct SkillConfig {
 
   // --- Block and Goalie ---
   double block_move_m = 0.3;             // within this of the point: straight there
+  double block_robot_margin_m = 0.01;    // ... unless a robot is within two radii plus this
   double goalie_clear_enter_mps = 0.25;  // the ball slower than this in our defense area: clear
   double goalie_clear_exit_mps = 0.6;    // faster than this: block again
   double goalie_area_margin_m = 0.05;    // the ball this far out of the area: block again

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "stp/skills/skill_geometry.h"
+#include "stp/skills/skill_machine.h"
 
 namespace stp::skills {
 
@@ -41,6 +42,13 @@ double aim_heading(const SkillContext& ctx, double fallback_rad) {
   const std::optional<Vec2>& aim = ctx.sensors.aim_target_m;
   if (!aim || (*aim - ctx.sensors.ball_m).norm() < 1e-6) return fallback_rad;
   return heading_of(*aim - ctx.sensors.ball_m);
+}
+
+std::optional<Transition> spin_if_pinned(const SkillContext& ctx) {
+  if (!ctx.sensors.ball_pinned || ctx.time_in_skill_s < ctx.config.pinned_s) return std::nullopt;
+  if (!machine_has(ctx.machine, Skill::kSpinAtBall)) return std::nullopt;
+  return Transition{Skill::kSpinAtBall,
+                    ctx.sensors.ball_at_wall ? Cause::kSpinOffWall : Cause::kBallPinned};
 }
 
 }  // namespace stp::skills

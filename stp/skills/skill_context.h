@@ -59,6 +59,10 @@ void cap_speed(RobotCommand& command, double cap_mps);
 void cap_omega(RobotCommand& command, double cap_radps);
 // The robot's centre when its front touches a ball at the ball's centre: front + ball radius.
 double touch_distance(const SkillContext& ctx);
+// The ball has been pinned at the robot (ball_sensors.h) for as long as this skill has pushed
+// it, at least pinned_s: spin it free (SpinAtBall). The cause names a wall (Table 11's
+// SpinOffWall) or an opponent (a scrum, BallPinned).
+std::optional<Transition> spin_if_pinned(const SkillContext& ctx);
 // The heading the ball should leave along: toward the aim target, else `fallback_rad`.
 double aim_heading(const SkillContext& ctx, double fallback_rad);
 

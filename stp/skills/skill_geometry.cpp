@@ -53,6 +53,32 @@ Vec2 wall_normal(const sim::wire::FieldGeometry& field, Vec2 p, double within_m)
   return normalized_or(n, Vec2{});
 }
 
+Vec2 keep_off_walls(const sim::wire::FieldGeometry& field, Vec2 p, double clearance_m) {
+  const double x = std::max(field.half_length() - clearance_m, 0.0);
+  const double y = std::max(field.half_width() - clearance_m, 0.0);
+  return {std::clamp(p.x, -x, x), std::clamp(p.y, -y, y)};
+}
+
+namespace {
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.dot(ab);
+  const double t = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + ab * t)).norm();
+}
+
+}  // namespace
+
+bool segment_clear_of_robots(const world::Belief& belief, int own_id, Vec2 from, Vec2 to,
+                             double clearance_m) {
+  for (const world::OwnRobot& r : belief.own)
+    if (r.id != own_id && segment_distance(r.pos_m, from, to) < clearance_m) return false;
+  for (const world::Opponent& o : belief.opponents)
+    if (segment_distance(o.pos_m, from, to) < clearance_m) return false;
+  return true;
+}
+
 bool in_defense_area(const sim::wire::FieldGeometry& field, Vec2 p, int sign, double margin_m) {
   const double depth = field.half_length() - sign * p.x;  // in front of the goal line
   return depth >= -field.goal_depth_m && depth <= field.defense_area_depth_m + margin_m &&

@@ -24,6 +24,12 @@ double distance_from_wall(const sim::wire::FieldGeometry& field, Vec2 p);
 // The outward unit normal of the walls closer to `p` than `within_m` (their sum, normalised, in
 // a corner); zero when no wall is that close.
 Vec2 wall_normal(const sim::wire::FieldGeometry& field, Vec2 p, double within_m);
+// `p` moved inside the field so that it is at least `clearance_m` from the side and end walls.
+Vec2 keep_off_walls(const sim::wire::FieldGeometry& field, Vec2 p, double clearance_m);
+// No robot but `own_id` has its centre within `clearance_m` of the segment from `from` to `to`:
+// a straight move there touches nobody.
+bool segment_clear_of_robots(const world::Belief& belief, int own_id, Vec2 from, Vec2 to,
+                             double clearance_m);
 // Inside the defense area in front of the goal at x = sign * length/2, grown by `margin_m` on its
 // field sides (and including the goal behind it).
 bool in_defense_area(const sim::wire::FieldGeometry& field, Vec2 p, int sign, double margin_m);

@@ -29,8 +29,8 @@ std::span<const Skill> machine_skills(Machine m) {
   static constexpr std::array<S, 7> kMoveBall{S::kGotoBall,   S::kStealBall, S::kDriveToGoal,
                                               S::kBumpToGoal, S::kKick,      S::kSpinAtBall,
                                               S::kPullOffWall};
-  static constexpr std::array<S, 3> kDribbleToPoint{S::kGotoBall, S::kDribbleToPosition,
-                                                    S::kPullOffWall};
+  static constexpr std::array<S, 4> kDribbleToPoint{S::kGotoBall, S::kDribbleToPosition,
+                                                    S::kPullOffWall, S::kSpinAtBall};
   static constexpr std::array<S, 2> kReceive{S::kReceiveBall, S::kGotoBall};
   static constexpr std::array<S, 3> kGoalie{S::kBlock, S::kGotoBall, S::kKick};
   static constexpr std::array<S, 1> kBlock{S::kBlock};

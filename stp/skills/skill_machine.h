@@ -42,7 +42,7 @@ namespace stp::skills {
 // The skills of each machine, the first one first:
 //   Stop {Stop}; Velocity {Velocity}; Position {Position};
 //   MoveBall {GotoBall, StealBall, DriveToGoal, BumpToGoal, Kick, SpinAtBall, PullOffWall};
-//   DribbleToPoint {GotoBall, DribbleToPosition, PullOffWall};
+//   DribbleToPoint {GotoBall, DribbleToPosition, PullOffWall, SpinAtBall};
 //   Receive {ReceiveBall, GotoBall} (GotoBall for a pass that stopped short);
 //   Goalie {Block, GotoBall, Kick} (clearing a ball that lies in our defense area);
 //   Block {Block}.

@@ -14,18 +14,28 @@ std::optional<Transition> spin_at_ball_transition(const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand spin_at_ball_command(const SkillContext& ctx) {
+double spin_direction(const SkillContext& ctx) {
   const SkillEntry& e = ctx.entry;
   const Vec2 r = e.ball_m - e.robot_m;
   // Where the ball should go: the aim target, else off the wall, else toward the centre.
   const Vec2 off_wall = -wall_normal(ctx.belief.field, e.ball_m, 0.3);
   const Vec2 fallback = off_wall.norm() > 0.5 ? off_wall : normalized_or(-e.ball_m, Vec2{1, 0});
   const Vec2 n = e.aim_target_m ? normalized_or(*e.aim_target_m - e.ball_m, fallback) : fallback;
+  return r.cross(n) >= 0.0 ? 1.0 : -1.0;
+}
+
+RobotCommand spin_at_ball_command(const SkillContext& ctx) {
   RobotCommand c = base_command(ctx);
   c.mode = CommandMode::kVelocity;
-  c.vx_mps = 0.0;
-  c.vy_mps = 0.0;
-  c.omega_radps = r.cross(n) >= 0.0 ? ctx.config.spin_omega_radps : -ctx.config.spin_omega_radps;
+  c.omega_radps = spin_direction(ctx) * ctx.config.spin_omega_radps;
+  // Press toward the ball, in the robot's frame as it will be halfway through the control
+  // period (it turns by omega * dt meanwhile).
+  const Vec2 ball = ctx.sensors.ball_valid ? ctx.sensors.ball_m : ctx.entry.ball_m;
+  const Vec2 to_ball = normalized_or(ball - ctx.robot.pos_m, unit_vector(ctx.robot.theta_rad));
+  const double mid_theta = ctx.robot.theta_rad + 0.5 * c.omega_radps * ctx.belief.dt_s;
+  const Vec2 v = to_ball.rotated(-mid_theta) * ctx.config.spin_press_mps;
+  c.vx_mps = v.x;
+  c.vy_mps = v.y;
   return c;
 }
 
