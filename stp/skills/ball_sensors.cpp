@@ -61,10 +61,19 @@ void opponent_sensors(const world::Belief& belief, const SkillConfig& config,
   if (nearest && s.opponent_ball_gap_m <= limit) s.opponent_on_ball = nearest;
 }
 
+// Another robot than `own_id`, ours or theirs, has its centre within `within_m` of `ball`.
+bool crowded(const world::Belief& belief, int own_id, Vec2 ball, double within_m) {
+  for (const world::OwnRobot& r : belief.own)
+    if (r.id != own_id && (r.pos_m - ball).norm() <= within_m) return true;
+  for (const world::Opponent& o : belief.opponents)
+    if ((o.pos_m - ball).norm() <= within_m) return true;
+  return false;
+}
+
 // The ball's stillness (a reference point it stays near, kept from the last frame) and whether
 // it is pinned at the robot. Needs the ball, distance and opponent sensors.
-void pinned_sensors(const world::Belief& belief, const SkillConfig& config,
-                    const BallSensors* previous, BallSensors& s) {
+void pinned_sensors(const world::Belief& belief, const world::OwnRobot& robot,
+                    const SkillConfig& config, const BallSensors* previous, BallSensors& s) {
   const bool still = previous != nullptr && previous->ball_still_since &&
                      (s.ball_m - previous->ball_still_ref_m).norm() <= config.ball_still_m;
   s.ball_still_ref_m = still ? previous->ball_still_ref_m : s.ball_m;
@@ -73,7 +82,9 @@ void pinned_sensors(const world::Belief& belief, const SkillConfig& config,
   s.ball_at_wall = s.ball_distance_from_wall_m <= belief.ball_radius_m + config.pinned_wall_gap_m;
   const double surface_gap = s.ball_dist_m - belief.robot_radius_m - belief.ball_radius_m;
   const bool at_us = s.ball_on_front || surface_gap <= config.spin_near_ball_m;
-  s.ball_pinned = at_us && (s.ball_at_wall || s.opponent_on_ball.has_value()) &&
+  s.ball_pinned = at_us &&
+                  (s.ball_at_wall || s.opponent_on_ball.has_value() ||
+                   crowded(belief, robot.id, s.ball_m, config.pinned_crowd_m)) &&
                   s.ball_still_s >= config.pinned_s;
 }
 
@@ -130,7 +141,7 @@ BallSensors compute_ball_sensors(const world::Belief& belief, const world::OwnRo
   s.ball_distance_from_wall_m = distance_from_wall(belief.field, ball.pos_m);
   s.ball_in_our_defense_area = belief.field.in_defense_area(ball.pos_m, -1);
   opponent_sensors(belief, config, previous, s);
-  pinned_sensors(belief, config, previous, s);
+  pinned_sensors(belief, robot, config, previous, s);
 
   // The kicked ball leaves with the kick along the heading plus the robot's own velocity.
   s.aim_target_m = aim_target(machine, params, belief, config);

@@ -55,8 +55,9 @@ struct BallSensors {
   double ball_still_s = 0.0;
   bool ball_at_wall = false;  // the ball's surface within pinned_wall_gap_m of a wall
   // The ball at this robot (on the front, or its surface within spin_near_ball_m), held from
-  // the other side by a wall or an opponent on it, and still for pinned_s: pushing does not
-  // move it (a ball stuck at the wall, a scrum).
+  // the other side by a wall or an opponent on it, or with another robot within pinned_crowd_m
+  // (the referee's "between robots"), and still for pinned_s: pushing does not move it (a ball
+  // stuck at the wall, a scrum).
   bool ball_pinned = false;
   std::optional<sim::wire::Time> slow_since;  // the robot has not moved since
   bool robot_stuck = false;                   // ... for stuck_s

@@ -42,11 +42,15 @@ struct SkillConfig {
   // uses 3 cm; 2 cm is above the ~3 mm tracking noise and below it).
   double ball_still_m = 0.02;
   // Pinned: the ball at our robot, held from the other side by a wall (its surface within
-  // pinned_wall_gap_m of one) or an opponent (on the ball, opponent_on_ball_gap_m), and still
-  // for pinned_s. The referee frees a ball stuck for 3 s; 0.6 s of pushing without result
-  // leaves time for a spin (spin_timeout_s) and a second try before that.
+  // pinned_wall_gap_m of one) or an opponent (on the ball, opponent_on_ball_gap_m), or crowded
+  // (below), and still for pinned_s. The referee frees a ball stuck for 3 s; 0.6 s of pushing
+  // without result leaves time for a spin (spin_timeout_s) and a second try before that.
   double pinned_wall_gap_m = 0.03;
   double pinned_s = 0.6;
+  // ... or crowded: another robot's centre (ours or theirs) within this of the ball's, the
+  // referee's "stuck between robots" (sim/referee.h, stuck_robot_distance_m): a ball we hold
+  // still there, pressed against a body that does not touch the ball, is stopped all the same.
+  double pinned_crowd_m = 0.2;
   double clear_tolerance_rad = 0.6;  // KickAnywhere and the goalie: "roughly toward target"
   // The goalie clears along the line from our goal through the ball, aiming this far past it.
   double goalie_clear_distance_m = 1.0;
@@ -79,9 +83,9 @@ struct SkillConfig {
   double steal_speed_mps = 1.0;
   double steal_through_m = 0.06;  // drive this far past the ball's centre
   // Within this of the ball (centre to centre; a robot length and a half of room to turn in),
-  // unless coming at the opponent's front or from the target's side (the push within
-  // acos(steal_front_cos) of the line back into its dribbler, or of the way back from the
-  // target), StealBall drives straight into the ball from where it is.
+  // unless coming at the opponent's front or sending the ball at our goal (the push within
+  // acos(steal_front_cos) of the line back into its dribbler, or of the line to our goal),
+  // StealBall drives straight into the ball from where it is.
   double steal_direct_m = 0.35;
   double steal_front_cos = 0.5;
   // A steal that has not got the ball after this goes back to GotoBall to approach anew (an

@@ -48,16 +48,16 @@ RobotCommand steal_ball_command(const SkillContext& ctx) {
   const Vec2 opp_line = normalized_or(opp ? ball - opp->pos_m : ball - ctx.robot.pos_m,
                                       unit_vector(ctx.robot.theta_rad));
   const double touch = touch_distance(ctx);
-  // Near the ball, not in front of the opponent's dribbler and not sending the ball back from
-  // the target, straight into the ball from where we are: an opponent that turns and drifts with
+  // Near the ball, not in front of the opponent's dribbler and not sending the ball toward our
+  // own goal, straight into the ball from where we are: an opponent that turns and drifts with
   // the ball moves the side staging point round faster than we can follow, and any blow off its
   // line strips the ball (the dribbler holds it with 0.25 N, sim/robot.h).
   const Vec2 to_ball = ball - ctx.robot.pos_m;
   const Vec2 direct = normalized_or(to_ball, opp_line);
-  const Vec2 target_dir = unit_vector(aim_heading(ctx, heading_of(direct)));
+  const Vec2 to_our_goal = normalized_or(ctx.belief.our_goal() - ball, Vec2{-1.0, 0.0});
   const bool hit_now = to_ball.norm() <= cfg.steal_direct_m &&
                        direct.dot(opp_line) >= -cfg.steal_front_cos &&
-                       direct.dot(target_dir) >= -cfg.steal_front_cos;
+                       direct.dot(to_our_goal) <= cfg.steal_front_cos;
   const Vec2 n = hit_now ? direct : steal_side(ctx, opp_line, touch + cfg.approach_gap_m);
   c.theta_rad = heading_of(n);
   const bool on_our_side = hit_now || (ctx.robot.pos_m - ball).dot(n) <= -0.5 * touch;

@@ -2,7 +2,7 @@
 // ball from the side, across the opponent's line to the ball, on the side that sends the ball
 // toward our target, with the dribbler on to take it. Going straight at the opponent's front
 // only pushes the ball back into it. Within steal_direct_m, unless it would push the ball back
-// into the opponent's dribbler or away from the target, it drives straight into the ball from where
+// into the opponent's dribbler or toward our own goal, it drives straight into the ball from where
 // it is (an opponent that turns with the ball moves the side staging point away faster than we can
 // follow). Where that side's staging point is against a wall (a ball held along a wall or in a
 // corner) and the other side's is not, it comes in from the other.

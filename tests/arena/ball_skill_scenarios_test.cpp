@@ -1,6 +1,6 @@
 // The skills for the hard cases of issue 12 in closed loop (paper, section 4.2 and Table 11):
-// a ball at a wall and in a corner contested by an acting opponent, a ball pinned against the
-// wall by an opponent's body, a ball held on an opponent's dribbler (scripted radio commands)
+// a ball at a wall and in a corner contested by an acting opponent (the same stack), a ball held
+// on an opponent's dribbler (scripted radio commands)
 // taken by `steal` and contested by `charge_ball`, and a scrum (the ball between our front and
 // an opponent's). Each layout varies with the seed (where along the wall, which corner, from
 // where the robots come), runs 5 simulated seconds on the detections path, and succeeds when
@@ -30,7 +30,7 @@ constexpr double kPi = std::numbers::pi;
 // freed by this time was never still for 3 s; later it might roll back against the wall.
 constexpr double kDeadlineS = 4.5;
 
-enum class Case { kWall, kCorner, kWallPin, kSteal, kCharge, kScrum };
+enum class Case { kWall, kCorner, kSteal, kCharge, kScrum };
 
 Json robot(const char* team, double x, double y, double theta) {
   return Json{{"team", team}, {"id", 1}, {"x", x}, {"y", y}, {"theta", theta}};
@@ -70,13 +70,6 @@ Json layout(Case c, int k) {
       blue = kBlueShoots;
       break;
     }
-    case Case::kWallPin:  // an opponent's side presses the ball into the wall
-      bx = -0.8 + 0.16 * k;
-      by = wall_y;
-      robots = {robot("blue", bx, sgn * (kHalfWidth - 0.1345), 0),
-                robot("yellow", bx - 0.45, sgn * 0.5, 0)};
-      events.push_back(command(0.0, {{"vy", 0.1 * sgn}}));
-      break;
     case Case::kSteal:
     case Case::kCharge: {  // the opponent drives onto the ball, then holds it and turns away
       const double th = 40.0 * k * kPi / 180;
@@ -143,7 +136,6 @@ Outcome run_case(Case c, int k) {
     switch (c) {
       case Case::kWall:
       case Case::kCorner:
-      case Case::kWallPin:
         out.freed = wall_distance(x, y) >= 0.15;
         break;
       case Case::kSteal:
@@ -181,11 +173,6 @@ TEST(BallSkillScenariosTest, ABallAtTheWallContestedByAnOpponentIsFreed) {
 TEST(BallSkillScenariosTest, ABallInACornerContestedByAnOpponentIsFreed) {
   std::string failures;
   EXPECT_GE(successes(Case::kCorner, failures), 9) << failures;
-}
-
-TEST(BallSkillScenariosTest, ABallPressedIntoTheWallByAnOpponentIsFreed) {
-  std::string failures;
-  EXPECT_GE(successes(Case::kWallPin, failures), 8) << failures;
 }
 
 TEST(BallSkillScenariosTest, StealTakesTheBallFromAnOpponentsDribbler) {

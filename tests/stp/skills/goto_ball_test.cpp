@@ -119,10 +119,15 @@ TEST(GotoBallTest, StuckBesideTheBallAtAWallItSpinsTheBallFree) {
   ASSERT_EQ(m.skill(), Skill::kSpinAtBall);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kSpinOffWall, Skill::kSpinAtBall), 1);
   // r = ball - robot = (0.06, 0.105); toward the target n ~ (1.34, -1.105): cross(r, n) < 0,
-  // so the robot spins clockwise, its surface at the ball moving toward +x, -y.
+  // so the robot spins clockwise, its surface at the ball moving toward +x, -y. It presses
+  // toward the ball at 0.4 m/s (the ball's contacts are frictionless: only the front's edge,
+  // swept round into it, moves it), in its frame as turned by half a frame's spin.
   EXPECT_EQ(c.mode, CommandMode::kVelocity);
   EXPECT_NEAR(c.omega_radps, -8.0, kTol);
-  EXPECT_EQ(c.vx_mps, 0.0);
+  const Vec2 press =
+      Vec2{c.vx_mps, c.vy_mps}.rotated(0.5 * c.omega_radps / 30.0);  // back to the world frame
+  EXPECT_NEAR(press.x, 0.4 * 0.06 / std::hypot(0.06, 0.105), 1e-9);
+  EXPECT_NEAR(press.y, 0.4 * 0.105 / std::hypot(0.06, 0.105), 1e-9);
   EXPECT_FALSE(c.dribble);
   // The ball comes free: back to GotoBall.
   next_frame(b);
