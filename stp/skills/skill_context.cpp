@@ -2,6 +2,7 @@
 #include "stp/skills/skill_context.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "stp/skills/skill_geometry.h"
 #include "stp/skills/skill_machine.h"
@@ -46,6 +47,11 @@ double aim_heading(const SkillContext& ctx, double fallback_rad) {
 
 std::optional<Transition> spin_if_pinned(const SkillContext& ctx) {
   if (!ctx.sensors.ball_pinned || ctx.time_in_skill_s < ctx.config.pinned_s) return std::nullopt;
+  // In a corner the front's edge can only sweep the ball into the other wall: pulling it out
+  // along the bisector (PullOffWall) or backing off are the ways out there.
+  const Vec2 walls = wall_normal(ctx.belief.field, ctx.sensors.ball_m,
+                                 ctx.belief.ball_radius_m + ctx.config.pinned_wall_gap_m);
+  if (std::abs(walls.x) > 0.1 && std::abs(walls.y) > 0.1) return std::nullopt;
   if (!machine_has(ctx.machine, Skill::kSpinAtBall)) return std::nullopt;
   return Transition{Skill::kSpinAtBall,
                     ctx.sensors.ball_at_wall ? Cause::kSpinOffWall : Cause::kBallPinned};

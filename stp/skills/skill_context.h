@@ -61,7 +61,8 @@ void cap_omega(RobotCommand& command, double cap_radps);
 double touch_distance(const SkillContext& ctx);
 // The ball has been pinned at the robot (ball_sensors.h) for as long as this skill has pushed
 // it, at least pinned_s: spin it free (SpinAtBall). The cause names a wall (Table 11's
-// SpinOffWall) or an opponent (a scrum, BallPinned).
+// SpinOffWall) or an opponent (a scrum, BallPinned). Not in a corner (a ball at two walls),
+// where a spin only sweeps the ball into the other wall.
 std::optional<Transition> spin_if_pinned(const SkillContext& ctx);
 // The heading the ball should leave along: toward the aim target, else `fallback_rad`.
 double aim_heading(const SkillContext& ctx, double fallback_rad);
