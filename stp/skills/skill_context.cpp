@@ -2,8 +2,10 @@
 #include "stp/skills/skill_context.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "stp/skills/skill_geometry.h"
+#include "stp/skills/skill_machine.h"
 
 namespace stp::skills {
 
@@ -41,6 +43,18 @@ double aim_heading(const SkillContext& ctx, double fallback_rad) {
   const std::optional<Vec2>& aim = ctx.sensors.aim_target_m;
   if (!aim || (*aim - ctx.sensors.ball_m).norm() < 1e-6) return fallback_rad;
   return heading_of(*aim - ctx.sensors.ball_m);
+}
+
+std::optional<Transition> spin_if_pinned(const SkillContext& ctx) {
+  if (!ctx.sensors.ball_pinned || ctx.time_in_skill_s < ctx.config.pinned_s) return std::nullopt;
+  // In a corner the front's edge can only sweep the ball into the other wall: pulling it out
+  // along the bisector (PullOffWall) or backing off are the ways out there.
+  const Vec2 walls = wall_normal(ctx.belief.field, ctx.sensors.ball_m,
+                                 ctx.belief.ball_radius_m + ctx.config.pinned_wall_gap_m);
+  if (std::abs(walls.x) > 0.1 && std::abs(walls.y) > 0.1) return std::nullopt;
+  if (!machine_has(ctx.machine, Skill::kSpinAtBall)) return std::nullopt;
+  return Transition{Skill::kSpinAtBall,
+                    ctx.sensors.ball_at_wall ? Cause::kSpinOffWall : Cause::kBallPinned};
 }
 
 }  // namespace stp::skills
