@@ -56,6 +56,36 @@ Vec2 motion_target(const PlanResult& plan, double lookahead_m) {
 
 }  // namespace
 
+Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
+               double escape_gain_per_s, double escape_max_mps) {
+  const Vec2 q{std::clamp(p.x, box.min_m.x, box.max_m.x),
+               std::clamp(p.y, box.min_m.y, box.max_m.y)};
+  Vec2 n;  // unit, pointing into the box
+  double d = 0.0;
+  double depth = 0.0;
+  if ((q - p).norm() > 1e-9) {
+    d = (q - p).norm();
+    n = (q - p) / d;
+  } else {
+    // Inside (or on the boundary): the nearest face is the way out; deeper is forbidden.
+    const double to_face[4] = {p.x - box.min_m.x, box.max_m.x - p.x, p.y - box.min_m.y,
+                               box.max_m.y - p.y};
+    const int k = static_cast<int>(std::min_element(to_face, to_face + 4) - to_face);
+    const Vec2 inward[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    n = inward[k];
+    depth = to_face[k];
+  }
+  // The fastest approach from which braking at accel_mps2 after one period still stops in d.
+  const double a = accel_mps2;
+  // Inside, the robot was pushed in (an opponent, the ball on its dribbler): it backs out.
+  const double allowed =
+      d > 0.0 ? std::max(0.0, -a * dt_s + std::sqrt(a * a * dt_s * dt_s + 2.0 * a * d))
+              : -std::min(escape_max_mps, escape_gain_per_s * depth);
+  const double toward = v_mps.dot(n);
+  if (toward <= allowed) return v_mps;
+  return v_mps - n * (toward - allowed);
+}
+
 bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
                            const NavigatorConfig& config) {
   return belief.ball.valid && command.avoid_our_defense_area &&
@@ -112,6 +142,7 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
     out.packet.vx_mps = command.vx_mps;
     out.packet.vy_mps = command.vy_mps;
     out.packet.omega_radps = command.omega_radps;
+    guard_our_defense_area(command, belief, *self, out.packet);
     return out;
   }
   Vec2 target = command.target_m;
@@ -135,7 +166,28 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   out.packet.vx_mps = out.motion.vx_mps;
   out.packet.vy_mps = out.motion.vy_mps;
   out.packet.omega_radps = out.motion.omega_radps;
+  guard_our_defense_area(command, belief, *self, out.packet);
   return out;
+}
+
+// The packet's robot-frame velocity in the world frame with the heading expected half-way
+// through the period (as motion control turns it, motion_control.h), guarded, and back.
+void Navigator::guard_our_defense_area(const skills::RobotCommand& command,
+                                       const world::Belief& belief, const world::OwnRobot& self,
+                                       sim::wire::RadioPacket& packet) const {
+  if (!command.avoid_our_defense_area) return;
+  const double reach =
+      command.dribble ? belief.robot_radius_m + belief.ball_radius_m : belief.robot_radius_m;
+  const Box box = defense_area(belief.field, -1, reach, config_.defense_guard_margin_m);
+  const double heading = self.theta_rad + 0.5 * packet.omega_radps * belief.dt_s;
+  const Vec2 world = Vec2{packet.vx_mps, packet.vy_mps}.rotated(heading);
+  const Vec2 guarded = guard_box(
+      self.pos_m, world, box, config_.defense_guard_accel_share * config_.limits.max_accel_mps2,
+      belief.dt_s, config_.defense_guard_escape_gain_per_s, config_.defense_guard_escape_max_mps);
+  if ((guarded - world).squared_norm() <= 0.0) return;
+  const Vec2 robot = guarded.rotated(-heading);
+  packet.vx_mps = robot.x;
+  packet.vy_mps = robot.y;
 }
 
 }  // namespace stp::nav

@@ -5,6 +5,9 @@
 // ERRT plans to the target and motion control drives to the next way-point; kMove drives straight
 // to the target with motion control (planned as kNavigate when it could touch the goalie's ball);
 // kVelocity sends the velocity as it is; kStop sends zero. Kick and dribble pass through.
+// Whatever the mode, a robot that must keep out of our defense area is kept from driving into
+// it (guard_box): the one foul the referee punishes with a penalty (sim/referee.h), which a
+// skill's direct move, a dribble or an overshoot would otherwise commit.
 //
 // The heading is held at the command's theta all the way (an omni robot turns while it drives).
 // When the robot is not in the belief (tracking lost it) the packet is a stop.
@@ -26,9 +29,26 @@ namespace stp::nav {
 struct NavigatorConfig {
   ErrtConfig errt;
   MotionLimits limits;
-  double robot_margin_m = 0.03;    // clearance kept from other robots
-  double wall_margin_m = 0.01;     // clearance kept from the walls
-  double defense_margin_m = 0.02;  // clearance kept from a forbidden defense area
+  double robot_margin_m = 0.03;  // clearance kept from other robots
+  double wall_margin_m = 0.01;   // clearance kept from the walls
+  // Clearance kept from a forbidden defense area by planned paths. More than the ball's radius
+  // (0.0215 m) and tracking's error: a ball that touches a robot standing this far out of our
+  // area has its centre outside the area, so the robot cannot commit the defense-area foul
+  // however the ball rolls into it.
+  double defense_margin_m = 0.05;
+  // Every command of a field robot (navigated, direct, velocity: a dribble, a pull off the
+  // wall, an interception) is limited so that the robot can stop before our defense area grown
+  // by its reach and this margin (a little inside the planned paths' margin, so that a path
+  // along the boundary is not slowed). The braking uses this share of the robot's acceleration:
+  // the rest covers the latency between the command and the robot (radio, motor response).
+  double defense_guard_margin_m = 0.04;
+  double defense_guard_accel_share = 0.5;
+  // A robot found inside that box (pushed by an opponent, or carried by its own momentum)
+  // drives out through the nearest face at this gain on its depth, up to the speed: a push is
+  // resisted instead of accepted. The cap is a quarter of the robot's top speed, enough to
+  // push back, not so much that a jostled robot jumps.
+  double defense_guard_escape_gain_per_s = 10.0;
+  double defense_guard_escape_max_mps = 0.5;
   // Only the goalie may touch the ball in our defense area (SSL 2004 rules: a penalty kick
   // otherwise). A robot that must stay out of the area keeps this clear of a ball that lies in
   // it, or within this of it (the belief is a few centimetres off, and the ball rolls), even
@@ -50,6 +70,12 @@ struct NavigationResult {
 // goalie_ball_margin_m).
 bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
                            const NavigatorConfig& config);
+// The world velocity `v_mps` of a robot at `p` with its component toward `box` limited so that,
+// braking at `accel_mps2`, it stops at the box's boundary (the command holds for `dt_s`); inside
+// the box, a component out through its nearest face of at least escape_gain_per_s times the
+// depth (at most escape_max_mps). Tangential motion is kept.
+Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
+               double escape_gain_per_s, double escape_max_mps);
 // The obstacle set for robot `robot_id` executing `command` (exposed for tests and the overlay).
 ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
                           const skills::RobotCommand& command, const NavigatorConfig& config);
@@ -62,6 +88,9 @@ class Navigator {
   int robot_id() const { return robot_id_; }
 
  private:
+  void guard_our_defense_area(const skills::RobotCommand& command, const world::Belief& belief,
+                              const world::OwnRobot& self, sim::wire::RadioPacket& packet) const;
+
   int robot_id_;
   NavigatorConfig config_;
   ErrtPlanner planner_;

@@ -41,17 +41,19 @@ Vec2 static_fix(const world::Belief& b, Vec2 p, Placement who, const PlacementRu
     p = out_of_defense_area(b.field, -1, grow, p);
     p = out_of_defense_area(b.field, +1, grow, p);
   }
+  // The restart's rules apply from the stop before it when the team knows what comes
+  // (GameState::prepares), so that the robots are in place when it is called.
   const world::GameState& g = b.game;
-  if (g.restart_pending() && g.restart == world::Restart::kKickoff) {
+  if (g.prepares(world::Restart::kKickoff)) {
     p.x = std::min(p.x, -r);  // the whole robot in our half
   }
-  if (who == Placement::kFieldPlayer && g.restart_pending() &&
-      g.restart == world::Restart::kPenalty && b.ball.valid) {
+  if (who == Placement::kFieldPlayer && g.prepares(world::Restart::kPenalty) && b.ball.valid) {
     // The kicking side attacks away from its own robots: ours toward +x, theirs toward -x.
-    if (g.restart_ours) {
-      p.x = std::min(p.x, b.ball.pos_m.x - rules.penalty_behind_m);
+    const double behind = rules.penalty_behind_m + rules.penalty_margin_m;
+    if (g.prepares_ours()) {
+      p.x = std::min(p.x, b.ball.pos_m.x - behind);
     } else {
-      p.x = std::max(p.x, b.ball.pos_m.x + rules.penalty_behind_m);
+      p.x = std::max(p.x, b.ball.pos_m.x + behind);
     }
   }
   return p;
@@ -70,9 +72,11 @@ Vec2 region_centre(const eval::Region& region) {
 
 bool ball_keep_out_applies(const world::Belief& belief, Placement who) {
   const world::GameState& g = belief.game;
+  // Their penalty's ball lies 0.45 m from our goal line, nearer than the stop distance to any
+  // point of our defense area's mouth: the goalie keeps to its line instead, from the stop on.
+  if (who == Placement::kGoalie && g.prepares(world::Restart::kPenalty, false)) return false;
   if (g.run == world::RunState::kStopped) return true;
-  if (!g.restart_pending() || g.restart_ours) return false;
-  return !(who == Placement::kGoalie && g.restart == world::Restart::kPenalty);
+  return g.restart_pending() && !g.restart_ours;
 }
 
 Vec2 legal_position(const world::Belief& belief, Vec2 p, Placement who,

@@ -8,8 +8,9 @@
 //  - during a stop ('S') and while a restart for them is pending, the whole robot keeps 500 mm
 //    from the ball (the laws' stop distance; the request's ball_keep_out_m says the same to the
 //    navigator);
-//  - kickoff: our half only; penalty: 400 mm behind the ball (the laws of 2004; the goalie of
-//    the defending side stays on its goal line instead);
+//  - kickoff: our half only; penalty: 400 mm behind the ball and a margin (the laws of 2004;
+//    the goalie of the defending side stays on its goal line instead), each from the stop
+//    before the restart when the team knows it comes (world::GameState::prepares);
 //  - on the field, clear of the walls.
 // A target that breaks a rule goes to the nearest point that keeps them all. The tactics also
 // share here the robots their evaluations reason about (other_robots) and the sampled
@@ -30,9 +31,12 @@
 namespace stp::tactics {
 
 struct PlacementRules {
-  double stop_keep_out_m = 0.5;     // ball to robot edge during a stop (SSL laws)
-  double penalty_behind_m = 0.4;    // behind the ball at a penalty (SSL 2004 laws)
-  double defense_margin_m = 0.03;   // beyond the robot's radius (the navigator keeps 0.02)
+  double stop_keep_out_m = 0.5;   // ball to robot edge during a stop (SSL laws)
+  double penalty_behind_m = 0.4;  // behind the ball at a penalty (SSL 2004 laws)
+  // ... and this more: the referee judges the true centre against the mark, and a robot
+  // settles a few centimetres off its target (tracking, a push) and must still count.
+  double penalty_margin_m = 0.05;
+  double defense_margin_m = 0.06;   // beyond the robot's radius (the navigator keeps 0.05)
   double wall_margin_m = 0.02;      // between the robot's edge and a wall
   double keep_out_margin_m = 0.02;  // beyond the keep-out circle, against tracking noise
   bool operator==(const PlacementRules&) const = default;
@@ -41,7 +45,8 @@ struct PlacementRules {
 enum class Placement { kFieldPlayer, kGoalie };
 
 // The 500 mm rule is in force: a stop, or a restart for them not yet taken. The goalie is
-// exempt at their penalty (it must stay on its line, whatever the ball's distance).
+// exempt at their penalty and in the stop before it (it must stay on its line, whatever the
+// ball's distance).
 bool ball_keep_out_applies(const world::Belief& belief, Placement who);
 
 // `p` when it keeps every rule; otherwise the nearest point found that does.

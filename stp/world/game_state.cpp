@@ -1,6 +1,8 @@
 // The game state from RefBox characters; see game_state.h for the sequences it follows.
 #include "stp/world/game_state.h"
 
+#include <cmath>
+
 namespace stp::world {
 
 using sim::wire::RefereeCommand;
@@ -38,12 +40,34 @@ const char* to_string(Restart r) {
   return "unknown";
 }
 
-GameStateTracker::GameStateTracker(sim::wire::TeamColour us, const GameStateConfig& config)
-    : us_(us), config_(config) {}
+GameStateTracker::GameStateTracker(sim::wire::TeamColour us, const GameStateConfig& config,
+                                   double penalty_mark_x_m)
+    : us_(us), config_(config), penalty_mark_x_m_(penalty_mark_x_m) {}
+
+void GameStateTracker::expect(Restart restart, bool ours) {
+  state_.expected = restart;
+  state_.expected_ours = ours;
+  expected_from_ball_ = false;
+}
+
+// Only a stop whose restart the characters did not announce is read from the ball, and the
+// reading follows the ball: a ball taken off the mark takes the expectation with it.
+void GameStateTracker::expect_from_ball(sim::wire::Vec2 ball_m) {
+  if (state_.expected != Restart::kNone && !expected_from_ball_) return;
+  const bool on_mark = std::abs(ball_m.y) <= config_.spot_tolerance_m &&
+                       std::abs(std::abs(ball_m.x) - penalty_mark_x_m_) <= config_.spot_tolerance_m;
+  if (on_mark) {
+    expect(Restart::kPenalty, ball_m.x > 0.0);  // their mark (+x) is our penalty
+    expected_from_ball_ = true;
+  } else if (expected_from_ball_) {
+    expect(Restart::kNone, false);
+  }
+}
 
 void GameStateTracker::set_run(RunState run, Time now) {
   if (run != state_.run) state_.since = now;
   state_.run = run;
+  if (run != RunState::kStopped) expect(Restart::kNone, false);
   if (!state_.restart_pending()) {
     state_.restart = Restart::kNone;
     state_.restart_ours = false;
@@ -62,6 +86,7 @@ void GameStateTracker::call_restart(Restart restart, bool ours, RunState run, Ti
   state_.restart_ours = ours;
   state_.ready_ball_m.reset();
   ready_pending_ball_ = run == RunState::kRestartReady;
+  expect(Restart::kNone, false);
 }
 
 void GameStateTracker::on_referee(RefereeCommand command, Time now) {
@@ -91,6 +116,7 @@ void GameStateTracker::on_referee(RefereeCommand command, Time now) {
       break;
     case RefereeCommand::kKickoffYellow:
     case RefereeCommand::kKickoffBlue:
+      if (state_.half == 1 && !first_kickoff_ours_) first_kickoff_ours_ = ours;
       call_restart(Restart::kKickoff, ours, RunState::kRestartSetup, now);
       break;
     case RefereeCommand::kPenaltyYellow:
@@ -109,12 +135,15 @@ void GameStateTracker::on_referee(RefereeCommand command, Time now) {
     case RefereeCommand::kGoalYellow:
     case RefereeCommand::kGoalBlue:
       ++(ours ? state_.our_goals : state_.their_goals);
-      // Play stops at a goal; the referee's 'S' and the kickoff follow.
+      // Play stops at a goal; the referee's 'S' and the kickoff by the team that conceded follow.
       set_run(RunState::kStopped, now);
+      expect(Restart::kKickoff, !ours);
       break;
     case RefereeCommand::kFirstHalf:
       state_.half = 1;
       state_.half_time = false;
+      first_kickoff_ours_.reset();
+      expect(Restart::kKickoff, false);  // the coin toss is not sent: taken as theirs
       break;
     case RefereeCommand::kHalfTime:
       state_.half_time = true;
@@ -123,6 +152,7 @@ void GameStateTracker::on_referee(RefereeCommand command, Time now) {
     case RefereeCommand::kSecondHalf:
       state_.half = 2;
       state_.half_time = false;
+      expect(Restart::kKickoff, first_kickoff_ours_ && !*first_kickoff_ours_);
       break;
     case RefereeCommand::kTimeoutYellow:
     case RefereeCommand::kTimeoutBlue:
@@ -137,6 +167,7 @@ void GameStateTracker::on_referee(RefereeCommand command, Time now) {
     case RefereeCommand::kCancel:
       state_.timeout = false;
       set_run(RunState::kStopped, now);
+      expect(Restart::kNone, false);  // whatever was coming is called off
       break;
     case RefereeCommand::kYellowCardYellow:
     case RefereeCommand::kYellowCardBlue:
@@ -147,6 +178,7 @@ void GameStateTracker::on_referee(RefereeCommand command, Time now) {
 }
 
 void GameStateTracker::on_ball(std::optional<sim::wire::Vec2> ball_m, Time now) {
+  if (state_.run == RunState::kStopped && ball_m) expect_from_ball(*ball_m);
   if (state_.run != RunState::kRestartReady || !ball_m) return;
   if (ready_pending_ball_ || !state_.ready_ball_m) {
     state_.ready_ball_m = *ball_m;

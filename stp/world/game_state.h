@@ -20,6 +20,16 @@
 // Other characters: H halts; t/T start a timeout (halted) until z (stopped); c cancels whatever
 // was going on (stopped); ' ' with no restart pending runs the game; cards change nothing.
 // Halt, stop, cancel and timeouts drop a pending restart: the referee calls it again afterwards.
+//
+// What follows a stop: the 2004 RefBox sent the restart only restart_delay_s (1 s) after 'S',
+// and the referee judges placement 3 s after that, so a team that waits for the restart
+// command loses a quarter of its time. The characters often say what comes: after a goal
+// ('g'/'G') the kickoff by the team that conceded; after '1' the first half's kickoff (whose,
+// the coin toss says: unknown, so taken as theirs, whose rules bind more robots); after '2' the
+// kickoff by the team that did not kick off the first half. A stop after a defense-area foul
+// comes with the ball on the penalty mark (the referee puts it there at the 'S'): a ball seen
+// on a mark while stopped announces that side's penalty. `expected` holds that restart while
+// stopped; the placement rules and the restart predicates apply it at once (prepares()).
 #pragma once
 
 #include <optional>
@@ -59,6 +69,9 @@ struct GameState {
   std::optional<sim::wire::Vec2> ready_ball_m;
   // The last character received, for those who react to events (a goal, a card).
   std::optional<sim::wire::RefereeCommand> last_command;
+  // While stopped: the restart known to follow (see the header comment), kNone when unknown.
+  Restart expected = Restart::kNone;
+  bool expected_ours = false;
   bool operator==(const GameState&) const = default;
 
   bool restart_pending() const {
@@ -67,17 +80,39 @@ struct GameState {
   bool is(Restart r, bool ours) const {
     return restart_pending() && restart == r && restart_ours == ours;
   }
+  // The restart the robots take their places for now: the one called, or while stopped the
+  // one expected to follow.
+  bool prepares(Restart r) const {
+    return (restart_pending() && restart == r) || (run == RunState::kStopped && expected == r);
+  }
+  bool prepares(Restart r, bool ours) const {
+    return is(r, ours) || (run == RunState::kStopped && expected == r && expected_ours == ours);
+  }
+  // Whose the prepared restart is (the called one's side, else the expected one's).
+  bool prepares_ours() const { return restart_pending() ? restart_ours : expected_ours; }
+  // A restart is called or expected: open play (offense, defense) is over.
+  bool restart_coming() const {
+    return restart_pending() || (run == RunState::kStopped && expected != Restart::kNone);
+  }
 };
 
 struct GameStateConfig {
   double kick_detect_m = 0.05;  // ball displacement that ends a restart (SSL 2004 rule)
+  // A stopped ball this near a penalty mark lies on it (the referee's hand puts it within
+  // 1 cm; tracking adds a few millimetres). A free kick's ball is placed clear of the defense
+  // areas (sim/referee.h: 3 cm nearer the halfway line than the mark at the least), so it
+  // does not pass for a penalty's.
+  double spot_tolerance_m = 0.02;
   bool operator==(const GameStateConfig&) const = default;
 };
 
 // Folds RefBox characters and ball observations into a GameState.
 class GameStateTracker {
  public:
-  GameStateTracker(sim::wire::TeamColour us, const GameStateConfig& config = {});
+  // `penalty_mark_x_m`: the distance of the penalty marks from the centre line (the field's).
+  GameStateTracker(sim::wire::TeamColour us, const GameStateConfig& config = {},
+                   double penalty_mark_x_m = kDefaultPenaltyMarkX_m);
+  static constexpr double kDefaultPenaltyMarkX_m = 1.4 - 0.45;  // FieldGeometry's defaults
 
   void on_referee(sim::wire::RefereeCommand command, sim::wire::Time now);
   // Called every frame with the team's ball estimate (team frame), when it has one.
@@ -88,10 +123,17 @@ class GameStateTracker {
   void set_run(RunState run, sim::wire::Time now);
   void call_restart(Restart restart, bool ours, RunState run, sim::wire::Time now);
 
+  void expect(Restart restart, bool ours);
+  void expect_from_ball(sim::wire::Vec2 ball_m);
+
   sim::wire::TeamColour us_;
   GameStateConfig config_;
+  double penalty_mark_x_m_;
   GameState state_;
   bool ready_pending_ball_ = false;  // ' ' came; ready_ball_m is set by the next on_ball
+  // Whose kickoff began the first half, once seen: the second half is the other team's.
+  std::optional<bool> first_kickoff_ours_;
+  bool expected_from_ball_ = false;  // `expected` came from the ball on a mark, not a command
 };
 
 }  // namespace stp::world

@@ -140,9 +140,9 @@ bool Predicates::fixed_value(PredicateId id) const {
   const BallOwner owner = possession_.state().owner;
   switch (id) {
     case PredicateId::kOffense:
-      return !g.restart_pending() && offense_.value_or(false);
+      return !g.restart_coming() && offense_.value_or(false);
     case PredicateId::kDefense:
-      return !g.restart_pending() && offense_ && !*offense_;
+      return !g.restart_coming() && offense_ && !*offense_;
     case PredicateId::kTheirBall:
       return owner == BallOwner::kTheirs;
     case PredicateId::kOurBall:
@@ -160,17 +160,17 @@ bool Predicates::fixed_value(PredicateId id) const {
     case PredicateId::kBallInTheirCorner:
       return their_corner_x_.value_or(false) && corner_y_.value_or(false);
     case PredicateId::kOurKickoff:
-      return g.is(Restart::kKickoff, true);
+      return g.prepares(Restart::kKickoff, true);
     case PredicateId::kTheirKickoff:
-      return g.is(Restart::kKickoff, false);
+      return g.prepares(Restart::kKickoff, false);
     case PredicateId::kOurFreekick:
       return g.is(Restart::kDirectFreeKick, true) || g.is(Restart::kIndirectFreeKick, true);
     case PredicateId::kTheirFreekick:
       return g.is(Restart::kDirectFreeKick, false) || g.is(Restart::kIndirectFreeKick, false);
     case PredicateId::kOurPenalty:
-      return g.is(Restart::kPenalty, true);
+      return g.prepares(Restart::kPenalty, true);
     case PredicateId::kTheirPenalty:
-      return g.is(Restart::kPenalty, false);
+      return g.prepares(Restart::kPenalty, false);
     case PredicateId::kNOpponentsOurSide:
     case PredicateId::kBallXGt:
     case PredicateId::kBallXLt:

@@ -18,13 +18,16 @@
 //               same dead band around the half-way line (remembered per track).
 //   restarts    our_ / their_ kickoff, freekick (direct or indirect), penalty: from the call
 //               of the restart (k K f F i I p P) until it ends (the kick, a force start, or a
-//               stop); plain game state, which does not flicker.
+//               stop); plain game state, which does not flicker. A kickoff or penalty is true
+//               already during the stop before its call when the team knows it comes
+//               (GameState::expected: after a goal, at a half's start, the ball on a penalty
+//               mark), so that the robots walk to their places during the stop.
 //   offense, defense: see below.
 //
 // offense and defense ("a fairly complex combination of the present and past possession of
 // the ball and its present and past position on the field", section 5.2.1). While a restart is
-// pending both are false: restart plays are chosen by the restart predicates, and an open-play
-// offense play must not take our kickoff. Otherwise exactly one is true, offense when:
+// pending or expected both are false: restart plays are chosen by the restart predicates, and an
+// open-play offense play must not take our kickoff. Otherwise exactly one is true, offense when:
 //   1. we have the ball; defense when they have it; else (a loose ball)
 //   2. the side that had the ball last, if within memory_s (a pass or a shot in flight, a
 //      rebound, a tackle that knocked the ball free); the taker of a restart counts as having

@@ -5,7 +5,7 @@ namespace stp::world {
 
 WorldModel::WorldModel(sim::wire::TeamColour us, const sim::wire::FieldGeometry& field,
                        const WorldModelConfig& config)
-    : field_(field), config_(config), game_(us, config.game) {
+    : field_(field), config_(config), game_(us, config.game, field.penalty_mark(+1).x) {
   belief_.field = field_;
   belief_.robot_radius_m = config_.robot_radius_m;
   belief_.ball_radius_m = config_.ball_radius_m;

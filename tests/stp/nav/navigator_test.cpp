@@ -132,7 +132,7 @@ TEST(NavigatorTest, ABallInOurDefenseAreaIsTheGoaliesAndOthersKeepClearOfIt) {
 }
 
 TEST(NavigatorTest, ARobotAtTheEdgeOfOurDefenseAreaMaySlideAlongOrLeaveButNotGoDeeper) {
-  // Our area ends at x = -1.15; grown by the radius and margin (0.11) the box ends at -1.04.
+  // Our area ends at x = -1.15; grown by the radius and margin (0.14) the box ends at -1.01.
   // A robot at x = -1.1 (pushed there) is inside the grown box, not in the area itself.
   world::Belief b = belief_with({-1.1, 0.0});
   b.ball.valid = false;
@@ -146,10 +146,10 @@ TEST(NavigatorTest, ARobotAtTheEdgeOfOurDefenseAreaMaySlideAlongOrLeaveButNotGoD
   EXPECT_TRUE(set.segment_free({-1.1, 0.0}, {-0.5, 0.0}));   // out: yes
 
   // With the ball on its dribbler the robot reaches further, and so does the box.
-  b.own[0].pos_m = {-1.03, 0.0};
-  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.04, 1e-9);
+  b.own[0].pos_m = {-1.0, 0.0};
+  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.01, 1e-9);
   c.dribble = true;
-  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.031, 1e-9);
+  EXPECT_NEAR(obstacles_for(b, 1, c, NavigatorConfig{}).boxes[0].max_m.x, -1.001, 1e-9);
 }
 
 TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
@@ -224,6 +224,34 @@ TEST(NavigatorTest, ARobotTrackingLostIsStopped) {
   sim::wire::RadioPacket stopped;
   stopped.robot_id = 3;
   EXPECT_EQ(nav.drive(c, b).packet, stopped);
+}
+
+}  // namespace
+}  // namespace stp::nav
+
+namespace stp::nav {
+namespace {
+
+// guard_box: the approach to the box is braked so the robot can stop at its boundary; motion
+// along it or away is kept; a robot inside is driven out through the nearest face.
+TEST(DefenseGuardTest, BrakesTheApproachKeepsTangentialMotionAndPushesOut) {
+  const Box box{{-1.6, -0.6}, {-1.0, 0.6}};
+  const double a = 1.5, dt = 1.0 / 30;
+  // Far away: untouched.
+  EXPECT_NEAR(guard_box({0.0, 0.0}, {-1.0, 0.0}, box, a, dt, 10.0, 0.5).x, -1.0, 1e-12);
+  // 2 cm out, driving in at 1 m/s: the inward speed falls to what stops in 2 cm.
+  const Vec2 near = guard_box({-0.98, 0.0}, {-1.0, 0.5}, box, a, dt, 10.0, 0.5);
+  EXPECT_GT(near.x, -0.3);
+  EXPECT_LT(near.x, 0.0);
+  EXPECT_NEAR(near.y, 0.5, 1e-12);  // along the face: kept
+  // Driving away: kept.
+  EXPECT_NEAR(guard_box({-0.98, 0.0}, {1.0, 0.0}, box, a, dt, 10.0, 0.5).x, 1.0, 1e-12);
+  // 3 cm inside the front face: out at 0.3 m/s whatever was asked.
+  const Vec2 out = guard_box({-1.03, 0.0}, {-1.0, 0.2}, box, a, dt, 10.0, 0.5);
+  EXPECT_NEAR(out.x, 0.3, 1e-9);
+  EXPECT_NEAR(out.y, 0.2, 1e-12);
+  // Deep inside, nearest the side face: out through it, at most 0.5 m/s.
+  EXPECT_NEAR(guard_box({-1.3, 0.45}, {}, box, a, dt, 10.0, 0.5).y, 0.5, 1e-9);
 }
 
 }  // namespace

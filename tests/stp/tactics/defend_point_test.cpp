@@ -70,10 +70,10 @@ TEST(DefendPointTacticTest, NoRoomInFrontHoldsMin) {
 
 TEST(DefendPointTacticTest, AGoalPostGuardStaysOutOfOurDefenseArea) {
   // Table 5's `defend_point {-1400 250} 0 700`: with the ball at (-1.0, 0.25) the point
-  // 0.4 - 0.1615 m out is inside the area; the nearest grown edge is its front, x = -1.03.
+  // 0.4 - 0.1615 m out is inside the area; the nearest grown edge is its front, x = -1.0.
   DefendPoint t({Coordinate::Origin::kAbsolute, {-1.4, 0.25}}, 0.0, 0.7);
   const Vec2 target = run(t, belief({-1.0, 0.25})).request.params.target_m;
-  EXPECT_NEAR(target.x, -1.03, kTol);
+  EXPECT_NEAR(target.x, -1.0, kTol);
   EXPECT_NEAR(target.y, 0.25, kTol);
 }
 

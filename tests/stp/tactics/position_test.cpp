@@ -13,9 +13,9 @@ namespace {
 
 constexpr double kTol = 1e-9;
 // Grown defense area edges for 0.09 m robots and the default 0.03 m margin: front at
-// -1.4 + 0.25 + 0.12 = -1.03, sides at +-(0.5 + 0.12) = +-0.62.
-constexpr double kAreaFront = -1.03;
-constexpr double kAreaSide = 0.62;
+// -1.4 + 0.25 + 0.15 = -1.0, sides at +-(0.5 + 0.15) = +-0.65.
+constexpr double kAreaFront = -1.0;
+constexpr double kAreaSide = 0.65;
 // Ball to robot centre while the 500 mm rule holds: 0.5 + radius 0.09 + margin 0.02.
 constexpr double kKeepOut = 0.61;
 
@@ -96,7 +96,7 @@ TEST(PositionTacticTest, TargetInOurDefenseAreaGoesToItsNearestGrownEdge) {
 TEST(PositionTacticTest, TheirDefenseAreaIsLeftTooAndWallsAreKept) {
   const world::Belief b = running_belief({0.0, 0.0});
   const Vec2 p = legal_position(b, {1.3, 0.0}, Placement::kFieldPlayer);
-  EXPECT_NEAR(p.x, 1.03, kTol);
+  EXPECT_NEAR(p.x, 1.0, kTol);
   EXPECT_NEAR(p.y, 0.0, kTol);
   // Walls: 1.15 - 0.09 - 0.02 from the centre line.
   const Vec2 w = legal_position(b, {0.0, 2.0}, Placement::kFieldPlayer);
@@ -129,13 +129,13 @@ TEST(PositionTacticTest, TheirRestartKeepsOutButOursDoesNot) {
 }
 
 TEST(PositionTacticTest, KeepOutNextToOurDefenseAreaFindsALegalPointOfTheCircle) {
-  world::Belief b = running_belief({-1.0, 0.0});
+  world::Belief b = running_belief({-0.97, 0.0});
   b.game.run = world::RunState::kStopped;
   // Straight out from the ball toward our goal is inside the defense area; of the legal points
-  // of the 0.61 m circle (x >= -1.03 there), the nearest to the front edge's (-1.03, 0) are the
-  // two at +-90 degrees, (-1, +-0.61).
+  // of the 0.61 m circle (x >= -1.0 there), the nearest to the front edge's (-1.0, 0) are the
+  // two at +-90 degrees, (-0.97, +-0.61).
   const Vec2 p = legal_position(b, {-1.1, 0.0}, Placement::kFieldPlayer);
-  EXPECT_NEAR(p.x, -1.0, kTol);
+  EXPECT_NEAR(p.x, -0.97, kTol);
   EXPECT_NEAR(std::abs(p.y), kKeepOut, kTol);
   EXPECT_TRUE(is_legal_position(b, p, Placement::kFieldPlayer));
 }
@@ -159,11 +159,11 @@ TEST(PositionTacticTest, PenaltyKeepsTheOthersBehindTheBall) {
   b.game.run = world::RunState::kRestartSetup;
   b.game.restart = world::Restart::kPenalty;
   b.game.restart_ours = true;
-  EXPECT_NEAR(legal_position(b, {0.8, 0.6}, Placement::kFieldPlayer).x, 0.55, kTol);
+  EXPECT_NEAR(legal_position(b, {0.8, 0.6}, Placement::kFieldPlayer).x, 0.5, kTol);
   b.ball.pos_m = {-0.95, 0.0};  // ours, their penalty: 0.4 m on their side of the ball
   b.game.restart_ours = false;
   const Vec2 p = legal_position(b, {-1.0, 0.8}, Placement::kFieldPlayer);
-  EXPECT_NEAR(p.x, -0.55, kTol);
+  EXPECT_NEAR(p.x, -0.5, kTol);
   EXPECT_NEAR(p.y, 0.8, kTol);
 }
 

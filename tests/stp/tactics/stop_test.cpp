@@ -57,7 +57,7 @@ TEST(StopTacticTest, LeavesTheBallsCircleDuringAStop) {
 TEST(StopTacticTest, LeavesOurDefenseArea) {
   const Ran r = run(belief_with_robot({0.0, 0.0}, {-1.3, 0.0}, world::RunState::kRunning));
   EXPECT_EQ(r.out.request.machine, skills::Machine::kPosition);
-  EXPECT_NEAR(r.out.request.params.target_m.x, -1.03, kTol);
+  EXPECT_NEAR(r.out.request.params.target_m.x, -1.0, kTol);
   EXPECT_NEAR(r.out.request.params.target_m.y, 0.0, kTol);
 }
 

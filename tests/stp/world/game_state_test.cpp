@@ -218,3 +218,66 @@ TEST(GameStateNamesTest, EveryStateHasAName) {
 
 }  // namespace
 }  // namespace stp::world
+
+namespace stp::world {
+namespace {
+
+// What follows a stop (game_state.h): after a goal the kickoff of the team that conceded, at the
+// first half's start a kickoff taken as theirs, at the second half's the other team's than the
+// first's; a ball on a penalty mark announces that side's penalty. The expectation lasts only
+// while stopped and gives way to the call itself.
+class ExpectedRestartTest : public ::testing::Test {
+ protected:
+  void send(GameStateTracker& t, std::initializer_list<char> sequence) {
+    for (char c : sequence) t.on_referee(*sim::wire::referee_command_from_char(c), Time{tick_++});
+  }
+  std::int64_t tick_ = 100;
+};
+
+TEST_F(ExpectedRestartTest, AfterTheirGoalOurKickoffIsPreparedDuringTheStop) {
+  GameStateTracker t(TeamColour::kYellow);
+  send(t, {'1', 'S', 'k', ' ', 's', 'G', 'S'});
+  EXPECT_EQ(t.state().run, RunState::kStopped);
+  EXPECT_TRUE(t.state().prepares(Restart::kKickoff, true));
+  EXPECT_FALSE(t.state().prepares(Restart::kKickoff, false));
+  EXPECT_TRUE(t.state().restart_coming());
+  EXPECT_FALSE(t.state().restart_pending());
+  send(t, {'k'});
+  EXPECT_TRUE(t.state().prepares(Restart::kKickoff, true));
+  EXPECT_EQ(t.state().expected, Restart::kNone);
+  send(t, {' ', 's'});
+  EXPECT_FALSE(t.state().restart_coming());
+}
+
+TEST_F(ExpectedRestartTest, HalvesExpectTheirKickoffFirstThenTheOtherTeams) {
+  GameStateTracker t(TeamColour::kBlue);
+  send(t, {'1', 'S'});
+  EXPECT_TRUE(t.state().prepares(Restart::kKickoff, false));  // the coin toss is unknown
+  send(t, {'K', ' ', 's', 'h', '2', 'S'});                    // blue kicked off the first half
+  EXPECT_TRUE(t.state().prepares(Restart::kKickoff, false));
+  GameStateTracker y(TeamColour::kYellow);
+  send(y, {'1', 'S', 'K', ' ', 's', 'h', '2', 'S'});
+  EXPECT_TRUE(y.state().prepares(Restart::kKickoff, true));
+}
+
+TEST_F(ExpectedRestartTest, ABallOnAPenaltyMarkAnnouncesThatSidesPenalty) {
+  GameStateTracker t(TeamColour::kYellow, {}, 0.95);
+  send(t, {'1', 'S', 'k', ' ', 's', 'S'});
+  t.on_ball(Vec2{0.4, 0.3}, Time{tick_++});
+  EXPECT_EQ(t.state().expected, Restart::kNone);
+  t.on_ball(Vec2{0.955, -0.01}, Time{tick_++});
+  EXPECT_TRUE(t.state().prepares(Restart::kPenalty, true));
+  t.on_ball(Vec2{-0.95, 0.0}, Time{tick_++});
+  EXPECT_TRUE(t.state().prepares(Restart::kPenalty, false));
+  t.on_ball(Vec2{-0.6, 0.0}, Time{tick_++});  // taken off the mark: no longer known
+  EXPECT_FALSE(t.state().restart_coming());
+  // A free kick's ball, placed clear of the defense area, is no penalty's.
+  t.on_ball(Vec2{0.9185, 0.0}, Time{tick_++});
+  EXPECT_FALSE(t.state().restart_coming());
+  t.on_ball(Vec2{0.95, 0.0}, Time{tick_++});
+  send(t, {'c'});
+  EXPECT_EQ(t.state().expected, Restart::kNone);
+}
+
+}  // namespace
+}  // namespace stp::world
