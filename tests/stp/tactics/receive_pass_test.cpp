@@ -20,7 +20,7 @@ using skills::Machine;
 Scene receiver_scene() {
   Scene s({0.0, 0.0});
   s.own(1, {-0.15, 0.0});
-  s.own(2, {0.9, 0.2}, kPi);
+  s.own(2, {1.0, 0.2}, kPi);
   return s;
 }
 
@@ -31,12 +31,14 @@ TEST(ReceivePassTacticTest, BeforeThePassItHoldsWhereItStartedFacingTheBall) {
   EXPECT_TRUE(t.active());
   TacticOutput out = s.run(t, 2);
   EXPECT_EQ(out.request.machine, Machine::kPosition);
-  EXPECT_EQ(out.request.params.target_m, (Vec2{0.9, 0.2}));
+  // On the front edge of their defense area grown by the placement margin (x = 1.0, to rounding).
+  EXPECT_NEAR((out.request.params.target_m - Vec2{1.0, 0.2}).norm(), 0.0, 1e-9);
   EXPECT_TRUE(out.request.params.face_ball);
   EXPECT_EQ(out.status, TacticStatus::kInProgress);
-  s.move_own(2, {0.93, 0.18});  // drifted: it goes back, the passer aims there
+  s.move_own(2, {1.03, 0.18});  // drifted: it goes back, the passer aims there
   out = s.run(t, 2);
-  EXPECT_EQ(out.request.params.target_m, (Vec2{0.9, 0.2}));
+  // On the front edge of their defense area grown by the placement margin (x = 1.0, to rounding).
+  EXPECT_NEAR((out.request.params.target_m - Vec2{1.0, 0.2}).norm(), 0.0, 1e-9);
   EXPECT_FALSE(t.ball_coming());
 }
 
@@ -54,7 +56,7 @@ TEST(ReceivePassTacticTest, MeetsTheComingBallAtItsProjectionOnTheBallsLine) {
   // On the line: no offset across it; at the projection of the robot's front (its centre less
   // the 0.0965 m to the plate and the ball's centre): that much less far along it.
   EXPECT_NEAR(u.cross(target - Vec2{0.1, 0.0}), 0.0, 1e-12);
-  EXPECT_NEAR((target - Vec2{0.1, 0.0}).dot(u), (Vec2{0.9, 0.2} - Vec2{0.1, 0.0}).dot(u) - kOnFront,
+  EXPECT_NEAR((target - Vec2{0.1, 0.0}).dot(u), (Vec2{1.0, 0.2} - Vec2{0.1, 0.0}).dot(u) - kOnFront,
               1e-12);
   EXPECT_NEAR(out.request.params.theta_rad, std::atan2(-v.y, -v.x), 1e-12);  // facing the ball
 }
