@@ -96,7 +96,13 @@ bool has_event(const MatchSummary& s, const std::string& kind, const std::string
 // kick taken before the referee's restart timeout (no force start).
 bool restart_succeeded(const Run& run, bool judged_placement) {
   const MatchSummary& s = run.summary;
-  if (judged_placement && !has_event(s, "ready", "robots placed")) return false;
+  if (judged_placement) {
+    // The first ready signal is this restart's (a goal from its kick brings another kickoff).
+    const sim::RefereeEvent* ready = nullptr;
+    for (const sim::RefereeEvent& e : s.referee_events)
+      if (!ready && e.kind == "ready") ready = &e;
+    if (ready == nullptr || ready->detail != "robots placed") return false;
+  }
   if (has_event(s, "force_start")) return false;
   // The kick ended the restart before the run did: the referee's last phase is open play, or a
   // decision that followed it (a goal's kickoff, a foul).
