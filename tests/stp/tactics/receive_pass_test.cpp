@@ -31,12 +31,14 @@ TEST(ReceivePassTacticTest, BeforeThePassItHoldsWhereItStartedFacingTheBall) {
   EXPECT_TRUE(t.active());
   TacticOutput out = s.run(t, 2);
   EXPECT_EQ(out.request.machine, Machine::kPosition);
-  EXPECT_EQ(out.request.params.target_m, (Vec2{1.0, 0.2}));
+  // On the front edge of their defense area grown by the placement margin (x = 1.0, to rounding).
+  EXPECT_NEAR((out.request.params.target_m - Vec2{1.0, 0.2}).norm(), 0.0, 1e-9);
   EXPECT_TRUE(out.request.params.face_ball);
   EXPECT_EQ(out.status, TacticStatus::kInProgress);
   s.move_own(2, {1.03, 0.18});  // drifted: it goes back, the passer aims there
   out = s.run(t, 2);
-  EXPECT_EQ(out.request.params.target_m, (Vec2{1.0, 0.2}));
+  // On the front edge of their defense area grown by the placement margin (x = 1.0, to rounding).
+  EXPECT_NEAR((out.request.params.target_m - Vec2{1.0, 0.2}).norm(), 0.0, 1e-9);
   EXPECT_FALSE(t.ball_coming());
 }
 
