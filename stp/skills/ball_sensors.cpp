@@ -61,10 +61,10 @@ void opponent_sensors(const world::Belief& belief, const SkillConfig& config,
   if (nearest && s.opponent_ball_gap_m <= limit) s.opponent_on_ball = nearest;
 }
 
-// Another robot than `own_id`, ours or theirs, has its centre within `within_m` of `ball`.
-bool crowded(const world::Belief& belief, int own_id, Vec2 ball, double within_m) {
-  for (const world::OwnRobot& r : belief.own)
-    if (r.id != own_id && (r.pos_m - ball).norm() <= within_m) return true;
+// An opponent has its centre within `within_m` of `ball` (the referee's stuck-between-robots
+// distance). Teammates do not count: a ball at our robot beside a teammate is ours to play, and
+// spinning it would take it off a teammate who is receiving or holding it.
+bool crowded(const world::Belief& belief, Vec2 ball, double within_m) {
   for (const world::Opponent& o : belief.opponents)
     if ((o.pos_m - ball).norm() <= within_m) return true;
   return false;
@@ -84,7 +84,7 @@ void pinned_sensors(const world::Belief& belief, const world::OwnRobot& robot,
   const bool at_us = s.ball_on_front || surface_gap <= config.spin_near_ball_m;
   s.ball_pinned = at_us &&
                   (s.ball_at_wall || s.opponent_on_ball.has_value() ||
-                   crowded(belief, robot.id, s.ball_m, config.pinned_crowd_m)) &&
+                   crowded(belief, s.ball_m, config.pinned_crowd_m)) &&
                   s.ball_still_s >= config.pinned_s;
 }
 

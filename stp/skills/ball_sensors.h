@@ -55,7 +55,7 @@ struct BallSensors {
   double ball_still_s = 0.0;
   bool ball_at_wall = false;  // the ball's surface within pinned_wall_gap_m of a wall
   // The ball at this robot (on the front, or its surface within spin_near_ball_m), held from
-  // the other side by a wall or an opponent on it, or with another robot within pinned_crowd_m
+  // the other side by a wall or an opponent on it, or with an opponent within pinned_crowd_m
   // (the referee's "between robots"), and still for pinned_s: pushing does not move it (a ball
   // stuck at the wall, a scrum).
   bool ball_pinned = false;

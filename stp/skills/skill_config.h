@@ -47,9 +47,10 @@ struct SkillConfig {
   // without result leaves time for a spin (spin_timeout_s) and a second try before that.
   double pinned_wall_gap_m = 0.03;
   double pinned_s = 0.6;
-  // ... or crowded: another robot's centre (ours or theirs) within this of the ball's, the
-  // referee's "stuck between robots" (sim/referee.h, stuck_robot_distance_m): a ball we hold
-  // still there, pressed against a body that does not touch the ball, is stopped all the same.
+  // ... or crowded: an opponent's centre within this of the ball's, the referee's "stuck
+  // between robots" (sim/referee.h, stuck_robot_distance_m): a ball we hold still there,
+  // pressed against a body that does not touch the ball, is stopped all the same. Teammates do
+  // not count (a ball beside a teammate may be his, being received or held).
   double pinned_crowd_m = 0.2;
   double clear_tolerance_rad = 0.6;  // KickAnywhere and the goalie: "roughly toward target"
   // The goalie clears along the line from our goal through the ball, aiming this far past it.
