@@ -72,8 +72,8 @@ bool crowded(const world::Belief& belief, Vec2 ball, double within_m) {
 
 // The ball's stillness (a reference point it stays near, kept from the last frame) and whether
 // it is pinned at the robot. Needs the ball, distance and opponent sensors.
-void pinned_sensors(const world::Belief& belief, const world::OwnRobot& robot,
-                    const SkillConfig& config, const BallSensors* previous, BallSensors& s) {
+void pinned_sensors(const world::Belief& belief, const SkillConfig& config,
+                    const BallSensors* previous, BallSensors& s) {
   const bool still = previous != nullptr && previous->ball_still_since &&
                      (s.ball_m - previous->ball_still_ref_m).norm() <= config.ball_still_m;
   s.ball_still_ref_m = still ? previous->ball_still_ref_m : s.ball_m;
@@ -141,7 +141,7 @@ BallSensors compute_ball_sensors(const world::Belief& belief, const world::OwnRo
   s.ball_distance_from_wall_m = distance_from_wall(belief.field, ball.pos_m);
   s.ball_in_our_defense_area = belief.field.in_defense_area(ball.pos_m, -1);
   opponent_sensors(belief, config, previous, s);
-  pinned_sensors(belief, robot, config, previous, s);
+  pinned_sensors(belief, config, previous, s);
 
   // The kicked ball leaves with the kick along the heading plus the robot's own velocity.
   s.aim_target_m = aim_target(machine, params, belief, config);
