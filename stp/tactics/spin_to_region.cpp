@@ -5,6 +5,8 @@
 #include <cmath>
 #include <variant>
 
+#include "stp/eval/shapes.h"
+
 namespace stp::tactics {
 namespace {
 
@@ -14,14 +16,6 @@ double half_extent(const eval::Region& region) {
     return std::max(r->axis.length(), r->width_m) / 2;
   }
   return std::get<eval::CircleRegion>(region).disc.radius_m;
-}
-
-// Distance from p to the segment a-b.
-double to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double len2 = e.squared_norm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + e * t)).norm();
 }
 
 }  // namespace
@@ -36,7 +30,8 @@ double spin_region_value(Vec2 p, const world::Belief& b, int robot_id,
   for (const world::Opponent& o : b.opponents) {
     opp = std::min(opp, (o.pos_m - p).norm());
     if (config.lane_m > 0.0) {
-      const double near = 1.0 - to_segment(o.pos_m, b.ball.pos_m, p) / config.lane_m;
+      const double near =
+          1.0 - (o.pos_m - eval::closest_point({b.ball.pos_m, p}, o.pos_m)).norm() / config.lane_m;
       if (near > 0.0) value -= config.lane_weight * near;
     }
   }
