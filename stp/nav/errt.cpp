@@ -2,6 +2,8 @@
 // interfaces (see errt.h).
 #include "stp/nav/errt.h"
 
+#include "stp/nav/detour.h"
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
@@ -148,6 +150,7 @@ struct ErrtPlanner::Impl {
   Node query;               // scratch node for nearest-neighbour queries and samples
   Node goal_node;           // the goal, for connection checks
   std::vector<Vec2> cache;
+  std::vector<Vec2> kept;  // the last planned (not direct) path from its root, for keep_path
 
   Impl(const ErrtConfig& c, RandomStream s) : config(c), stream(s) {
     // OMPL's console is global; warnings only, set with each planner, never per frame. Only
@@ -292,18 +295,62 @@ struct ErrtPlanner::Impl {
     if (result.status == PlanStatus::kDirect) {
       const Vec2 root = result.start_moved ? result.path.back() : start;
       if (set.segment_free(root, result.goal_m)) {
+        kept.clear();
         finish(result, std::vector<Vec2>{root, result.goal_m});
       } else {
-        Growth g = grow(root, result.goal_m);
-        result.status = g.reached ? PlanStatus::kPlanned : PlanStatus::kNoPath;
-        result.nodes = g.nodes;
-        result.iterations = g.iterations;
-        remember(g.raw);
-        finish(result, simplify_path(g.raw, set));
+        kept = plan_around(root, result, set);
+        finish(result, kept);
       }
     }
     obstacles = nullptr;
     return result;
+  }
+
+  // A blocked straight segment: the shortest single bend when one is free (detour.h), else
+  // the tree; then the path kept from the last query, when it is still free and not
+  // clearly longer (errt.h: keep_path_gain). Returns the path from the root.
+  std::vector<Vec2> plan_around(Vec2 root, PlanResult& result, const ObstacleSet& set) {
+    const Vec2 goal = result.goal_m;
+    std::vector<Vec2> fresh;
+    bool reached = true;
+    if (const auto d = shortest_detour(root, goal, set, config.clear_m)) {
+      fresh = {root, d->waypoint_m, goal};
+      remember(fresh);
+    } else {
+      Growth g = grow(root, goal);
+      reached = g.reached;
+      result.nodes = g.nodes;
+      result.iterations = g.iterations;
+      remember(g.raw);
+      fresh = simplify_path(g.raw, set);
+    }
+    result.status = reached ? PlanStatus::kPlanned : PlanStatus::kNoPath;
+    const std::optional<std::vector<Vec2>> old = kept_path(root, goal, set);
+    if (old &&
+        (!reached || path_length(fresh) >= (1.0 - config.keep_path_gain) * path_length(*old))) {
+      result.status = PlanStatus::kPlanned;
+      return *old;
+    }
+    return fresh;
+  }
+
+  // The kept path re-anchored at the root and ending at the goal, shortened, when every
+  // segment of it is still free.
+  std::optional<std::vector<Vec2>> kept_path(Vec2 root, Vec2 goal, const ObstacleSet& set) const {
+    if (kept.size() < 3) return std::nullopt;
+    std::vector<Vec2> p{root};
+    p.insert(p.end(), kept.begin() + 1, kept.end() - 1);
+    p.push_back(goal);
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      if (!set.segment_free(p[i], p[i + 1])) return std::nullopt;
+    }
+    return simplify_path(p, set);
+  }
+
+  static double path_length(const std::vector<Vec2>& p) {
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) length += (p[i + 1] - p[i]).norm();
+    return length;
   }
 
   // Start and goal checks (errt.h). Leaves kDirect when planning may go on, with the path
@@ -360,6 +407,7 @@ std::span<const Vec2> ErrtPlanner::cache() const {
 }
 void ErrtPlanner::clear_cache() {
   impl_->cache.clear();
+  impl_->kept.clear();
 }
 const ErrtConfig& ErrtPlanner::config() const {
   return impl_->config;

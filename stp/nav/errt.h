@@ -14,6 +14,14 @@
 // within a step of the goal). The path found is shortened greedily (from the start, jump to
 // the farthest point directly reachable) and its tree states replace random cache entries.
 //
+// Two additions keep the path short and steady from frame to frame, as a robot needs (a tree
+// that first saw the goal from a node grown toward an old way-point gives a long swing out of
+// the way, and a fresh random tree each frame flips between the sides of an obstacle):
+//   - before the tree, the shortest single bend around one obstacle on the straight segment
+//     (detour.h); the tree is grown only when no single bend is free;
+//   - the path of the last query, re-anchored at the start, still free and shortened, is kept
+//     unless the new one is shorter by keep_path_gain (its share of the kept length).
+//
 // What OMPL provides: the 2-D state space and its bounds (the field walls),
 // SpaceInformation, a StateValidityChecker and an exact MotionValidator over the obstacle set
 // (obstacles.h), the StateSampler, and NearestNeighborsLinear (linear search is fastest for a
@@ -55,6 +63,9 @@ struct ErrtConfig {
   double max_goal_shift_m = 0.3;   // farthest move of a blocked goal
   double clear_m = 0.005;          // how far past an obstacle's boundary a point is moved
   bool move_blocked_goal = true;   // false: a goal inside an obstacle gives kGoalBlocked
+  // A new path replaces the kept one only when it is this share shorter: enough that noise in
+  // the belief (millimetres on a metre's path) never flips the side a robot passes on.
+  double keep_path_gain = 0.05;
 };
 
 enum class PlanStatus {
@@ -96,7 +107,7 @@ class ErrtPlanner {
   PlanResult plan(Vec2 start_m, Vec2 goal_m, const ObstacleSet& obstacles);
 
   std::span<const Vec2> cache() const;
-  void clear_cache();
+  void clear_cache();  // and the kept path
   const ErrtConfig& config() const;
 
  private:

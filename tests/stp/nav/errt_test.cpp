@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+
+#include "stp/nav/detour.h"
 
 #include "tests/stp/nav/field_builder.h"
 
@@ -174,6 +177,86 @@ TEST(ErrtTest, SimplifyJumpsToTheFarthestReachablePoint) {
   const ObstacleSet set = testing::empty_field();
   const std::vector<Vec2> zigzag{{0, 0}, {0.1, 0.1}, {0.2, 0}, {0.3, 0.1}, {0.4, 0}};
   EXPECT_EQ(simplify_path(zigzag, set), (std::vector<Vec2>{{0, 0}, {0.4, 0}}));
+}
+
+// Two robots side by side across the way, the goal behind them: the shortest bends pass
+// either outside pair member, equally long. Replanning each frame with the goal jittering by
+// belief noise must not flip the side (the robot would stall between them).
+TEST(ErrtTest, TheKeptPathHoldsItsSideAgainstNoise) {
+  ObstacleSet set = testing::empty_field();
+  set.circles.push_back(inflated_circle({0.0, 0.1}, 0.09, 0.09, 0.02));
+  set.circles.push_back(inflated_circle({0.0, -0.1}, 0.09, 0.09, 0.02));
+  ErrtPlanner planner({}, stream());
+  RandomStream noise(3, "errt-test-noise");
+  std::optional<bool> side;
+  for (int frame = 0; frame < 30; ++frame) {
+    const Vec2 goal{0.8 + noise.normal(0.0, 0.003), noise.normal(0.0, 0.003)};
+    const PlanResult r = planner.plan({-0.8, 0.0}, goal, set);
+    ASSERT_EQ(r.status, PlanStatus::kPlanned);
+    expect_clear(r, set);
+    const bool left = r.next_waypoint_m.y > 0.0;
+    if (side) {
+      EXPECT_EQ(*side, left) << "frame " << frame;
+    }
+    side = left;
+  }
+}
+
+// A point robot that follows its plan frame after frame (6 cm a frame toward the next
+// way-point) through random fields of robots gets there along a path close to the first
+// plan's length: replanning neither swings out of the way nor dithers.
+TEST(ErrtTest, FollowingThePlansFrameByFrameTakesAShortRoute) {
+  ErrtPlanner planner({}, stream());
+  RandomStream rng(23, "errt-test-follow");
+  int trips = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const ObstacleSet set = testing::random_field(seed, 8);
+    planner.clear_cache();
+    const Vec2 start = free_point(set, rng), goal = free_point(set, rng);
+    if (set.segment_free(start, goal)) continue;
+    const PlanResult first = planner.plan(start, goal, set);
+    if (!first.reached()) continue;
+    double planned = 0.0;
+    for (std::size_t i = 0; i + 1 < first.path.size(); ++i)
+      planned += (first.path[i + 1] - first.path[i]).norm();
+    Vec2 at = start;
+    double travelled = 0.0;
+    int frame = 0;
+    for (; frame < 200 && (goal - at).norm() > 0.01; ++frame) {
+      const Vec2 to = planner.plan(at, goal, set).next_waypoint_m - at;
+      const Vec2 step = to.norm() > 0.06 ? to * (0.06 / to.norm()) : to;
+      at = at + step;
+      travelled += step.norm();
+    }
+    EXPECT_LT(frame, 200) << "seed " << seed;
+    EXPECT_LE(travelled, 1.1 * planned + 0.02) << "seed " << seed;
+    ++trips;
+  }
+  EXPECT_GE(trips, 10);
+}
+
+// Among random fields, the planned path is never much longer than the shortest single bend
+// when one exists.
+TEST(ErrtTest, PlannedPathsAreNoLongerThanTheBestSingleBend) {
+  ErrtPlanner planner({}, stream());
+  RandomStream rng(19, "errt-test-bends");
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const ObstacleSet set = testing::random_field(seed, 6);
+    planner.clear_cache();
+    const Vec2 start = free_point(set, rng), goal = free_point(set, rng);
+    if (set.segment_free(start, goal)) continue;
+    const auto bend = shortest_detour(start, goal, set, planner.config().clear_m);
+    if (!bend) continue;
+    const PlanResult r = planner.plan(start, goal, set);
+    ASSERT_TRUE(r.reached());
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+      length += (r.path[i + 1] - r.path[i]).norm();
+    EXPECT_LE(length, bend->length_m + 1e-9) << "seed " << seed;
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
 }
 
 }  // namespace
