@@ -36,6 +36,15 @@ TacticOutput run_kick_setup(const TacticContext& ctx, Vec2 ball, Vec2 aim,
   return out;
 }
 
+Vec2 SetupAim::hold(const world::GameState& game, Vec2 ball_m, Vec2 fresh) {
+  const bool setting_up =
+      game.run == world::RunState::kStopped || game.run == world::RunState::kRestartSetup;
+  if (setting_up && aim_ && (ball_m - ball_m_).norm() <= kMoved_m) return *aim_;
+  aim_ = fresh;
+  ball_m_ = ball_m;
+  return fresh;
+}
+
 PositionForKick::PositionForKick(KickSetupConfig config) : config_(config) {}
 
 TacticOutput PositionForKick::run(const TacticContext& ctx) {
@@ -50,13 +59,14 @@ TacticOutput PositionForKick::run(const TacticContext& ctx) {
   const auto aim = eval::aim(b.ball.pos_m, goal, kick_obstacles(b, me->id), config_.aim, last_aim_);
   const Vec2 to = aim ? aim->target_m : goal.midpoint();
   last_aim_ = aim ? std::optional<Vec2>(to) : std::nullopt;
-  return run_kick_setup(ctx, b.ball.pos_m, to, config_, "position for kick");
+  return run_kick_setup(ctx, b.ball.pos_m, setup_aim_.hold(b.game, b.ball.pos_m, to), config_,
+                        "position for kick");
 }
 
 double PositionForKick::estimated_time_s(const TacticContext& ctx) const {
   const world::Belief& b = ctx.belief;
   if (!b.ball.valid) return kUnreachable_s;
-  const Vec2 aim = last_aim_ ? *last_aim_ : b.their_goal();
+  const Vec2 aim = setup_aim_.kept().value_or(last_aim_.value_or(b.their_goal()));
   const KickerPose pose =
       kicker_pose(b, b.ball.pos_m, aim, config_.back_m, config_.handling.placement);
   return time_to_reach(b, ctx.robot_id, pose.pos_m);

@@ -9,6 +9,9 @@
 // force (a stop, their restart) the pose is moved out of the circle (position.h's rules). Succeeded
 // when the robot is in its pose and the restart is ours to take (ball_handling.h's restart_ready),
 // or once the game runs: the play steps on to the kick.
+// While the restart is set up (the stop, a kickoff or penalty called and not yet ready) the first
+// aim is kept (SetupAim): re-aiming each frame chases the goalie, who moves to cover the aim, so
+// the kicker would never be still when the referee judges the placement. The kick aims afresh.
 #pragma once
 
 #include <optional>
@@ -29,6 +32,20 @@ struct KickSetupConfig {
   bool operator==(const KickSetupConfig&) const = default;
 };
 
+// The aim kept through a restart's setup, for the ball it was chosen at.
+class SetupAim {
+ public:
+  // The kept aim while the game is set up and the ball lies where it was chosen (within
+  // moved_m), else `fresh`, which is then kept.
+  Vec2 hold(const world::GameState& game, Vec2 ball_m, Vec2 fresh);
+  std::optional<Vec2> kept() const { return aim_; }
+
+ private:
+  static constexpr double kMoved_m = 0.05;  // the referee's replacement of the ball is more
+  std::optional<Vec2> aim_;
+  Vec2 ball_m_;
+};
+
 class PositionForKick : public Tactic {
  public:
   explicit PositionForKick(KickSetupConfig config = {});
@@ -40,6 +57,7 @@ class PositionForKick : public Tactic {
  private:
   KickSetupConfig config_;
   std::optional<Vec2> last_aim_;
+  SetupAim setup_aim_;
 };
 
 // The shared run of the kicker setups (position_for_kick, position_for_penalty): the pose behind

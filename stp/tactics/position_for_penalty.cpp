@@ -18,12 +18,12 @@ TacticOutput PositionForPenalty::run(const TacticContext& ctx) {
   const auto aim = eval::aim(at, goal, kick_obstacles(b, ctx.robot_id), config_.aim, last_aim_);
   const Vec2 to = aim ? aim->target_m : goal.midpoint();
   last_aim_ = aim ? std::optional<Vec2>(to) : std::nullopt;
-  return run_kick_setup(ctx, at, to, config_, "position for penalty");
+  return run_kick_setup(ctx, at, setup_aim_.hold(b.game, at, to), config_, "position for penalty");
 }
 
 double PositionForPenalty::estimated_time_s(const TacticContext& ctx) const {
   const world::Belief& b = ctx.belief;
-  const Vec2 aim = last_aim_ ? *last_aim_ : b.their_goal();
+  const Vec2 aim = setup_aim_.kept().value_or(last_aim_.value_or(b.their_goal()));
   const KickerPose pose = kicker_pose(b, ball(b), aim, config_.back_m, config_.handling.placement);
   return time_to_reach(b, ctx.robot_id, pose.pos_m);
 }

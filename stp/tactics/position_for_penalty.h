@@ -43,6 +43,7 @@ class PositionForPenalty : public Tactic {
 
   KickSetupConfig config_;
   std::optional<Vec2> last_aim_;
+  SetupAim setup_aim_;
 };
 
 }  // namespace stp::tactics

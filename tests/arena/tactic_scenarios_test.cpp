@@ -144,7 +144,10 @@ TEST(TacticScenariosTest, MarkStaysBetweenItsOpponentAndTheBall) {
     ++frames;
     if (off < 0.08) ++on_line;
     EXPECT_LT(off, 0.2) << "t=" << t_of(f);
-    EXPECT_LT(std::hypot(y.x - o.x, y.y - o.y), std::hypot(y.x - ball_x(f), y.y - ball_y(f)))
+    // Nearer the opponent than the ball; no robot can be nearer another than 0.21 m (two
+    // radii and the navigator's margin), so when the opponent comes within about 0.45 m of the
+    // ball the marker's place is midway, and a centimetre of lag is allowed there.
+    EXPECT_LT(std::hypot(y.x - o.x, y.y - o.y), std::hypot(y.x - ball_x(f), y.y - ball_y(f)) + 0.01)
         << "t=" << t_of(f);
   }
   EXPECT_GE(on_line, frames * 8 / 10) << on_line << " of " << frames;

@@ -61,5 +61,22 @@ TEST(PositionForPenaltyTacticTest, WithoutTheBallItUsesTheMark) {
   EXPECT_NEAR(out.request.params.target_m.y, 0.0, 1e-12);
 }
 
+// Their goalie steps across to cover the side the kicker faces; a kicker that re-aimed each frame
+// would swing to the other side and back, and never be still for the referee's placement check.
+// Through the setup the first aim holds; once the penalty is ready the kicker aims afresh.
+TEST(PositionForPenaltyTacticTest, TheAimHoldsThroughTheSetupWhileTheGoalieMoves) {
+  Scene s({0.95, 0.0});
+  s.own(1, {0.80, 0.0}, 0.0);
+  s.opponent(4, {1.35, 0.08});
+  s.game(RunState::kRestartSetup, Restart::kPenalty, true);
+  PositionForPenalty t;
+  const Vec2 first = s.run(t, 1).request.params.target_m;
+  EXPECT_GT(first.y, 0.0);  // aiming at the open -y side puts the kicker at +y
+  s.move_opponent(4, {1.35, -0.08});
+  EXPECT_EQ(s.run(t, 1).request.params.target_m, first);
+  s.game(RunState::kRestartReady, Restart::kPenalty, true);
+  EXPECT_LT(s.run(t, 1).request.params.target_m.y, 0.0);
+}
+
 }  // namespace
 }  // namespace stp::tactics
