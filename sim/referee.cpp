@@ -385,6 +385,7 @@ void Referee::start_first_half(Time now, RefereeOutput& out) {
 
 void Referee::start_half_time(Time now, RefereeOutput& out) {
   issue(RefereeCommand::kHalfTime, out);
+  out.mirror_robots = true;
   phase_ = GamePhase::kHalfTime;
   phase_since_ = now;
   pending_.reset();

@@ -8,10 +8,13 @@
 // - goals: the ball wholly past the goal line between the posts ('g'/'G' for the scorer,
 //   then the kickoff procedure for the team that conceded); an own goal counts for the
 //   other team. Goals count only in normal play and while a restart is being taken;
-// - time: two halves (default 10 min, paper section 2.1), half time ('h'), side switch and
-//   the second half ('2', kicked off by the team that did not kick off the first), the end of
-//   the match ('H'). The clock of a half runs except when halted, at half time, in a timeout,
-//   before the match and after its end;
+// - time: two halves (default 10 min, paper section 2.1), half time ('h': the handlers carry
+//   every robot and the ball to the spot mirrored through the centre, so that each robot stands
+//   where it stood relative to its own goal, now on the other side; without it all ten robots
+//   would cross the field through each other in the 4 s of the second half's kickoff), side
+//   switch and the second half ('2', kicked off by the team that did not kick off the first), the
+//   end of the match ('H'). The clock of a half runs except when halted, at half time, in a
+//   timeout, before the match and after its end;
 // - the kickoff procedure: 'S', ball to the centre, 'k'/'K' after restart_delay_s, then ' '
 //   (ready) once the robots are placed (every robot centre in its own half, the defenders'
 //   centres outside the centre circle, all robots slower than placed_speed_mps) or after
@@ -111,6 +114,8 @@ struct Score {
 struct RefereeOutput {
   std::vector<wire::RefereeCommand> commands;
   std::optional<wire::Vec2> place_ball_m;
+  // Half time: every robot and the ball mirrored through the centre spot, at rest.
+  bool mirror_robots = false;
 };
 
 // Why the referee made a decision, for the arena's game-quality figures (arena/game_quality.h),

@@ -2,6 +2,9 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <numbers>
+
+#include "sim/wire/angle.h"
 
 namespace sim {
 
@@ -129,6 +132,14 @@ void World::apply(const RefereeOutput& out) {
     referee_queue_.push_back({now_ + referee_latency_ticks_, c});
   }
   if (out.place_ball_m) ball_.place(*out.place_ball_m, {});
+  if (out.mirror_robots) {
+    // A point reflection keeps every distance, so nothing that was clear overlaps after it.
+    for (Robot& r : robots_) {
+      const RobotTruth t = r.truth();
+      r.place(-t.pos_m, wire::wrap_angle(t.theta_rad + std::numbers::pi));
+    }
+    ball_.place(-ball_.truth().pos_m, {});
+  }
 }
 
 TickEvents World::deliver_referee() {

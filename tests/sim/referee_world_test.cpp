@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/wire/angle.h"
 #include "sim/world.h"
 #include "sim_fixture.h"
 
@@ -173,6 +174,42 @@ TEST(RefereeWorldTest, GoalieTouchingBallInOwnDefenseAreaIsNoFoul) {
   EXPECT_EQ(w.referee().phase(), GamePhase::kRunning);
   EXPECT_EQ(find_event(w, "penalty"), nullptr);
   EXPECT_EQ(d.chars(), "");
+}
+
+// At half time the handlers carry the robots and the ball to the other side: each to the spot
+// mirrored through the centre, turned half round, at rest, so every robot stands where it stood
+// relative to its own goal when the second half's kickoff is prepared.
+TEST(RefereeWorldTest, HalfTimeMirrorsEveryRobotThroughTheCentre) {
+  WorldConfig config = testing::lossless_config();
+  config.referee.half_duration_s = 1.0;
+  config.referee.half_time_break_s = 1.0;
+  World w(config, 7);
+  w.place_robot(TeamColour::kYellow, 1, {-0.7, 0.4}, 0.3);
+  w.place_robot(TeamColour::kBlue, 2, {0.5, -0.8}, 2.0);
+  w.start_running();
+  w.place_ball({-0.2, 0.6}, {});
+  Delivered d;
+  Time half_time{-1};
+  std::vector<RobotTruth> before;
+  Vec2 ball_before;
+  while (w.now() < Time{3 * 240} && half_time < Time{0}) {
+    before = w.truth().robots;
+    ball_before = w.truth().ball.pos_m;
+    w.step();
+    if (w.referee().phase() == GamePhase::kHalfTime) half_time = w.now();
+  }
+  ASSERT_GE(half_time, Time{0});
+  const WorldTruth after = w.truth();
+  ASSERT_EQ(after.robots.size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_NEAR(after.robots[i].pos_m.x, -before[i].pos_m.x, 0.01);
+    EXPECT_NEAR(after.robots[i].pos_m.y, -before[i].pos_m.y, 0.01);
+    EXPECT_NEAR(std::abs(wire::wrap_angle(after.robots[i].theta_rad - before[i].theta_rad)),
+                std::numbers::pi, 0.05);
+    EXPECT_LT(after.robots[i].vel_mps.norm(), 1e-9);
+  }
+  EXPECT_NEAR(after.ball.pos_m.x, -ball_before.x, 0.01);
+  EXPECT_NEAR(after.ball.pos_m.y, -ball_before.y, 0.01);
 }
 
 }  // namespace
