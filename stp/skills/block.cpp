@@ -10,7 +10,8 @@ std::optional<Transition> block_transition(const SkillContext& ctx) {
   const BallSensors& s = ctx.sensors;
   if (ctx.machine != Machine::kGoalie) return std::nullopt;
   if (ctx.belief.game.run == world::RunState::kRunning && s.ball_valid &&
-      (s.ball_is_visible || s.ball_held) && s.ball_in_our_defense_area &&
+      (s.ball_is_visible || s.ball_held) &&
+      in_defense_area(ctx.belief.field, s.ball_m, -1, ctx.config.goalie_clear_enter_margin_m) &&
       s.ball_speed_mps < ctx.config.goalie_clear_enter_mps)
     return Transition{Skill::kGotoBall, Cause::kBallInDefenseArea};
   return std::nullopt;

@@ -14,16 +14,16 @@ Goalie::Goalie(GoalieConfig config) : config_(config) {}
 bool Goalie::wants_clear(const world::Belief& b) const {
   if (!b.ball.valid || b.game.run != world::RunState::kRunning) return false;
   const double speed = b.ball.vel_mps.norm();
-  if (clearing_) {
-    // Leave when the ball is out of the area grown by the margin, or moving fast again.
+  // Enter with the ball in the area grown by the enter margin; leave when it is out of the area
+  // grown by the (larger) leave margin, or moving fast again.
+  const auto near_area = [&](double m) {
     const Vec2 p = b.ball.pos_m;
-    const double m = config_.clear_area_margin_m;
     const double depth = p.x + b.field.half_length();
-    const bool near_area = depth >= -m && depth <= b.field.defense_area_depth_m + m &&
-                           std::abs(p.y) <= b.field.defense_area_width_m / 2 + m;
-    return near_area && speed <= config_.clear_leave_mps;
-  }
-  return b.field.in_defense_area(b.ball.pos_m, -1) && speed < config_.clear_enter_mps;
+    return depth >= -m && depth <= b.field.defense_area_depth_m + m &&
+           std::abs(p.y) <= b.field.defense_area_width_m / 2 + m;
+  };
+  if (clearing_) return near_area(config_.clear_area_margin_m) && speed <= config_.clear_leave_mps;
+  return near_area(config_.clear_enter_margin_m) && speed < config_.clear_enter_mps;
 }
 
 Vec2 Goalie::block_target(const world::Belief& b) const {

@@ -40,7 +40,10 @@ struct GoalieConfig {
   // the area than clear_area_margin_m (hysteresis).
   double clear_enter_mps = 0.25;
   double clear_leave_mps = 0.6;
-  double clear_area_margin_m = 0.05;
+  // The area for entering the clear reaches this far beyond the line, as the machine's
+  // goalie_clear_enter_margin_m: the field robots keep off a ball that near the area.
+  double clear_enter_margin_m = 0.045;
+  double clear_area_margin_m = 0.07;
   eval::LineDefenseConfig line;  // radii from the belief
   eval::AimConfig clear_aim;
   PlacementRules rules;

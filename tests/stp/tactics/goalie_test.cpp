@@ -126,7 +126,7 @@ TEST(GoalieTacticTest, ClearsASlowBallInOurDefenseArea) {
 TEST(GoalieTacticTest, ClearingHoldsUntilTheBallIsClearlyOut) {
   Goalie t;
   ASSERT_EQ(run(t, belief({-1.25, 0.1})).request.params.kick, skills::KickMode::kKickAnywhere);
-  // 3 cm in front of the area, moving 0.4 m/s: still clearing (margin 0.05, leave at 0.6 m/s).
+  // 3 cm in front of the area, moving 0.4 m/s: still clearing (margin 0.07, leave at 0.6 m/s).
   EXPECT_EQ(run(t, belief({-1.12, 0.1}, {0.4, 0.0})).request.params.kick,
             skills::KickMode::kKickAnywhere);
   // Out by 0.1 m: back to blocking; and a fresh goalie would not start clearing there.
@@ -137,6 +137,18 @@ TEST(GoalieTacticTest, ClearingHoldsUntilTheBallIsClearlyOut) {
   // Inside the area but rolling at 0.4 m/s: not stopped, no clearing yet.
   EXPECT_EQ(run(fresh, belief({-1.25, 0.1}, {0.4, 0.0})).request.params.kick,
             skills::KickMode::kNoKick);
+}
+
+// A still ball just outside the area's line is kept clear of by the field robots (the
+// navigator's goalie_ball_margin_m, 0.04 m): the goalie clears it, or nobody touches it.
+TEST(GoalieTacticTest, ClearsAStillBallJustOutsideTheArea) {
+  Goalie t;
+  EXPECT_EQ(run(t, belief({-1.13, -0.23})).request.params.kick, skills::KickMode::kKickAnywhere);
+  Goalie beside;
+  EXPECT_EQ(run(beside, belief({-1.3, 0.535})).request.params.kick,
+            skills::KickMode::kKickAnywhere);
+  Goalie farther;
+  EXPECT_EQ(run(farther, belief({-1.09, -0.23})).request.params.kick, skills::KickMode::kNoKick);
 }
 
 TEST(GoalieTacticTest, NoClearingWhileTheGameIsStopped) {
