@@ -145,7 +145,8 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
     guard_our_defense_area(command, belief, *self, out.packet);
     return out;
   }
-  Vec2 target = command.target_m;
+  const Vec2 goal = held_target(command);
+  Vec2 target = goal;
   // A direct move (a skill's last approach) is planned too when it could touch the goalie's
   // ball: the plan keeps off it.
   const bool planned = command.mode == skills::CommandMode::kNavigate ||
@@ -153,7 +154,7 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
                         keep_off_goalies_ball(belief, command, config_));
   if (planned) {
     const ObstacleSet obstacles = obstacles_for(belief, robot_id_, command, config_);
-    out.plan = planner_.plan(self->pos_m, command.target_m, obstacles);
+    out.plan = planner_.plan(self->pos_m, goal, obstacles);
     target = motion_target(*out.plan, config_.waypoint_lookahead_m);
   }
   MotionLimits limits = config_.limits;
@@ -168,6 +169,16 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   out.packet.omega_radps = out.motion.omega_radps;
   guard_our_defense_area(command, belief, *self, out.packet);
   return out;
+}
+
+Vec2 Navigator::held_target(const skills::RobotCommand& command) {
+  if (command.hold_target_m <= 0.0) {
+    held_.reset();
+    return command.target_m;
+  }
+  if (!held_ || (command.target_m - *held_).norm() > command.hold_target_m)
+    held_ = command.target_m;
+  return *held_;
 }
 
 // The packet's robot-frame velocity in the world frame with the heading expected half-way

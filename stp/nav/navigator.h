@@ -9,6 +9,8 @@
 // it (guard_box): the one foul the referee punishes with a penalty (sim/referee.h), which a
 // skill's direct move, a dribble or an overshoot would otherwise commit.
 //
+// A command that holds its target (RobotCommand::hold_target_m, a robot taking its place for a
+// restart) keeps the target it was driving to while the new one stays that close to it.
 // The heading is held at the command's theta all the way (an omni robot turns while it drives).
 // When the robot is not in the belief (tracking lost it) the packet is a stop.
 #pragma once
@@ -91,9 +93,13 @@ class Navigator {
   void guard_our_defense_area(const skills::RobotCommand& command, const world::Belief& belief,
                               const world::OwnRobot& self, sim::wire::RadioPacket& packet) const;
 
+  // The target driven to when the command holds its target (RobotCommand::hold_target_m).
+  Vec2 held_target(const skills::RobotCommand& command);
+
   int robot_id_;
   NavigatorConfig config_;
   ErrtPlanner planner_;
+  std::optional<Vec2> held_;
 };
 
 }  // namespace stp::nav

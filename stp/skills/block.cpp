@@ -21,6 +21,7 @@ RobotCommand block_command(const SkillContext& ctx) {
   RobotCommand c = base_command(ctx);
   c.target_m = ctx.params.target_m;
   c.theta_rad = holding_heading(ctx);
+  c.hold_target_m = placement_hold_m(ctx);
   // Straight there when near and nobody is in the way; a blocker driving straight into a
   // teammate at the ball pins the ball against the wall (the referee's stuck rule).
   const bool near = (c.target_m - ctx.robot.pos_m).norm() <= ctx.config.block_move_m;

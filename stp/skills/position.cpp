@@ -20,6 +20,7 @@ RobotCommand position_command(const SkillContext& ctx) {
   c.mode = CommandMode::kNavigate;
   c.target_m = ctx.params.target_m;
   c.theta_rad = holding_heading(ctx);
+  c.hold_target_m = placement_hold_m(ctx);
   return c;
 }
 

@@ -43,6 +43,11 @@ struct RobotCommand {
   bool avoid_their_defense_area = true;  // SSL 2004: attackers stay out of it
   // Keep out of the circle of this radius around the ball (stop and restarts: 0.5 m).
   double ball_keep_out_m = 0.0;
+  // kNavigate, kMove: keep driving to the target held so far while the new one is within this
+  // of it (0: follow every target). A robot taking its place for a restart must be still when
+  // the referee judges it, and the bang-bang control turns a 1 cm twitch of a target (belief
+  // noise, a teammate moving) into 0.24 m/s, more than the referee's 0.1 m/s "placed".
+  double hold_target_m = 0.0;
   bool operator==(const RobotCommand&) const = default;
 };
 

@@ -158,6 +158,11 @@ struct SkillConfig {
   double receive_cushion_s = 0.3;
   double receive_cushion_m = 0.15;
 
+  // --- Position and Block while robots take their places (skill_context.h) ---
+  // Below every placement margin the rules keep (position.h: 2 cm beyond the 500 mm circle, 5 cm
+  // behind the penalty line, the robot's radius inside its half), above belief noise (1-2 mm).
+  double placement_hold_m = 0.02;
+
   // --- Block and Goalie ---
   double block_move_m = 0.3;             // within this of the point: straight there
   double block_robot_margin_m = 0.01;    // ... unless a robot is within two radii plus this

@@ -23,6 +23,12 @@ RobotCommand base_command(const SkillContext& ctx) {
   return c;
 }
 
+double placement_hold_m(const SkillContext& ctx) {
+  const world::RunState run = ctx.belief.game.run;
+  const bool placing = run == world::RunState::kStopped || run == world::RunState::kRestartSetup;
+  return placing ? ctx.config.placement_hold_m : 0.0;
+}
+
 void cap_speed(RobotCommand& command, double cap_mps) {
   if (cap_mps <= 0.0) return;
   command.max_speed_mps =

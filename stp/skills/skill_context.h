@@ -57,6 +57,10 @@ RobotCommand base_command(const SkillContext& ctx);
 void cap_speed(RobotCommand& command, double cap_mps);
 // The same for the turn rate.
 void cap_omega(RobotCommand& command, double cap_radps);
+// The target hold of a placing skill's command (RobotCommand::hold_target_m): the configured
+// hold while the game is stopped or a restart is being set up, 0 while the ball is in play or
+// may be kicked.
+double placement_hold_m(const SkillContext& ctx);
 // The robot's centre when its front touches a ball at the ball's centre: front + ball radius.
 double touch_distance(const SkillContext& ctx);
 // The ball has been pinned at the robot (ball_sensors.h) for as long as this skill has pushed

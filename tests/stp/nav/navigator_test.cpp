@@ -172,6 +172,26 @@ TEST(NavigatorTest, NavigatesAroundARobotInTheWay) {
   EXPECT_GT(r.packet.vy_mps * wp.y, 0.0);  // heading 0: robot frame = team frame
 }
 
+// A robot holding its place for a restart keeps its target against a twitch of 1 cm (belief
+// noise), but follows a real move; without the hold it follows every twitch.
+TEST(NavigatorTest, AHeldTargetIgnoresSmallMovesOnly) {
+  world::Belief b = belief_with({-0.5, 0.0});
+  b.ball.valid = false;
+  Navigator nav(1, NavigatorConfig{}, stream());
+  RobotCommand c = command(CommandMode::kMove, {-0.5, 0.0});
+  c.hold_target_m = 0.02;
+  EXPECT_NEAR(nav.drive(c, b).packet.vy_mps, 0.0, 1e-9);  // at its place: still
+  c.target_m = {-0.5, 0.01};
+  EXPECT_NEAR(nav.drive(c, b).packet.vy_mps, 0.0, 1e-9);  // a twitch: still
+  c.target_m = {-0.5, 0.05};
+  EXPECT_GT(nav.drive(c, b).packet.vy_mps,
+            0.05);  // a move: goes (from rest, one period of acceleration)
+  c.target_m = {-0.5, 0.01};
+  c.hold_target_m = 0.0;
+  Navigator free(1, NavigatorConfig{}, stream());
+  EXPECT_GT(free.drive(c, b).packet.vy_mps, 0.05);  // without the hold the twitch moves it
+}
+
 TEST(NavigatorTest, SameSeedSamePacket) {
   world::Belief b = belief_with({-1.0, 0.0});
   b.opponents.push_back(opponent(1, {-0.5, 0.02}));
