@@ -3,8 +3,8 @@
 // open play. Each restart runs across ten seeds (the seed moves the robots and the ball, and
 // drives the noise); the test asserts the share in which every robot is legally placed before the
 // referee's ready timeout (kickoffs, penalties: its "robots placed") and the kick is then taken
-// before the restart timeout (no force start 's'). The thresholds are the rates reached now,
-// below the 95 %: kickoffs 6 of 10, penalties 8 of 10, free kicks 9 of 10.
+// before the restart timeout (no force start 's'). The thresholds are the rates reached now:
+// our kickoff 7 of 10 and theirs 8 of 10 (below the 95 %), penalties and free kicks 10.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -146,8 +146,8 @@ TEST(RestartScenariosTest, OurKickoffIsPlacedAndTaken) {
                   {0.0, 0.0},
                   true,
                   8.0};
-  // Measured 6 of 10 (the target, 95 %, is not reached yet): a regression guard.
-  EXPECT_GE(successes(r), 6);
+  // A regression guard: the target (95 %) is not reached yet.
+  EXPECT_GE(successes(r), 7);  // measured 7 of 10, below the 95 % target
 }
 
 TEST(RestartScenariosTest, TheirKickoffIsPlacedAndTaken) {
@@ -156,7 +156,7 @@ TEST(RestartScenariosTest, TheirKickoffIsPlacedAndTaken) {
                   {0.0, 0.0},
                   true,
                   8.0};
-  EXPECT_GE(successes(r), 6);  // measured 6 of 10, below the 95 % target
+  EXPECT_GE(successes(r), 8);  // measured 8 of 10, below the 95 % target
 }
 
 // The penalty's stop comes with the ball on the mark (the referee's hand), its command a second
@@ -167,7 +167,7 @@ TEST(RestartScenariosTest, OurPenaltyIsPlacedAndTaken) {
                   {0.95, 0.0},
                   true,
                   8.0};
-  EXPECT_GE(successes(r), 8);  // measured 8 of 10, below the 95 % target
+  EXPECT_GE(successes(r), 10);  // measured 10 of 10
 }
 
 TEST(RestartScenariosTest, TheirPenaltyIsPlacedAndTaken) {
@@ -176,7 +176,7 @@ TEST(RestartScenariosTest, TheirPenaltyIsPlacedAndTaken) {
                   {-0.95, 0.0},
                   true,
                   8.0};
-  EXPECT_GE(successes(r), 8);  // measured 8 of 10, below the 95 % target
+  EXPECT_GE(successes(r), 10);  // measured 10 of 10
 }
 
 // A free kick where a stuck ball was freed: nothing is judged but the kick, within 10 s.
@@ -186,7 +186,7 @@ TEST(RestartScenariosTest, OurFreeKickIsTaken) {
                   {0.4, 0.9},
                   false,
                   11.5};
-  EXPECT_GE(successes(r), 9);
+  EXPECT_GE(successes(r), 10);  // measured 10 of 10
 }
 
 TEST(RestartScenariosTest, TheirFreeKickIsTaken) {
@@ -195,7 +195,7 @@ TEST(RestartScenariosTest, TheirFreeKickIsTaken) {
                   {-0.4, -0.9},
                   false,
                   11.5};
-  EXPECT_GE(successes(r), 9);
+  EXPECT_GE(successes(r), 10);  // measured 10 of 10
 }
 
 }  // namespace
