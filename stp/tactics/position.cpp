@@ -144,9 +144,6 @@ skills::SkillRequest position_request(const world::Belief& belief, Vec2 target_m
   r.params.theta_rad = theta_rad ? *theta_rad : heading_to_ball(belief, target_m);
   r.params.avoid_our_defense_area = who == Placement::kFieldPlayer;
   r.params.ball_keep_out_m = ball_keep_out_applies(belief, who) ? rules.stop_keep_out_m : 0.0;
-  // Until the ball is in play only the kicker (kicker_request) may touch it: a robot crossing
-  // to its place at our kickoff drove through the centre spot and knocked the ball away.
-  r.params.avoid_ball = belief.game.run != world::RunState::kRunning;
   return r;
 }
 

@@ -69,8 +69,7 @@ std::vector<eval::Circle> other_robots(const world::Belief& belief, int robot_id
 double heading_to_ball(const world::Belief& belief, Vec2 from);
 
 // A Position request to `target_m` (already legal) facing the ball, or holding `theta_rad`
-// when it is given, with the navigation flags of the rules (defense areas, keep-out, and the
-// ball kept clear until it is in play: only the kicker touches it at a restart).
+// when it is given, with the navigation flags of the rules (defense areas, keep-out).
 skills::SkillRequest position_request(const world::Belief& belief, Vec2 target_m,
                                       std::optional<double> theta_rad, Placement who,
                                       const PlacementRules& rules = {});

@@ -128,21 +128,6 @@ TEST(PositionTacticTest, TheirRestartKeepsOutButOursDoesNot) {
   EXPECT_EQ(legal_position(b, {0.0, -0.3}, Placement::kFieldPlayer), (Vec2{0.0, -0.3}));
 }
 
-// At our kickoff the others may stand anywhere in our half, but only the kicker may touch the
-// ball before it is in play: a robot crossing to its place plans around the ball. In play, the
-// flag is off (a positioned robot may meet the ball).
-TEST(PositionTacticTest, OtherRobotsKeepOffTheBallUntilItIsInPlay) {
-  world::Belief b = running_belief({0.0, 0.0});
-  b.game.run = world::RunState::kRestartSetup;
-  b.game.restart = world::Restart::kKickoff;
-  b.game.restart_ours = true;
-  EXPECT_TRUE(
-      position_request(b, {-0.9, 0.0}, std::nullopt, Placement::kFieldPlayer).params.avoid_ball);
-  b.game.run = world::RunState::kRunning;
-  EXPECT_FALSE(
-      position_request(b, {-0.9, 0.0}, std::nullopt, Placement::kFieldPlayer).params.avoid_ball);
-}
-
 TEST(PositionTacticTest, KeepOutNextToOurDefenseAreaFindsALegalPointOfTheCircle) {
   world::Belief b = running_belief({-0.97, 0.0});
   b.game.run = world::RunState::kStopped;
