@@ -139,7 +139,6 @@ BallSensors compute_ball_sensors(const world::Belief& belief, const world::OwnRo
   s.can_kick = s.ball_on_front && s.kicker_ready && s.kicking_allowed;
 
   s.ball_distance_from_wall_m = distance_from_wall(belief.field, ball.pos_m);
-  s.ball_in_our_defense_area = belief.field.in_defense_area(ball.pos_m, -1);
   opponent_sensors(belief, config, previous, s);
   pinned_sensors(belief, config, previous, s);
 

@@ -47,7 +47,6 @@ struct BallSensors {
   double ball_distance_from_wall_m = 0.0;
   std::optional<int> opponent_on_ball;  // track id of an opponent holding the ball
   double opponent_ball_gap_m = 1e9;     // nearest opponent's surface to the ball's surface
-  bool ball_in_our_defense_area = false;
   // The ball has stayed within ball_still_m of ball_still_ref_m since ball_still_since, for
   // ball_still_s (what the referee's stuck rule times, seen by the team).
   Vec2 ball_still_ref_m;

@@ -189,7 +189,6 @@ TEST(BallSensorsTest, TheGoalieClearsAlongGoalThroughBall) {
   ASSERT_TRUE(s.aim_target_m);
   EXPECT_NEAR(s.aim_target_m->x, -1.25 + 0.6, kTol);
   EXPECT_NEAR(s.aim_target_m->y, 0.2 + 0.8, kTol);
-  EXPECT_TRUE(s.ball_in_our_defense_area);
 }
 
 }  // namespace
