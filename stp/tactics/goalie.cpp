@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "stp/skills/skill_geometry.h"
 #include "stp/tactics/tactic_geometry.h"
 
 namespace stp::tactics {
@@ -17,10 +18,7 @@ bool Goalie::wants_clear(const world::Belief& b) const {
   // Enter with the ball in the area grown by the enter margin; leave when it is out of the area
   // grown by the (larger) leave margin, or moving fast again.
   const auto near_area = [&](double m) {
-    const Vec2 p = b.ball.pos_m;
-    const double depth = p.x + b.field.half_length();
-    return depth >= -m && depth <= b.field.defense_area_depth_m + m &&
-           std::abs(p.y) <= b.field.defense_area_width_m / 2 + m;
+    return skills::in_defense_area(b.field, b.ball.pos_m, -1, m);
   };
   if (clearing_) return near_area(config_.clear_area_margin_m) && speed <= config_.clear_leave_mps;
   return near_area(config_.clear_enter_margin_m) && speed < config_.clear_enter_mps;
