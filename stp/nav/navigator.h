@@ -55,8 +55,14 @@ struct NavigatorConfig {
   // otherwise). A robot that must stay out of the area keeps this clear of a ball that lies in
   // it, or within this of it (the belief is a few centimetres off, and the ball rolls), even
   // when its skill means to touch the ball: its centre outside the area would still reach a
-  // ball just inside the line.
-  double goalie_ball_margin_m = 0.04;
+  // ball just inside the line. The margin is also the goalie's band: planned paths keep a field
+  // robot's centre out of the area grown by its radius and defense_margin_m (0.14 m), so its
+  // front reaches a ball 4 cm outside the line only from straight ahead, and at the end wall
+  // beside the area (the wall closing the other side) not at all until about 10 cm out: in
+  // seed-1 matches such balls lay by the wall until the referee freed them. Up to 10 cm out
+  // the ball is the goalie's (stp/skills/skill_config.h goalie_clear_enter_margin_m), and the
+  // field robots stay off it instead of queueing for it.
+  double goalie_ball_margin_m = 0.10;
   // Intermediate way-points are driven through rather than stopped at: the motion target is
   // pushed along the path's direction this far past a way-point that is not the goal.
   double waypoint_lookahead_m = 0.3;

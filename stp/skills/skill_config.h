@@ -169,10 +169,12 @@ struct SkillConfig {
   double goalie_clear_enter_mps = 0.25;  // the ball slower than this in our defense area: clear
   double goalie_clear_exit_mps = 0.6;    // faster than this: block again
   // "In our defense area" for clearing reaches this far beyond its line: the field robots keep
-  // off a ball within the navigator's goalie_ball_margin_m (0.04) of the area, so the goalie
-  // must take such a ball or nobody does (a ball 2 cm out lay untouched for 500 s of a match).
-  double goalie_clear_enter_margin_m = 0.045;
-  double goalie_area_margin_m = 0.07;  // the ball this far out of the area: block again
+  // off a ball within the navigator's goalie_ball_margin_m (0.10) of the area, the band they
+  // cannot play from outside the area's keep-out, so the goalie must take such a ball or nobody
+  // does (a ball 2 cm out lay untouched for 500 s of a match; balls 6-11 cm beside the area at
+  // the end wall lay until the referee freed them).
+  double goalie_clear_enter_margin_m = 0.10;
+  double goalie_area_margin_m = 0.13;  // the ball this far out of the area: block again
 
   // --- The machine (skill_machine.h) ---
   int max_transitions_per_frame = 3;  // chained transitions within a frame (no endless loops)

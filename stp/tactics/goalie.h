@@ -42,8 +42,8 @@ struct GoalieConfig {
   double clear_leave_mps = 0.6;
   // The area for entering the clear reaches this far beyond the line, as the machine's
   // goalie_clear_enter_margin_m: the field robots keep off a ball that near the area.
-  double clear_enter_margin_m = 0.045;
-  double clear_area_margin_m = 0.07;
+  double clear_enter_margin_m = 0.10;
+  double clear_area_margin_m = 0.13;
   eval::LineDefenseConfig line;  // radii from the belief
   eval::AimConfig clear_aim;
   PlacementRules rules;

@@ -94,14 +94,19 @@ TEST(BlockTest, TheGoalieLeavesAMovingBallAlone) {
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kBallMoving, Skill::kBlock), 1);
 }
 
-// A still ball 2 cm outside the area's front line: the field robots keep off it (the
-// navigator's margin round the goalie's ball), so the goalie's machine goes for it.
+// A still ball 2 cm outside the area's front line, or 8 cm beside the area at the end wall:
+// the field robots keep off it (the navigator's margin round the goalie's ball, 0.10 m), so
+// the goalie's machine goes for it; 12 cm out it is theirs.
 TEST(BlockTest, TheGoalieClearsAStillBallJustOutsideTheArea) {
   auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.13, -0.23});
   SkillMachine m;
   m.execute(goalie({-1.3, 0.0}), b, kId);
   EXPECT_EQ(m.skill(), Skill::kGotoBall);
-  auto far = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.09, -0.23});
+  auto beside = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.36, 0.58});
+  SkillMachine k;
+  k.execute(goalie({-1.3, 0.0}), beside, kId);
+  EXPECT_EQ(k.skill(), Skill::kGotoBall);
+  auto far = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.03, -0.23});
   SkillMachine n;
   n.execute(goalie({-1.3, 0.0}), far, kId);
   EXPECT_EQ(n.skill(), Skill::kBlock);

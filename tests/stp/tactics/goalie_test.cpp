@@ -126,12 +126,16 @@ TEST(GoalieTacticTest, ClearsASlowBallInOurDefenseArea) {
 TEST(GoalieTacticTest, ClearingHoldsUntilTheBallIsClearlyOut) {
   Goalie t;
   ASSERT_EQ(run(t, belief({-1.25, 0.1})).request.params.kick, skills::KickMode::kKickAnywhere);
-  // 3 cm in front of the area, moving 0.4 m/s: still clearing (margin 0.07, leave at 0.6 m/s).
+  // 3 cm in front of the area, moving 0.4 m/s: still clearing (margin 0.13, leave at 0.6 m/s),
+  // and 12 cm in front, still.
   EXPECT_EQ(run(t, belief({-1.12, 0.1}, {0.4, 0.0})).request.params.kick,
             skills::KickMode::kKickAnywhere);
-  // Out by 0.1 m: back to blocking; and a fresh goalie would not start clearing there.
-  EXPECT_EQ(run(t, belief({-1.05, 0.1})).request.params.kick, skills::KickMode::kNoKick);
+  EXPECT_EQ(run(t, belief({-1.03, 0.1})).request.params.kick, skills::KickMode::kKickAnywhere);
+  // Out by 0.15 m: back to blocking; and a fresh goalie would not start clearing 12 cm out,
+  // nor 3 cm out with the ball rolling.
+  EXPECT_EQ(run(t, belief({-1.0, 0.1})).request.params.kick, skills::KickMode::kNoKick);
   Goalie fresh;
+  EXPECT_EQ(run(fresh, belief({-1.03, 0.1})).request.params.kick, skills::KickMode::kNoKick);
   EXPECT_EQ(run(fresh, belief({-1.12, 0.1}, {0.4, 0.0})).request.params.kick,
             skills::KickMode::kNoKick);
   // Inside the area but rolling at 0.4 m/s: not stopped, no clearing yet.
@@ -140,15 +144,18 @@ TEST(GoalieTacticTest, ClearingHoldsUntilTheBallIsClearlyOut) {
 }
 
 // A still ball just outside the area's line is kept clear of by the field robots (the
-// navigator's goalie_ball_margin_m, 0.04 m): the goalie clears it, or nobody touches it.
+// navigator's goalie_ball_margin_m, 0.10 m): the goalie clears it, or nobody touches it.
 TEST(GoalieTacticTest, ClearsAStillBallJustOutsideTheArea) {
   Goalie t;
   EXPECT_EQ(run(t, belief({-1.13, -0.23})).request.params.kick, skills::KickMode::kKickAnywhere);
   Goalie beside;
   EXPECT_EQ(run(beside, belief({-1.3, 0.535})).request.params.kick,
             skills::KickMode::kKickAnywhere);
+  Goalie at_the_end_wall;  // 9 cm beside the area, where no field robot reaches it
+  EXPECT_EQ(run(at_the_end_wall, belief({-1.37, -0.59})).request.params.kick,
+            skills::KickMode::kKickAnywhere);
   Goalie farther;
-  EXPECT_EQ(run(farther, belief({-1.09, -0.23})).request.params.kick, skills::KickMode::kNoKick);
+  EXPECT_EQ(run(farther, belief({-1.03, -0.23})).request.params.kick, skills::KickMode::kNoKick);
 }
 
 TEST(GoalieTacticTest, NoClearingWhileTheGameIsStopped) {
