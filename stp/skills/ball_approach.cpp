@@ -33,6 +33,54 @@ Vec2 line_direction(const SkillContext& ctx, Vec2 ball) {
   return straight_on;
 }
 
+// A robot standing at `p` (its centre) is clear of every other robot's body by
+// approach_robot_margin_m, inside the walls, and, unless it is the goalie, out of both defense
+// areas' keep-out (the navigator keeps a field robot's centre out of the area grown by its
+// radius and its defense margin).
+bool standable(const SkillContext& ctx, Vec2 p, double wall_m) {
+  const world::Belief& b = ctx.belief;
+  const SkillConfig& cfg = ctx.config;
+  if (distance_from_wall(b.field, p) < wall_m) return false;
+  const double apart = 2 * b.robot_radius_m + cfg.approach_robot_margin_m;
+  for (const world::OwnRobot& r : b.own)
+    if (r.id != ctx.robot.id && (r.pos_m - p).norm() < apart) return false;
+  for (const world::Opponent& o : b.opponents)
+    if ((o.pos_m - p).norm() < apart) return false;
+  if (ctx.machine == Machine::kGoalie) return true;
+  const double keep_out = b.robot_radius_m + cfg.approach_area_margin_m;
+  return !in_defense_area(b.field, p, -1, keep_out) && !in_defense_area(b.field, p, 1, keep_out);
+}
+
+// The approach along `dir` can be driven: its staging and touching points can be stood on.
+bool open_approach(const SkillContext& ctx, Vec2 ball, Vec2 dir, double stage, double touch) {
+  const double r = ctx.belief.robot_radius_m;
+  // The touching point may be a little nearer a wall than the radius: the front is flat.
+  return standable(ctx, ball - dir * touch, r - ctx.config.approach_wall_margin_m) &&
+         standable(ctx, ball - dir * stage, r + ctx.config.approach_wall_margin_m);
+}
+
+// `dir`, or when its approach is blocked (a teammate or an opponent standing there, the
+// defense area's keep-out, a wall) the nearest direction turned from it by up to
+// approach_turn_max_rad whose approach is open; on a tie the side the robot is on. A blocked
+// staging point otherwise holds the robot beside it, waiting for a way in that never opens.
+Vec2 open_direction(const SkillContext& ctx, Vec2 ball, Vec2 dir, double stage, double touch) {
+  const SkillConfig& cfg = ctx.config;
+  if (open_approach(ctx, ball, dir, stage, touch)) return dir;
+  // Turning dir by +a turns the staging point (at -dir) by +a too: toward the robot when the
+  // robot is clockwise of dir, i.e. on its right.
+  const double side = dir.cross(ctx.robot.pos_m - ball) >= 0 ? -1.0 : 1.0;
+  const double base = heading_of(dir);
+  const int steps =
+      static_cast<int>(std::floor(cfg.approach_turn_max_rad / cfg.approach_turn_step_rad + 1e-6));
+  for (int k = 1; k <= steps; ++k) {
+    for (const double s : {side, -side}) {
+      const Vec2 d = unit_vector(base + s * k * cfg.approach_turn_step_rad);
+      if (open_approach(ctx, ball, d, stage, touch)) return d;
+    }
+  }
+  return dir;
+}
+
 }  // namespace
 
 BallApproach ball_approach(const SkillContext& ctx) {
@@ -51,6 +99,7 @@ BallApproach ball_approach(const SkillContext& ctx) {
       a.against_wall = true;
     }
   }
+  a.dir = open_direction(ctx, a.ball_m, a.dir, stage, touch);
   a.behind_m = a.ball_m - a.dir * stage;
   a.touch_m = a.ball_m - a.dir * touch;
   const Vec2 rel = ctx.robot.pos_m - a.ball_m;

@@ -71,6 +71,21 @@ struct SkillConfig {
   // The staging point must leave this between the robot's centre and a wall (the navigator
   // keeps the centre 0.1 m off the walls); otherwise the ball is approached facing the wall.
   double wall_clearance_m = 0.11;
+  // A blocked approach (ball_approach.h: a robot on its staging or touching point, the defense
+  // area's keep-out, a wall) is turned in steps of approach_turn_step_rad, up to
+  // approach_turn_max_rad either way, to the nearest open one. Open means: both points
+  // approach_robot_margin_m clear of every other robot's body, the staging point
+  // approach_wall_margin_m inside the navigator's wall bounds (robot radius off the walls),
+  // and for a field robot both points outside the defense areas grown by the robot's radius
+  // and approach_area_margin_m, the navigator's defense_margin_m (stp/nav/navigator.h).
+  // 15 degree steps up to square to the line: an opponent standing right behind the ball blocks
+  // every approach within 78 degrees of it. A ball at a wall is still approached facing into it
+  // (square to the wall, the touching point would be inside the wall).
+  double approach_turn_step_rad = 0.2618;
+  double approach_turn_max_rad = 1.5708;
+  double approach_robot_margin_m = 0.02;
+  double approach_wall_margin_m = 0.01;
+  double approach_area_margin_m = 0.05;
   // Back from StealBall or PullOffWall, GotoBall waits this long before handing over to it
   // again: the opponent-on-ball and on-front predicates flicker on a ball at their thresholds
   // (a dribbled ball bounces on the bar), and ten frames tell a ball that left from noise.
