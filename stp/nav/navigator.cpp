@@ -2,6 +2,7 @@
 #include "stp/nav/navigator.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "stp/skills/skill_geometry.h"
 
@@ -152,11 +153,17 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   const bool planned = command.mode == skills::CommandMode::kNavigate ||
                        (command.mode == skills::CommandMode::kMove &&
                         keep_off_goalies_ball(belief, command, config_));
+  ObstacleSet obstacles;
   if (planned) {
-    const ObstacleSet obstacles = obstacles_for(belief, robot_id_, command, config_);
+    obstacles = obstacles_for(belief, robot_id_, command, config_);
     out.plan = planner_.plan(self->pos_m, goal, obstacles);
     target = motion_target(*out.plan, config_.waypoint_lookahead_m);
   }
+  // Buried with no free point near (pressed into a corner by a robot, inside the margins of
+  // the ball and a wall), the robot still drives at its goal, sliding along what holds it
+  // (slide_velocity): standing still there left a ball at the wall until the referee freed it.
+  const bool buried = out.plan && out.plan->status == PlanStatus::kStartBlocked;
+  if (buried) target = goal;
   MotionLimits limits = config_.limits;
   if (command.max_speed_mps > 0.0)
     limits.max_speed_mps = std::min(limits.max_speed_mps, command.max_speed_mps);
@@ -164,11 +171,25 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
     limits.max_omega_radps = std::min(limits.max_omega_radps, command.max_omega_radps);
   const MotionState state{self->pos_m, self->vel_mps, self->theta_rad, self->omega_radps};
   out.motion = motion_command(state, {target, command.theta_rad}, limits, belief.dt_s);
+  if (buried) slide(obstacles, self->pos_m, out.motion);
   out.packet.vx_mps = out.motion.vx_mps;
   out.packet.vy_mps = out.motion.vy_mps;
   out.packet.omega_radps = out.motion.omega_radps;
   guard_our_defense_area(command, belief, *self, out.packet);
   return out;
+}
+
+// The motion's world velocity slid along the obstacles holding the robot, and its robot-frame
+// velocity turned as motion control turned it (motion_control.h: the heading expected half-way
+// through the period).
+void Navigator::slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& motion) {
+  const Vec2 robot{motion.vx_mps, motion.vy_mps};
+  const Vec2 world = motion.world_vel_mps;
+  const double turn = std::atan2(robot.cross(world), robot.dot(world));
+  motion.world_vel_mps = slide_velocity(obstacles, at_m, world);
+  const Vec2 slid = motion.world_vel_mps.rotated(-turn);
+  motion.vx_mps = slid.x;
+  motion.vy_mps = slid.y;
 }
 
 Vec2 Navigator::held_target(const skills::RobotCommand& command) {

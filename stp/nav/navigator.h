@@ -99,6 +99,7 @@ class Navigator {
   void guard_our_defense_area(const skills::RobotCommand& command, const world::Belief& belief,
                               const world::OwnRobot& self, sim::wire::RadioPacket& packet) const;
 
+  static void slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& motion);
   // The target driven to when the command holds its target (RobotCommand::hold_target_m).
   Vec2 held_target(const skills::RobotCommand& command);
 

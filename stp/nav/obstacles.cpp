@@ -126,6 +126,50 @@ std::optional<Vec2> ObstacleSet::nearest_free(Vec2 p, double max_shift_m, double
   return best;
 }
 
+namespace {
+
+// v without its component against the outward unit normal n (kept when it points out).
+Vec2 without_inward(Vec2 v, Vec2 n) {
+  const double into = v.dot(n);
+  return into < 0.0 ? v - n * into : v;
+}
+
+// The outward normal of the face of `box` nearest to `p` (inside it).
+Vec2 nearest_face_normal(const Box& box, Vec2 p) {
+  const double faces[4] = {p.x - box.min_m.x, box.max_m.x - p.x, p.y - box.min_m.y,
+                           box.max_m.y - p.y};
+  const Vec2 normals[4] = {{-1.0, 0.0}, {1.0, 0.0}, {0.0, -1.0}, {0.0, 1.0}};
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (faces[i] < faces[best]) best = i;
+  return normals[best];
+}
+
+bool inside_box(const Box& box, Vec2 p) {
+  return p.x > box.min_m.x && p.x < box.max_m.x && p.y > box.min_m.y && p.y < box.max_m.y;
+}
+
+}  // namespace
+
+Vec2 slide_velocity(const ObstacleSet& set, Vec2 p, Vec2 v_mps) {
+  Vec2 v = v_mps;
+  // Two passes: removing one inward component can add one toward a neighbour.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const Circle& c : set.circles) {
+      const Vec2 out = p - c.centre_m;
+      const double d = out.norm();
+      if (d < c.radius_m && d > 1e-9) v = without_inward(v, out * (1.0 / d));
+    }
+    for (const Box& b : set.boxes)
+      if (inside_box(b, p)) v = without_inward(v, nearest_face_normal(b, p));
+    if (p.x < set.bounds.min_m.x) v.x = std::max(v.x, 0.0);
+    if (p.x > set.bounds.max_m.x) v.x = std::min(v.x, 0.0);
+    if (p.y < set.bounds.min_m.y) v.y = std::max(v.y, 0.0);
+    if (p.y > set.bounds.max_m.y) v.y = std::min(v.y, 0.0);
+  }
+  return v;
+}
+
 Circle inflated_circle(Vec2 centre_m, double radius_m, double our_radius_m, double margin_m) {
   return {centre_m, radius_m + our_radius_m + margin_m};
 }

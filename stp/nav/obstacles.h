@@ -48,6 +48,11 @@ struct ObstacleSet {
   std::optional<Vec2> nearest_free(Vec2 p, double max_shift_m, double clear_m) const;
 };
 
+// `v_mps` without its components that take a robot at `p` deeper into the obstacles holding it
+// (each circle and box `p` is inside, along the way out of it; the bounds it is outside):
+// what a robot buried with no free point near it may still drive, sliding along what holds it.
+Vec2 slide_velocity(const ObstacleSet& set, Vec2 p, Vec2 v_mps);
+
 // A robot (or the ball) at `centre_m` of radius `radius_m`, as an obstacle for a robot of
 // radius `our_radius_m` keeping `margin_m` of clearance.
 Circle inflated_circle(Vec2 centre_m, double radius_m, double our_radius_m, double margin_m);

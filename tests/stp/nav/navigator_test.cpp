@@ -236,6 +236,31 @@ TEST(NavigatorTest, MoveRespectsTheSpeedCapAndStopIsZero) {
   EXPECT_EQ(nav.drive(c, b).packet, stopped);
 }
 
+// Pressed into a corner by an opponent (from a press match: blue's robot 4 beside the ball in
+// the corner, 17 cm from an opponent, outside the wall bounds): no free point is near, so the
+// plan is start_blocked. The robot still drives at its goal, never toward the opponent nor
+// into the walls, instead of standing there until the referee frees the ball.
+TEST(NavigatorTest, ABuriedRobotSlidesTowardItsGoalAlongWhatHoldsIt) {
+  world::Belief b = belief_with({1.214, 1.059}, 0.78);
+  b.ball.pos_m = {1.374, 1.127};
+  const Vec2 opp{1.11, 0.926};
+  b.opponents.push_back(opponent(5, opp));
+  b.dt_s = 1.0 / 30;
+  RobotCommand c = command(CommandMode::kNavigate, {1.235, 0.988});
+  c.avoid_ball = true;
+  c.ball_margin_m = 0.03;
+  Navigator nav(1, NavigatorConfig{}, stream());
+  const NavigationResult r = nav.drive(c, b);
+  ASSERT_TRUE(r.plan.has_value());
+  ASSERT_EQ(r.plan->status, PlanStatus::kStartBlocked);
+  const Vec2 v = r.motion.world_vel_mps;
+  EXPECT_GT(v.norm(), 0.05);
+  EXPECT_GE(v.dot(b.own[0].pos_m - opp), -1e-9);  // not toward the opponent
+  EXPECT_LE(v.y, 1e-9);                           // not into the side wall it is past
+  const Vec2 robot_frame = Vec2{r.packet.vx_mps, r.packet.vy_mps};
+  EXPECT_NEAR(robot_frame.norm(), v.norm(), 1e-9);
+}
+
 TEST(NavigatorTest, ARobotTrackingLostIsStopped) {
   const world::Belief b = belief_with({0.0, 0.0});
   Navigator nav(3, NavigatorConfig{}, stream());

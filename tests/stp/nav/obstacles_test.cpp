@@ -47,6 +47,25 @@ TEST(ObstaclesTest, NearestFreeLeavesByTheShortestWay) {
   EXPECT_FALSE(set.nearest_free({0.0, 0.0}, 0.1, 0.005));  // too deep for the allowed shift
 }
 
+TEST(ObstaclesTest, SlideVelocityDropsOnlyTheWayDeeperIn) {
+  ObstacleSet set;
+  set.bounds = {{-1.0, -1.0}, {1.0, 1.0}};
+  set.circles.push_back({{0.0, 0.0}, 0.2});
+  // Inside the circle, 0.1 to its right: the push toward its centre goes, the rest stays.
+  const Vec2 v = slide_velocity(set, {0.1, 0.0}, {-1.0, 0.5});
+  EXPECT_NEAR(v.x, 0.0, 1e-12);
+  EXPECT_NEAR(v.y, 0.5, 1e-12);
+  EXPECT_NEAR(slide_velocity(set, {0.1, 0.0}, {1.0, 0.5}).x, 1.0, 1e-12);  // out: kept
+  // Outside the circle: untouched; past the bounds: no further out.
+  EXPECT_NEAR(slide_velocity(set, {0.5, 0.0}, {-1.0, 0.0}).x, -1.0, 1e-12);
+  const Vec2 past = slide_velocity(set, {0.5, 1.02}, {0.3, 0.4});
+  EXPECT_NEAR(past.y, 0.0, 1e-12);
+  EXPECT_NEAR(past.x, 0.3, 1e-12);
+  // Inside a box: not deeper through its nearest face.
+  set.boxes.push_back({{0.6, -0.2}, {1.2, 0.2}});
+  EXPECT_NEAR(slide_velocity(set, {0.62, 0.0}, {0.5, 0.1}).x, 0.0, 1e-12);
+}
+
 TEST(ObstaclesTest, DefenseAreaCoversTheAreaGrownByOurRadius) {
   const sim::wire::FieldGeometry field;
   const Box own = defense_area(field, -1, 0.09, 0.0);
