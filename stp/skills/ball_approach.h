@@ -3,11 +3,12 @@
 // ball already facing where it should go. For a moving ball the line is drawn through where the
 // ball will be when the robot gets there. When the staging point behind the ball would be
 // against a wall (the ball lies at a wall and must go along or away from it), the ball is
-// instead approached facing the wall, to be pulled off it (PullOffWall). When that approach is
-// blocked (a robot of either team on the staging or touching point, a field robot's keep-out
-// round a defense area, a wall), it is turned to the nearest open one, up to 90 degrees either
-// way (SkillConfig::approach_turn_max_rad): the ball is then met from the side, and pulled,
-// driven or turned from there, instead of waited for behind the robot in the way.
+// instead approached facing the wall, to be pulled off it (PullOffWall). When an approach to a
+// ball at a wall or by a defense area is blocked (a robot of either team on the staging or touching
+// point, a field robot's keep-out round a defense area, a wall), it is turned to the nearest open
+// one, up to 90 degrees either way (SkillConfig::approach_turn_max_rad): the ball is then met from
+// the side, and pulled, driven or turned from there, instead of waited for behind the robot in the
+// way.
 //
 //        target            line target -> ball; the robot stages at `behind`, then drives in
 //          *  <-------- o ball <--- touch <----- behind      (dir points from ball to target)

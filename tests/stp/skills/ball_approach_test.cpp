@@ -1,5 +1,6 @@
-// The approach geometry (stp/skills/ball_approach.cpp): a blocked approach is turned to the
-// nearest open one, toward the robot's side, and an open one is kept.
+// The approach geometry (stp/skills/ball_approach.cpp): a blocked approach to a ball at a wall
+// or by a defense area is turned to the nearest open one, toward the robot's side; an open one,
+// and any in the open field, is kept.
 #include "stp/skills/ball_approach.h"
 
 #include <gtest/gtest.h>
@@ -36,31 +37,42 @@ TEST(BallApproachTest, AnOpenApproachIsTheTargetLine) {
   EXPECT_NEAR(a.behind_m.x, -kStage, 1e-9);
 }
 
-TEST(BallApproachTest, AnOpponentOnTheStagingPointTurnsTheApproachTowardTheRobot) {
+// A ball at the side wall, approached facing the wall: an opponent standing beside the
+// staging point turns the approach away from it, on the robot's side, clear of its body and
+// still facing into the wall (the front meets a ball at a wall only within about 50 degrees
+// of square: further round, the robot's body would be in the wall).
+TEST(BallApproachTest, ARobotOnTheStagingPointAtTheWallTurnsTheApproach) {
+  const Vec2 ball{0.0, 1.15 - kBallR};
+  const SkillRequest r = move_ball({1.4, 0.0}, KickMode::kKickIfWeCan);
+  for (const double side : {-1.0, 1.0}) {
+    auto b = belief_with({0.3 * side, 0.7}, 0.0, ball);
+    b.opponents.push_back(opponent_at(7, ball + Vec2{-0.12 * side, -0.19}));
+    const BallApproach a = approach_of(b, r);
+    ASSERT_TRUE(a.against_wall);
+    EXPECT_GE((a.behind_m - b.opponents[0].pos_m).norm(), 2 * 0.09 + 0.02 - 1e-9);
+    EXPECT_GE((a.touch_m - b.opponents[0].pos_m).norm(), 2 * 0.09 + 0.02 - 1e-9);
+    EXPECT_GT(a.behind_m.x * side, 0.0);
+    EXPECT_GT(a.dir.y, 0.6);  // still facing into the wall
+    EXPECT_GT(angle_between(a.dir, {0.0, 1.0}), 0.1);
+  }
+  // A teammate there turns it too.
+  auto t = belief_with({-0.3, 0.7}, 0.0, ball);
+  world::OwnRobot mate;
+  mate.id = 3;
+  mate.pos_m = ball + Vec2{0.1, -0.23};
+  t.own.push_back(mate);
+  const BallApproach a = approach_of(t, r);
+  EXPECT_GE((a.behind_m - mate.pos_m).norm(), 0.2 - 1e-9);
+  EXPECT_GE((a.touch_m - mate.pos_m).norm(), 0.2 - 1e-9);
+}
+
+// In the open a robot in the way moves on, or the ball does: the approach keeps the target
+// line, so that a pass or a shot leaves along its aim.
+TEST(BallApproachTest, InTheOpenAnOpponentBehindTheBallDoesNotTurnTheApproach) {
   auto b = belief_with({-0.5, 0.3}, 0.0, Vec2{0.0, 0.0});
   b.opponents.push_back(opponent_at(7, {-kStage, 0.0}));
   const BallApproach a = approach_of(b, move_ball({1.4, 0.0}, KickMode::kKickIfWeCan));
-  // Clear of the opponent's body, on the robot's side (+y), turned no more than needed.
-  EXPECT_GE((a.behind_m - b.opponents[0].pos_m).norm(), 2 * 0.09 + 0.02 - 1e-9);
-  EXPECT_GE((a.touch_m - b.opponents[0].pos_m).norm(), 2 * 0.09 + 0.02 - 1e-9);
-  EXPECT_GT(a.behind_m.y, 0.0);
-  EXPECT_NEAR(a.behind_m.norm(), kStage, 1e-9);
-  const double turned = angle_between(a.dir, {1.0, 0.0});
-  EXPECT_GT(turned, 0.1);
-  EXPECT_LE(turned, 1.5708 + 1e-9);
-  // The robot on the other side: the approach turns the other way.
-  b.own.front().pos_m = {-0.5, -0.3};
-  EXPECT_LT(approach_of(b, move_ball({1.4, 0.0}, KickMode::kKickIfWeCan)).behind_m.y, 0.0);
-}
-
-TEST(BallApproachTest, ATeammateOnTheStagingPointTurnsItToo) {
-  auto b = belief_with({-0.5, 0.3}, 0.0, Vec2{0.0, 0.0});
-  world::OwnRobot mate;
-  mate.id = 3;
-  mate.pos_m = {-kStage - 0.05, 0.02};
-  b.own.push_back(mate);
-  const BallApproach a = approach_of(b, move_ball({1.4, 0.0}, KickMode::kKickIfWeCan));
-  EXPECT_GE((a.behind_m - mate.pos_m).norm(), 0.2 - 1e-9);
+  EXPECT_NEAR(a.dir.x, 1.0, 1e-9);
 }
 
 // A ball 12 cm beside our defense area at the end wall: facing the wall, a field robot's
