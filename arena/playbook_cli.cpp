@@ -44,7 +44,7 @@ std::string format_weight(double w) {
 PlaybookCommandResult check_playbook_files(const std::vector<std::filesystem::path>& files) {
   PlaybookCommandResult r;
   for (const std::filesystem::path& f : files) {
-    if (f.extension() == ".playbook") {
+    if (f.extension() == ".playbook" || f.extension() == ".plb") {
       const stp::plays::PlaybookParse p = stp::plays::load_playbook(f);
       add_errors(p.errors, r);
       if (p.playbook) {
@@ -62,7 +62,7 @@ PlaybookCommandResult check_playbook_files(const std::vector<std::filesystem::pa
 
 PlaybookCommandResult show_playbook_file(const std::filesystem::path& file) {
   PlaybookCommandResult r;
-  if (file.extension() == ".playbook") {
+  if (file.extension() == ".playbook" || file.extension() == ".plb") {
     const stp::plays::PlaybookParse p = stp::plays::load_playbook(file);
     add_errors(p.errors, r);
     if (!p.playbook) return r;

@@ -486,7 +486,7 @@ int run(int argc, char** argv) {
   playbook->require_subcommand(1);
   std::vector<std::string> check_files;
   CLI::App* check = playbook->add_subcommand(
-      "check", "Parse and type-check play (.play) and playbook (.playbook) files.");
+      "check", "Parse and type-check play (.play, .ply) and playbook (.playbook, .plb) files.");
   check->add_option("files", check_files, "Play or playbook files")->required();
   std::string show_file;
   CLI::App* show =

@@ -34,13 +34,20 @@ struct DoneCondition {
   bool operator==(const DoneCondition&) const = default;
 };
 
-// How an opponent role is filled (section 5.2.4), each from the opponents not yet taken.
+// How an opponent role is filled (section 5.2.4), each from the opponents not yet taken. The last
+// four are CMDragons'02's (soccer/play.cc), which leave the opponent in their defense area (their
+// goalie) to the others: no play marks a goalie.
 enum class OpponentCriterion {
   kClosestToBall,     // Table 8
   kClosestToOurGoal,  // the most dangerous attacker
   kClosestToTheirGoal,
+  kBestShot,       // the widest open shot at our goal past our robots
+  kClosestToShot,  // nearest the line from the ball to their goal: in the way of our shot
+  kMostUpfield,    // the smallest x: the deepest toward our goal
+  kMostDownfield,  // the largest x
 };
 const char* to_string(OpponentCriterion c);
+std::optional<OpponentCriterion> opponent_criterion_from(std::string_view word);
 
 struct OpponentRole {
   int index = 0;
@@ -58,10 +65,14 @@ struct Play {
   std::string name;
   std::vector<Conjunction> applicable;  // a disjunction of conjunctions
   std::vector<DoneCondition> done;      // in file order; the first that holds ends the play
-  std::optional<double> timeout_s;      // overrides the executor's default
+  std::optional<double> timeout_s;      // overrides the executor's default; 0: never times out
   bool fixed_roles = false;             // FIXEDROLES: no role switching while the play runs
-  std::vector<OpponentRole> oroles;     // in file order
-  std::vector<Role> roles;              // sorted by number
+  // CMDragons'02 `FIXEDROLES 1 2 3 4`: the roles in the order of the release's robot ids. The
+  // arena's robots are interchangeable, so the order is checked and kept, and only `fixed_roles`
+  // changes the play (docs/play-language.md).
+  std::vector<int> fixed_role_order;
+  std::vector<OpponentRole> oroles;  // in file order
+  std::vector<Role> roles;           // sorted by number
   bool operator==(const Play&) const = default;
 };
 

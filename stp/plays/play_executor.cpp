@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "stp/eval/aim.h"
+#include "stp/eval/shapes.h"
 #include "stp/tactics/tactic_spec.h"
 
 namespace stp::plays {
@@ -47,6 +49,22 @@ bool already_taking(const tactics::Tactic& role_tactic, Opportunity action) {
   return role_tactic.name() == (action == Opportunity::kShoot ? "shoot" : "clear");
 }
 
+// A robot's radius as an obstacle to a shot (the 2004 rules' 180 mm robots).
+constexpr double kShotObstacleRadiusM = 0.09;
+
+// The opponent's open angle at our goal mouth past our robots: what `best_shot` maximises.
+double open_shot_rad(const world::Opponent& o, const world::Belief& belief) {
+  const double half_goal = 0.5 * belief.field.goal_width_m;
+  const eval::Segment mouth{{-belief.field.half_length(), -half_goal},
+                            {-belief.field.half_length(), half_goal}};
+  std::vector<eval::Circle> ours;
+  for (const world::OwnRobot& r : belief.own) ours.push_back({r.pos_m, kShotObstacleRadiusM});
+  const std::optional<eval::AimResult> aim = eval::aim(o.pos_m, mouth, ours);
+  return aim ? aim->width_rad : 0.0;
+}
+
+// What the criterion minimises, in metres (best_shot: its open angle at 1 m, so the switching
+// hysteresis orole_switch_m reads as a distance for every criterion).
 double criterion_distance(OpponentCriterion c, const world::Opponent& o,
                           const world::Belief& belief) {
   switch (c) {
@@ -56,8 +74,24 @@ double criterion_distance(OpponentCriterion c, const world::Opponent& o,
       return (o.pos_m - belief.our_goal()).norm();
     case OpponentCriterion::kClosestToTheirGoal:
       return (o.pos_m - belief.their_goal()).norm();
+    case OpponentCriterion::kBestShot:
+      return -open_shot_rad(o, belief);
+    case OpponentCriterion::kClosestToShot: {
+      const eval::Segment shot{belief.ball.pos_m, belief.their_goal()};
+      return (eval::closest_point(shot, o.pos_m) - o.pos_m).norm();
+    }
+    case OpponentCriterion::kMostUpfield:
+      return o.pos_m.x;
+    case OpponentCriterion::kMostDownfield:
+      return -o.pos_m.x;
   }
   return 0.0;
+}
+
+// CMDragons'02's criteria leave their goalie (the opponent in their defense area) to the others.
+bool leaves_goalie(OpponentCriterion c) {
+  return c == OpponentCriterion::kBestShot || c == OpponentCriterion::kClosestToShot ||
+         c == OpponentCriterion::kMostUpfield || c == OpponentCriterion::kMostDownfield;
 }
 
 }  // namespace
@@ -92,7 +126,7 @@ std::optional<PlayEnd> PlayExecutor::check_done(world::Predicates& predicates,
   for (const DoneCondition& d : play_.done)
     if (holds(d.when, predicates)) return PlayEnd{d.result, EndCause::kDone};
   const double timeout = play_.timeout_s.value_or(config_.default_timeout_s);
-  if (belief.time_s() - started_s_ >= timeout)
+  if (timeout > 0.0 && belief.time_s() - started_s_ >= timeout)  // TIMEOUT 0: none
     return PlayEnd{PlayResult::kAborted, EndCause::kTimeout};
   return std::nullopt;
 }
@@ -105,6 +139,8 @@ void PlayExecutor::bind_opponents(const world::Belief& belief) {
     std::optional<std::size_t> held;
     for (std::size_t k = 0; k < belief.opponents.size(); ++k) {
       if (taken[k]) continue;
+      if (leaves_goalie(criterion) && belief.field.in_defense_area(belief.opponents[k].pos_m, 1))
+        continue;
       if (holder && belief.opponents[k].track_id == *holder) held = k;
       if (!best || criterion_distance(criterion, belief.opponents[k], belief) <
                        criterion_distance(criterion, belief.opponents[*best], belief))

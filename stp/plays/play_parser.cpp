@@ -27,6 +27,22 @@ constexpr std::size_t kMaxErrors = 20;
 constexpr std::array<std::string_view, 7> kKeywords = {
     "PLAY", "APPLICABLE", "DONE", "TIMEOUT", "FIXEDROLES", "OROLE", "ROLE"};
 
+constexpr std::array<OpponentCriterion, 7> kCriteria = {
+    OpponentCriterion::kClosestToBall,      OpponentCriterion::kClosestToOurGoal,
+    OpponentCriterion::kClosestToTheirGoal, OpponentCriterion::kBestShot,
+    OpponentCriterion::kClosestToShot,      OpponentCriterion::kMostUpfield,
+    OpponentCriterion::kMostDownfield,
+};
+
+std::string criterion_list() {
+  std::string out;
+  for (std::size_t i = 0; i < kCriteria.size(); ++i) {
+    if (i > 0) out += i + 1 == kCriteria.size() ? " or " : ", ";
+    out += to_string(kCriteria[i]);
+  }
+  return out;
+}
+
 struct Token {
   std::string text;
   int column = 1;
@@ -96,6 +112,7 @@ class Parser {
   Play play_;
   bool have_name_ = false;
   bool have_timeout_ = false;
+  int play_line_ = 1;
   std::optional<std::size_t> open_role_;  // index into play_.roles
   int open_role_line_ = 0;
   bool role_had_error_ = false;  // a bad tactic line: "has no tactic" would only repeat it
@@ -350,6 +367,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
     }
     play_.name = std::string(name);
     have_name_ = true;
+    play_line_ = line;
   } else if (kw == "APPLICABLE") {
     if (auto c = literals(tokens, 1, line, end_column)) play_.applicable.push_back(*c);
   } else if (kw == "DONE") {
@@ -368,17 +386,35 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
   } else if (kw == "TIMEOUT") {
     if (!arg_count(1)) return;
     double s = 0.0;
-    if (!parse_number(tokens[1].text, s) || s <= 0.0) {
+    if (!parse_number(tokens[1].text, s) || s < 0.0) {
       error(line, tokens[1].column,
-            "TIMEOUT expects a positive number of seconds, found '" + tokens[1].text + "'");
+            "TIMEOUT expects a number of seconds >= 0 (0: no timeout), found '" + tokens[1].text +
+                "'");
       return;
     }
     if (have_timeout_) error(line, head.column, "second TIMEOUT");
     have_timeout_ = true;
     play_.timeout_s = s;
   } else if (kw == "FIXEDROLES") {
-    if (!arg_count(0)) return;
+    // The paper's bare keyword, or CMDragons'02's role numbers after it.
+    if (play_.fixed_roles) error(line, head.column, "second FIXEDROLES");
     play_.fixed_roles = true;
+    play_.fixed_role_order.clear();
+    for (std::size_t k = 1; k < tokens.size(); ++k) {
+      int n = 0;
+      if (!parse_int(tokens[k].text, n) || n < 1 || n > 9) {
+        error(line, tokens[k].column,
+              "FIXEDROLES expects role numbers 1-9, found '" + tokens[k].text + "'");
+        return;
+      }
+      if (std::find(play_.fixed_role_order.begin(), play_.fixed_role_order.end(), n) !=
+          play_.fixed_role_order.end()) {
+        error(line, tokens[k].column, "role " + std::to_string(n) + " given twice in FIXEDROLES");
+        return;
+      }
+      play_.fixed_role_order.push_back(n);
+      references_.push_back({false, n, line, tokens[k].column, "FIXEDROLES"});
+    }
   } else if (kw == "OROLE") {
     if (!arg_count(2)) return;
     int n = 0;
@@ -387,18 +423,12 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
             "OROLE expects an opponent role number 0-9, found '" + tokens[1].text + "'");
       return;
     }
-    const std::string c = tactics::to_lower(tokens[2].text);
-    OpponentCriterion criterion{};
-    if (c == "closest_to_ball") {
-      criterion = OpponentCriterion::kClosestToBall;
-    } else if (c == "closest_to_our_goal") {
-      criterion = OpponentCriterion::kClosestToOurGoal;
-    } else if (c == "closest_to_their_goal") {
-      criterion = OpponentCriterion::kClosestToTheirGoal;
-    } else {
+    const std::optional<OpponentCriterion> criterion =
+        opponent_criterion_from(tactics::to_lower(tokens[2].text));
+    if (!criterion) {
       error(line, tokens[2].column,
-            "unknown opponent criterion '" + tokens[2].text +
-                "' (expected closest_to_ball, closest_to_our_goal or closest_to_their_goal)");
+            "unknown opponent criterion '" + tokens[2].text + "' (expected " + criterion_list() +
+                ")");
       return;
     }
     for (const OpponentRole& o : play_.oroles) {
@@ -407,7 +437,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
         return;
       }
     }
-    play_.oroles.push_back({n, criterion});
+    play_.oroles.push_back({n, *criterion});
   } else if (kw == "ROLE") {
     if (!arg_count(1)) return;
     int n = 0;
@@ -432,15 +462,21 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
 PlayParse Parser::finish(int last_line) {
   close_role_if_open(last_line, "the end of the file");
   check_references();
+  // Whole-play errors point at the PLAY line (or, with none, at the file's first line).
   if (play_.name.empty() && errors_.empty())
-    error(0, 0, "no PLAY line (a play file starts with PLAY <name>)");
+    error(1, 1, "no PLAY line (a play file starts with PLAY <name>)");
   if (!play_.name.empty()) {
     if (play_.applicable.empty() && errors_.empty())
-      error(0, 0, "play '" + play_.name + "' has no APPLICABLE line");
+      error(play_line_, 1, "play '" + play_.name + "' has no APPLICABLE line");
     if (play_.roles.empty() && errors_.empty())
-      error(0, 0, "play '" + play_.name + "' has no ROLE");
+      error(play_line_, 1, "play '" + play_.name + "' has no ROLE");
   }
-  if (!errors_.empty()) return {std::nullopt, std::move(errors_)};
+  if (!errors_.empty()) {
+    std::stable_sort(errors_.begin(), errors_.end(), [](const ParseError& a, const ParseError& b) {
+      return a.line != b.line ? a.line < b.line : a.column < b.column;
+    });
+    return {std::nullopt, std::move(errors_)};
+  }
   std::sort(play_.roles.begin(), play_.roles.end(),
             [](const Role& a, const Role& b) { return a.number < b.number; });
   return {std::move(play_), {}};
@@ -484,8 +520,22 @@ const char* to_string(OpponentCriterion c) {
       return "closest_to_our_goal";
     case OpponentCriterion::kClosestToTheirGoal:
       return "closest_to_their_goal";
+    case OpponentCriterion::kBestShot:
+      return "best_shot";
+    case OpponentCriterion::kClosestToShot:
+      return "closest_to_shot";
+    case OpponentCriterion::kMostUpfield:
+      return "most_upfield";
+    case OpponentCriterion::kMostDownfield:
+      return "most_downfield";
   }
   return "closest_to_ball";
+}
+
+std::optional<OpponentCriterion> opponent_criterion_from(std::string_view word) {
+  for (OpponentCriterion c : kCriteria)
+    if (word == to_string(c)) return c;
+  return std::nullopt;
 }
 
 std::string ParseError::what() const {
@@ -551,7 +601,11 @@ std::string to_text(const Play& play) {
   for (const DoneCondition& d : play.done)
     out += std::string("DONE ") + to_string(d.result) + conj(d.when) + "\n";
   if (play.timeout_s) out += "TIMEOUT " + tactics::format_number(*play.timeout_s) + "\n";
-  if (play.fixed_roles) out += "FIXEDROLES\n";
+  if (play.fixed_roles) {
+    out += "FIXEDROLES";
+    for (int n : play.fixed_role_order) out += " " + std::to_string(n);
+    out += "\n";
+  }
   if (!play.oroles.empty()) out += "\n";
   for (const OpponentRole& o : play.oroles)
     out += "OROLE " + std::to_string(o.index) + " " + to_string(o.criterion) + "\n";

@@ -5,16 +5,22 @@
 //   PLAY <name ...>                  the rest of the line is the name (first directive, once)
 //   APPLICABLE <literal> ...         a conjunction; several lines are a disjunction (DNF)
 //   DONE <result> <literal> ...      result: succeeded | completed | aborted | failed
-//   TIMEOUT <seconds>
-//   FIXEDROLES
+//   TIMEOUT <seconds>                0: never times out (CMDragons'02)
+//   FIXEDROLES [<role> ...]          role numbers after it: CMDragons'02
 //   OROLE <n> <criterion>            closest_to_ball | closest_to_our_goal | closest_to_their_goal
+//                                    | best_shot | closest_to_shot | most_upfield | most_downfield
 //   ROLE <n>                         then one tactic per line (Table 2), ended by `none`
+//
+// Both the paper's form and the CMDragons'02 release's (`.ply` files) are read, with no flag;
+// docs/play-language.md has both side by side and where they differ.
 //
 // A literal is a predicate of Table 6, `!` for negation, with its parameter after it when it
 // takes one, optionally in braces: `ball_x_gt 500`, `{ball_x_gt 500}`, `!{ball_x_gt 500}`.
 // Distances in plays are millimetres; the parser converts them to metres.
 //
-// Every error names the file, line and column, what was found and what was expected. Whatever
+// Every error names the file, line and column, what was found and what was expected (a whole-play
+// error, such as a play with no ROLE, points at its PLAY line); a role number that no ROLE or
+// OROLE defines is an error where it is written. Whatever
 // the bytes, the parser returns (a NUL, an overlong line or invalid UTF-8 is an error, never a
 // crash or a hang).
 #pragma once

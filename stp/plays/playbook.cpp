@@ -23,8 +23,14 @@ bool read_text(const std::filesystem::path& path, std::string& out) {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
+}
+
+// A CMDragons'02 playbook names a play by its file's stem: one word, no path.
+bool is_play_stem(std::string_view ref) {
+  return !ref.empty() && ref.find_first_of(" \t/\\") == std::string_view::npos;
 }
 
 // The plays of the folder by name, parsed once; files that fail to parse are left out here (they
@@ -45,7 +51,8 @@ class PlayFolder {
     std::error_code ec;
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
-      if (e.path().extension() == ".play") files.push_back(e.path());
+      if (e.path().extension() == ".play" || e.path().extension() == ".ply")
+        files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());  // deterministic: the first file wins a name clash
     for (const auto& f : files) {
@@ -89,16 +96,16 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
     }
     const int col = static_cast<int>(first) + 1;
     const std::size_t weight_end = line.find_first_of(" \t", first);
-    const std::string_view weight_text =
-        line.substr(first, weight_end == std::string_view::npos ? std::string_view::npos
-                                                                : weight_end - first);
+    const std::string_view weight_text = line.substr(
+        first, weight_end == std::string_view::npos ? std::string_view::npos : weight_end - first);
     double weight = 0.0;
     const auto [ptr, ec] =
         std::from_chars(weight_text.data(), weight_text.data() + weight_text.size(), weight);
     if (ec != std::errc() || ptr != weight_text.data() + weight_text.size() ||
         !std::isfinite(weight) || weight <= 0.0) {
-      out.errors.push_back({file, number, col,
-                            "expected a positive weight, found '" + std::string(weight_text) + "'"});
+      out.errors.push_back(
+          {file, number, col,
+           "expected a positive weight, found '" + std::string(weight_text) + "'"});
       continue;
     }
     const std::string_view ref =
@@ -106,16 +113,24 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
     const int ref_col = ref.empty() ? static_cast<int>(line.size()) + 1
                                     : static_cast<int>(ref.data() - line.data()) + 1;
     if (ref.empty()) {
-      out.errors.push_back({file, number, ref_col, "expected a play file or play name after the weight"});
+      out.errors.push_back(
+          {file, number, ref_col, "expected a play file or play name after the weight"});
       continue;
     }
     PlaybookEntry entry;
-    if (ref.ends_with(".play")) {
-      const std::filesystem::path play_path = path.parent_path() / std::string(ref);
+    // A play file by its name (`x.play`, `x.ply`), a CMDragons'02 play by its file's stem (`x`
+    // for x.ply beside the playbook), or a play by its PLAY name.
+    std::string file_ref(ref);
+    const bool names_file = ref.ends_with(".play") || ref.ends_with(".ply");
+    if (!names_file && is_play_stem(ref) &&
+        std::filesystem::is_regular_file(path.parent_path() / (file_ref + ".ply")))
+      file_ref += ".ply";
+    if (names_file || file_ref.ends_with(".ply")) {
+      const std::filesystem::path play_path = path.parent_path() / file_ref;
       PlayParse p = load_play(play_path);
       if (!p.play) {
         if (!p.errors.empty() && p.errors.front().line == 0) {
-          out.errors.push_back({file, number, ref_col, "cannot read play file '" + std::string(ref) + "'"});
+          out.errors.push_back({file, number, ref_col, "cannot read play file '" + file_ref + "'"});
         } else {
           for (ParseError& e : p.errors) out.errors.push_back(std::move(e));
         }
@@ -126,9 +141,12 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
       entry = *found;
       entry.weight = weight;
     } else {
+      const std::string stem_hint =
+          is_play_stem(ref) ? ", nor a play file '" + std::string(ref) + ".ply'" : "";
       out.errors.push_back({file, number, ref_col,
                             "no play named '" + std::string(ref) + "' in " +
-                                path.parent_path().string() + " (nor a .play file of that name)"});
+                                path.parent_path().string() + " (nor a .play file of that name" +
+                                stem_hint + ")"});
       continue;
     }
     const bool duplicate =

@@ -5,8 +5,13 @@
 //
 // where <play> is a play file relative to the playbook's folder (`naive_offense.play`,
 // `offense/deep.play`) or the name of a play (`Two Attackers, Pass`: the rest of the line),
-// looked up among the `*.play` files of the playbook's folder. `#` starts a comment. Weights are
-// positive numbers. Every error names the playbook (or the play file) with its line and column.
+// looked up among the `*.play` and `*.ply` files of the playbook's folder. `#` starts a comment.
+// Weights are positive numbers. Every error names the playbook (or the play file) with its line
+// and column.
+//
+// The CMDragons'02 playbooks (`*.plb`) have the same lines, `<weight><TAB><stem>`, where <stem>
+// names the play file <stem>.ply beside the playbook; `# 1<TAB>x` comments a play out. A line
+// naming a play that is not there is an error at that line, and the other lines are still read.
 #pragma once
 
 #include <filesystem>

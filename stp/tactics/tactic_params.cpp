@@ -3,6 +3,8 @@
 
 #include "stp/tactics/tactic_spec.h"
 
+#include <cmath>
+
 namespace stp::tactics {
 
 namespace {
@@ -34,6 +36,12 @@ int Coordinate::side(const world::Belief& belief) const {
       const int sum = ball + opponents_side(belief);
       return sum == 0 ? ball : sign_of(sum);
     }
+    case YAxis::kBallOrOpponentSide: {
+      // CMDragons'02 `O`: a ball out wide decides the side; near the middle the opponents do.
+      if (std::abs(belief.ball.pos_m.y) > 0.5 * belief.field.goal_width_m) return ball;
+      const int o = opponents_side(belief);
+      return o == 0 ? ball : o;
+    }
   }
   return 1;
 }
@@ -45,10 +53,16 @@ Vec2 Coordinate::resolve(const world::Belief& belief) const {
 }
 
 Coordinate Coordinate::bound(const world::Belief& belief) const {
-  if (dynamic || axis == YAxis::kFixed) return *this;
   Coordinate c = *this;
-  c.offset_m.y *= side(belief);
-  c.axis = YAxis::kFixed;
+  if (!dynamic && axis != YAxis::kFixed) {
+    c.offset_m.y *= side(belief);
+    c.axis = YAxis::kFixed;
+  }
+  if (origin_fixed_at_start && origin == Origin::kBall) {
+    c.offset_m = belief.ball.pos_m + c.offset_m;
+    c.origin = Origin::kAbsolute;
+    c.origin_fixed_at_start = false;
+  }
   return c;
 }
 

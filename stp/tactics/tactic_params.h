@@ -18,14 +18,23 @@ using sim::wire::Vec2;
 
 // Section 5.2.3: "the positive y-axis can also be specified to depend on the side of the field
 // that the ball is on, the side of field that the majority of the opponents are on, or even a
-// combination of these two factors". The letters, written after `{` in any order:
+// combination of these two factors". Two spellings, both accepted without a flag
+// (docs/play-language.md):
+//
+// The paper's form: single letters after `{`, separated by spaces, in any order:
 //   A  absolute origin (the default)        B  origin at the ball
 //   S  +y toward the ball's side             O  +y toward the side with most opponents
 //   S O together: the sign of the sum (ball side + opponents' side), the ball's side on a tie
 //   D  dynamic: the side is recomputed every frame; without it the side is fixed when the tactic
 //      starts (bind_sides), so a robot does not swap sides each time the ball crosses y = 0.
+//      A ball origin always follows the ball.
+// The CMDragons'02 form: one word of run-together letters, `{BB 100 0}`, `{BBd 100 0}`:
+//   first the side (A none, B ball's side, S strong side = opponents', O the ball's side when the
+//   ball is wider than the goal mouth, else the opponents', G the GUI's side = none here), then
+//   the origin (A absolute, B ball), then `d` for dynamic. Without `d` both the side and a ball
+//   origin are fixed when the tactic starts (the ball origin becomes the ball's position then).
 // A side is +1 for y >= 0 (the ball on the line counts as the + side).
-enum class YAxis { kFixed, kBallSide, kOpponentSide, kCombined };
+enum class YAxis { kFixed, kBallSide, kOpponentSide, kCombined, kBallOrOpponentSide };
 
 struct Coordinate {
   enum class Origin { kAbsolute, kBall };
@@ -33,13 +42,17 @@ struct Coordinate {
   Vec2 offset_m;
   YAxis axis = YAxis::kFixed;
   bool dynamic = false;
+  // The CMDragons'02 form without `d`: a ball origin is taken where the ball is when the tactic
+  // starts, not followed (only with Origin::kBall).
+  bool origin_fixed_at_start = false;
   bool operator==(const Coordinate&) const = default;
 
   Vec2 resolve(const world::Belief& belief) const;
   // The side sign the axis gives now (+1 or -1; +1 for kFixed).
   int side(const world::Belief& belief) const;
   // A non-dynamic side-dependent coordinate with its side fixed from this belief: the y offset
-  // multiplied by the side, and the axis made kFixed. Others are returned unchanged.
+  // multiplied by the side, and the axis made kFixed; a ball origin fixed at start made absolute
+  // at the ball's position now. Others are returned unchanged.
   Coordinate bound(const world::Belief& belief) const;
 };
 

@@ -41,7 +41,7 @@ struct Signature {
 // Table 2, in its order: the active tactics, then the non-active ones.
 const std::vector<Signature>& signatures() {
   static const std::vector<Signature> table = {
-      {"shoot", {Kind::kShootMode}, 1},
+      {"shoot", {Kind::kShootMode}, 0},  // CMDragons'02: `shoot` alone aims
       {"steal", {Kind::kCoordinate}, 0},
       {"clear", {}, 0},
       {"active_def", {Kind::kCoordinate}, 0},
@@ -51,8 +51,8 @@ const std::vector<Signature>& signatures() {
       {"spin_to_region", {Kind::kRegion}, 1},
       {"receive_pass", {}, 0},
       {"receive_deflection", {}, 0},
-      {"dribble_to_position", {Kind::kCoordinate, Kind::kAngle}, 2},
-      {"position_for_start", {Kind::kCoordinate, Kind::kAngle}, 2},
+      {"dribble_to_position", {Kind::kCoordinate, Kind::kAngle}, 1},
+      {"position_for_start", {Kind::kCoordinate, Kind::kAngle}, 1},
       {"position_for_kick", {}, 0},
       {"position_for_penalty", {}, 0},
       {"charge_ball", {}, 0},
@@ -64,11 +64,11 @@ const std::vector<Signature>& signatures() {
       {"defend_point", {Kind::kCoordinate, Kind::kDistance, Kind::kDistance}, 3},
       {"defend_lane", {Kind::kCoordinate, Kind::kCoordinate}, 2},
       {"block", {Kind::kDistance, Kind::kDistance, Kind::kSide}, 3},
-      {"mark", {Kind::kOpponentRole, Kind::kMarkMode}, 2},
+      {"mark", {Kind::kOpponentRole, Kind::kMarkMode}, 1},
       {"goalie", {}, 0},
       {"stop", {}, 0},
       {"velocity", {Kind::kSpeed, Kind::kSpeed, Kind::kAngularSpeed}, 3},
-      {"position", {Kind::kCoordinate, Kind::kAngle}, 2},
+      {"position", {Kind::kCoordinate, Kind::kAngle}, 1},
   };
   return table;
 }
@@ -86,7 +86,7 @@ const char* describe(Kind k) {
     case Kind::kSide:
       return "a side preference (-1, 0 or 1)";
     case Kind::kCoordinate:
-      return "a coordinate ({x y}, {B x y}; letters A B S O D)";
+      return "a coordinate ({x y}, {B x y}; letters A B S O D, or {BB x y} (CMDragons'02))";
     case Kind::kRegion:
       return "a region ({R c1 c2 width} or {C c radius})";
     case Kind::kRole:
@@ -111,7 +111,7 @@ std::vector<Token> tokenise(std::string_view line) {
   std::size_t i = 0;
   while (i < line.size()) {
     const char c = line[i];
-    if (c == ' ' || c == '\t' || c == '\r') {
+    if (c == ' ' || c == '\t' || c == '\r' || c == ',') {
       ++i;
     } else if (c == '{' || c == '}') {
       out.push_back({std::string(1, c), static_cast<int>(i) + 1});
@@ -119,7 +119,7 @@ std::vector<Token> tokenise(std::string_view line) {
     } else {
       const std::size_t start = i;
       while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-             line[i] != '{' && line[i] != '}')
+             line[i] != ',' && line[i] != '{' && line[i] != '}')
         ++i;
       out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
     }
@@ -179,14 +179,59 @@ class Reader {
   int end_column_;
 };
 
+// The CMDragons'02 coordinate word (tactic_params.h): [side A|B|S|O|G][origin A|B][d], read only
+// when it is more than one letter (or the release's own `G`): a single letter is the paper's form.
+std::optional<Coordinate> release_coordinate_word(std::string_view w) {
+  if (w.size() < 2 && w != "G") return std::nullopt;
+  Coordinate c;
+  std::size_t i = 0;
+  if (i < w.size() && std::string_view("ABSOG").find(w[i]) != std::string_view::npos) {
+    switch (w[i]) {
+      case 'B':
+        c.axis = YAxis::kBallSide;
+        break;
+      case 'S':
+        c.axis = YAxis::kOpponentSide;
+        break;
+      case 'O':
+        c.axis = YAxis::kBallOrOpponentSide;
+        break;
+      default:  // A, and G: the GUI's side, which the team frame already is
+        c.axis = YAxis::kFixed;
+    }
+    ++i;
+  }
+  if (i < w.size() && (w[i] == 'A' || w[i] == 'B')) {
+    if (w[i] == 'B') c.origin = Coordinate::Origin::kBall;
+    ++i;
+  }
+  if (i < w.size() && w[i] == 'd') {
+    c.dynamic = true;
+    ++i;
+  }
+  if (i != w.size()) return std::nullopt;
+  // Without `d` the release fixes the whole coordinate when the tactic starts.
+  c.origin_fixed_at_start = !c.dynamic && c.origin == Coordinate::Origin::kBall;
+  if (c.axis == YAxis::kFixed) c.dynamic = false;  // nothing to recompute
+  return c;
+}
+
 std::optional<TacticParseError> read_coordinate(Reader& r, Coordinate& out) {
   if (auto e = r.expect("{", "to open a coordinate")) return e;
   out = Coordinate{};
   bool ball_side = false;
   bool opponent_side = false;
+  bool release_form = false;
+  if (r.peek() != nullptr) {
+    if (std::optional<Coordinate> c = release_coordinate_word(r.peek()->text)) {
+      r.take();
+      out = *c;
+      release_form = true;
+    }
+  }
   // Letters (tactic_params.h): A B S O D, each at most once, in any order.
   std::string seen;
-  while (r.peek() != nullptr && r.peek()->text.size() == 1 &&
+  while (!release_form && r.peek() != nullptr && r.peek()->text.size() == 1 &&
          std::string_view("abBsSoOdDA").find(r.peek()->text[0]) != std::string_view::npos) {
     const Token t = r.take();
     const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(t.text[0])));
@@ -204,10 +249,12 @@ std::optional<TacticParseError> read_coordinate(Reader& r, Coordinate& out) {
     if (letter == 'O') opponent_side = true;
     if (letter == 'D') out.dynamic = true;
   }
-  out.axis = ball_side && opponent_side ? YAxis::kCombined
-             : ball_side                ? YAxis::kBallSide
-             : opponent_side            ? YAxis::kOpponentSide
-                                        : YAxis::kFixed;
+  if (!release_form) {
+    out.axis = ball_side && opponent_side ? YAxis::kCombined
+               : ball_side                ? YAxis::kBallSide
+               : opponent_side            ? YAxis::kOpponentSide
+                                          : YAxis::kFixed;
+  }
   double x = 0.0;
   double y = 0.0;
   if (auto e = r.number(x, "the coordinate's x in millimetres")) return e;
@@ -361,12 +408,25 @@ const Signature* find_signature(std::string_view name) {
   return nullptr;
 }
 
+// The paper's form where it can say it; the CMDragons'02 word for a ball origin fixed at start
+// and for its `O` side, which the paper's letters have no spelling for.
 std::string format_coordinate(const Coordinate& c) {
   std::string out = "{";
-  if (c.origin == Coordinate::Origin::kBall) out += "B ";
-  if (c.axis == YAxis::kBallSide || c.axis == YAxis::kCombined) out += "S ";
-  if (c.axis == YAxis::kOpponentSide || c.axis == YAxis::kCombined) out += "O ";
-  if (c.dynamic) out += "D ";
+  const bool release_form = c.origin_fixed_at_start || c.axis == YAxis::kBallOrOpponentSide;
+  if (release_form) {
+    out += c.axis == YAxis::kBallSide             ? "B"
+           : c.axis == YAxis::kOpponentSide       ? "S"
+           : c.axis == YAxis::kBallOrOpponentSide ? "O"
+                                                  : "A";
+    out += c.origin == Coordinate::Origin::kBall ? "B" : "A";
+    if (c.dynamic) out += "d";
+    out += " ";
+  } else {
+    if (c.origin == Coordinate::Origin::kBall) out += "B ";
+    if (c.axis == YAxis::kBallSide || c.axis == YAxis::kCombined) out += "S ";
+    if (c.axis == YAxis::kOpponentSide || c.axis == YAxis::kCombined) out += "O ";
+    if (c.dynamic) out += "D ";
+  }
   out += format_number(c.offset_m.x * 1000.0) + " " + format_number(c.offset_m.y * 1000.0) + "}";
   return out;
 }
@@ -400,6 +460,17 @@ std::string format_param(const TacticParam& p, Kind kind) {
 
 namespace {
 
+// The parameters CMDragons'02 lets a play leave out, written in: one spec for one meaning, so
+// `mark 0` and `mark 0 ball` print alike (docs/play-language.md lists these defaults).
+void fill_defaults(TacticSpec& spec) {
+  const std::string& n = spec.name;
+  if (n == "shoot" && spec.params.empty()) spec.params.push_back(Keyword{"aim"});
+  if (n == "mark" && spec.params.size() == 1) spec.params.push_back(Keyword{"ball"});
+  if ((n == "position" || n == "position_for_start" || n == "dribble_to_position") &&
+      spec.params.size() == 1)
+    spec.params.push_back(0.0);  // facing +x, toward their goal
+}
+
 // parse_tactic_line, collecting the column of every role reference into `columns`.
 TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
   std::vector<Token> tokens = tokenise(line);
@@ -407,7 +478,11 @@ TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
   if (tokens.empty())
     return {std::nullopt, TacticParseError{1, "expected a tactic, found nothing"}};
   const Token head = tokens.front();
-  const std::string name = to_lower(head.text);
+  std::string name = to_lower(head.text);
+  // CMDragons'02's `success` and `complete` halt the robot; they are not active tactics, so the
+  // status they report never reaches the play (its executor reads only the active one's): in a
+  // role they are `stop`.
+  if (name == "success" || name == "complete") name = "stop";
   const Signature* sig = find_signature(name);
   if (sig == nullptr) {
     return {std::nullopt,
@@ -429,6 +504,7 @@ TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
     return {std::nullopt, r.error("unexpected '" + r.peek()->text + "' after the parameters of '" +
                                   spec.name + "'")};
   }
+  fill_defaults(spec);
   return {std::move(spec), std::nullopt};
 }
 

@@ -106,7 +106,9 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
   EXPECT_EQ(
       first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot A\nROLE 2\n  goalie\n  none\n"),
       "t.play:5:1: ROLE 1 (line 3) is not ended by 'none' before ROLE");
-  EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\n"), "t.play: play 'p' has no ROLE");
+  // A whole-play error points at the PLAY line.
+  EXPECT_EQ(first_error("# roles to come\nPLAY p\nAPPLICABLE offense\n"),
+            "t.play:2:1: play 'p' has no ROLE");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nDONE won offense\n" + ok_roles),
             "t.play:3:6: unknown result 'won' (expected succeeded, completed, aborted or failed)");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nROLE 1\n  shoot_ball A\n  none\n"),
@@ -118,10 +120,11 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
             "t.play:2:21: predicate 'ball_x_gt' expects a distance in millimetres, found the end "
             "of the line");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nTIMEOUT -3\n" + ok_roles),
-            "t.play:3:9: TIMEOUT expects a positive number of seconds, found '-3'");
+            "t.play:3:9: TIMEOUT expects a number of seconds >= 0 (0: no timeout), found '-3'");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nOROLE 0 nearest\n" + ok_roles),
             "t.play:3:9: unknown opponent criterion 'nearest' (expected closest_to_ball, "
-            "closest_to_our_goal or closest_to_their_goal)");
+            "closest_to_our_goal, closest_to_their_goal, best_shot, closest_to_shot, "
+            "most_upfield or most_downfield)");
   EXPECT_EQ(first_error("APPLICABLE offense\n"),
             "t.play:1:1: expected PLAY <name> first, found 'APPLICABLE'");
   EXPECT_EQ(first_error("PLAY p\nAPLICABLE offense\n" + ok_roles),
@@ -135,7 +138,7 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
             "t.play:2:32: expected '}' to close the predicate, found the end of the line");
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\xC3\xA9\n" + ok_roles),
             "t.play:2:19: unexpected byte 0xC3 (a play file is ASCII text)");
-  EXPECT_EQ(first_error(""), "t.play: no PLAY line (a play file starts with PLAY <name>)");
+  EXPECT_EQ(first_error(""), "t.play:1:1: no PLAY line (a play file starts with PLAY <name>)");
 }
 
 TEST(PlayParserTest, RoleReferencesNeedARoleOrOroleThatDefinesThem) {
