@@ -384,6 +384,56 @@ TEST(PlayExecutorTest, WithoutTimeoutTheDefaultAborts) {
   EXPECT_EQ(*out.ended, (PlayEnd{PlayResult::kAborted, EndCause::kTimeout}));
 }
 
+TEST(PlayExecutorTest, TimeoutZeroNeverTimesOut) {
+  // CMDragons'02's `TIMEOUT 0`: 3 s of frames against a 1 s default, and the play goes on.
+  const Play play = parse(
+      "PLAY Patient\nAPPLICABLE offense\nTIMEOUT 0\n"
+      "ROLE 1\n position {-500 0} 0\n none\n");
+  PlayExecutorConfig config;
+  config.default_timeout_s = 1.0;
+  Frames f;
+  f.own(1, {-0.5, 0.0}).ball({0.0, 0.0});
+  f.robots = {1};
+  PlayExecutor executor(play, f.now(), config);
+  for (int frame = 0; frame <= 90; ++frame)
+    ASSERT_FALSE(f.step(executor).ended.has_value()) << "frame " << frame;
+}
+
+// The opponent `mark 0 ball` follows under each CMDragons'02 criterion: its target is within a
+// marking distance (0.225 m) of that opponent. Ball at the centre; opponents 10 (-0.8, 0.5),
+// 11 (0.6, 0.1), 12 (1.3, 0) in their defense area (their goalie), 13 (0.2, -0.6).
+Vec2 marked_under(const char* criterion, const std::vector<Vec2>& own_extra = {}) {
+  const std::string text = std::string("PLAY Mark\nAPPLICABLE defense\nOROLE 0 ") + criterion +
+                           "\nROLE 1\n mark 0 ball\n none\n";
+  const Play play = parse(text.c_str());
+  Frames f;
+  f.ball({0.0, 0.0}).opponent(10, {-0.8, 0.5}).opponent(11, {0.6, 0.1});
+  f.opponent(12, {1.3, 0.0}).opponent(13, {0.2, -0.6}).own(1, {0.0, -1.0});
+  int id = 2;
+  for (const Vec2 p : own_extra) f.own(id++, p);
+  f.robots = {1};
+  PlayExecutor executor(play, f.now(), {});
+  return task_of(f.step(executor), 1)->output.request.params.target_m;
+}
+
+double distance(Vec2 a, Vec2 b) {
+  return (a - b).norm();
+}
+
+TEST(PlayExecutorTest, ReleaseOpponentCriteriaBindTheirOpponentAndLeaveTheGoalie) {
+  // most_upfield: the smallest x, 10.
+  EXPECT_LT(distance(marked_under("most_upfield"), {-0.8, 0.5}), 0.3);
+  // most_downfield: the largest x is their goalie 12, left out: 11.
+  EXPECT_LT(distance(marked_under("most_downfield"), {0.6, 0.1}), 0.3);
+  // closest_to_shot: nearest the line ball-(1.4, 0): 12 is on it but their goalie; 11 at 0.1 m.
+  EXPECT_LT(distance(marked_under("closest_to_shot"), {0.6, 0.1}), 0.3);
+  // best_shot: 10, 0.6 m from our goal line, sees the widest mouth...
+  EXPECT_LT(distance(marked_under("best_shot"), {-0.8, 0.5}), 0.3);
+  // ...until one of our robots stands 0.2 m in front of it, in the middle of its view of the goal
+  // (the mouth spans 40.8 degrees from 10, the robot 53.5): then 13 has the widest shot.
+  EXPECT_LT(distance(marked_under("best_shot", {{-0.966, 0.388}}), {0.2, -0.6}), 0.3);
+}
+
 // --- Opportunism ---------------------------------------------------------------------------
 
 // Robot 1 at (0.5, 0) facing +x with the ball on its kicker at (0.5965, 0): the goal's posts
