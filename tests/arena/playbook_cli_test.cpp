@@ -65,5 +65,35 @@ TEST(PlaybookCliTest, ShowPrintsCanonicalTextThatParsesBack) {
   EXPECT_NE(r.out.find("  mark 0 shot\n"), std::string::npos);
 }
 
+TEST(PlaybookCliTest, APlbLineNamingAMissingPlayExitsTwoAtThatLineAndChecksTheRest) {
+  const testing::TempDir dir;
+  std::ofstream(dir.path() / "ok.ply") << "PLAY ok\nAPPLICABLE offense\nROLE 1\n  shoot\n  none\n";
+  std::ofstream(dir.path() / "bad.ply")
+      << "PLAY bad\nAPPLICABLE offense\nROLE 1\n  mark 2\n  none\n";
+  const fs::path book = dir.path() / "book.plb";
+  std::ofstream(book) << "# Offense\n1\tok\n1\tmissing\n# 1\tmissing_too\n1\tbad\n";
+  const testing::Outcome o = testing::run_arena("playbook check " + testing::quoted(book));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find(book.string() + ":3:3: no play named 'missing'"), std::string::npos)
+      << o.output;
+  EXPECT_EQ(o.output.find("missing_too"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find((dir.path() / "bad.ply").string() +
+                          ":4:8: 'mark' names opponent role 2, but no OROLE 2 defines it"),
+            std::string::npos)
+      << o.output;
+}
+
+TEST(PlaybookCliTest, ShowPrintsADialectPlayInCanonicalTextThatParsesBack) {
+  const fs::path ply = fs::path(STP_ARENA_SOURCE_DIR) / "playbooks" / "cmdragons02" / "k_ours.ply";
+  const PlaybookCommandResult r = show_playbook_file(ply);
+  ASSERT_TRUE(r.ok) << r.err;
+  const stp::plays::PlayParse again = stp::plays::parse_play(r.out, "shown");
+  ASSERT_TRUE(again.play.has_value()) << r.out;
+  EXPECT_EQ(*again.play, *stp::plays::load_play(ply).play);
+  // The release's defaults are written out: FIXEDROLES' numbers, TIMEOUT 0, the angle.
+  EXPECT_NE(r.out.find("TIMEOUT 0\nFIXEDROLES 1 2 3 4\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  position_for_start {S -300 700} 0\n"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace arena
