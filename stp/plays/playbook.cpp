@@ -160,7 +160,7 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
     if (end == text.size()) break;
   }
   if (out.errors.empty() && book.entries.empty())
-    out.errors.push_back({file, 0, 0, "the playbook lists no play"});
+    out.errors.push_back({file, 1, 1, "the playbook lists no play"});
   if (out.errors.empty()) out.playbook = std::move(book);
   return out;
 }

@@ -137,6 +137,13 @@ class Reader {
   const Token* peek() const { return done() ? nullptr : &tokens_[next_]; }
   int column() const { return done() ? end_column_ : tokens_[next_].column; }
   Token take() { return tokens_[next_++]; }
+  // Splits the next token after its first n characters into two tokens.
+  void split_next(std::size_t n) {
+    Token& t = tokens_[next_];
+    Token rest{t.text.substr(n), t.column + static_cast<int>(n)};
+    t.text.resize(n);
+    tokens_.insert(tokens_.begin() + static_cast<std::ptrdiff_t>(next_) + 1, std::move(rest));
+  }
 
   std::optional<TacticParseError> number(double& out, const char* what) {
     if (done()) return error("expected " + std::string(what) + ", found the end of the line");
@@ -223,6 +230,14 @@ std::optional<TacticParseError> read_coordinate(Reader& r, Coordinate& out) {
   bool opponent_side = false;
   bool release_form = false;
   if (r.peek() != nullptr) {
+    // The release reads the number straight after its letters: `{BB-300 600}`.
+    const std::string& t = r.peek()->text;
+    const std::size_t letters = t.find_first_not_of("ABSOGd");
+    if (letters != std::string::npos && letters > 0 &&
+        t.find_first_of("0123456789") != std::string::npos &&
+        std::string_view("0123456789+-.").find(t[letters]) != std::string_view::npos &&
+        release_coordinate_word(std::string_view(t).substr(0, letters)))
+      r.split_next(letters);
     if (std::optional<Coordinate> c = release_coordinate_word(r.peek()->text)) {
       r.take();
       out = *c;

@@ -117,6 +117,9 @@ TEST(PlayDialectTest, ReleaseAndPaperFormsOfOneMeaningGiveOneSpec) {
   EXPECT_EQ(tactic("position {Bd 0 600} 0"), tactic("position {S D 0 600} 0"));
   EXPECT_EQ(tactic("position {AA 0 600} 0"), tactic("position {0 600} 0"));
   EXPECT_EQ(tactic("position {100, 0} 0"), tactic("position {100 0} 0"));
+  // The release reads the number straight after its letters.
+  EXPECT_EQ(tactic("position {BB-300 600} 0"), tactic("position {BB -300 600} 0"));
+  EXPECT_EQ(tactic("position {Bd100,0}"), tactic("position {S D 100 0} 0"));
   EXPECT_EQ(tactic("mark 0"), tactic("mark 0 ball"));
   EXPECT_EQ(tactic("shoot"), tactic("shoot A"));
   EXPECT_EQ(tactic("success"), tactic("stop"));

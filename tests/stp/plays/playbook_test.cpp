@@ -67,7 +67,7 @@ TEST_F(PlaybookTest, ErrorsNameLineAndColumn) {
   EXPECT_EQ(first_error("1\n"), "t.playbook:1:2: expected a play file or play name after the weight");
   EXPECT_EQ(first_error("1 missing.play\n"), "t.playbook:1:3: cannot read play file 'missing.play'");
   EXPECT_EQ(first_error("1 a.play\n1 Alpha\n"), "t.playbook:2:3: play 'Alpha' listed twice");
-  EXPECT_EQ(first_error("# nothing\n"), "t.playbook: the playbook lists no play");
+  EXPECT_EQ(first_error("# nothing\n"), "t.playbook:1:1: the playbook lists no play");
   const std::string unknown = first_error("1 Gamma\n");
   EXPECT_EQ(unknown.substr(0, 40), "t.playbook:1:3: no play named 'Gamma' in");
 }
