@@ -35,8 +35,8 @@ struct DoneCondition {
 };
 
 // How an opponent role is filled (section 5.2.4), each from the opponents not yet taken. The last
-// four are CMDragons'02's (soccer/play.cc), which leave the opponent in their defense area (their
-// goalie) to the others: no play marks a goalie.
+// six are CMDragons'02's (soccer/play.cc); all but `goalie` leave the opponent in their defense
+// area (their goalie) to the others.
 enum class OpponentCriterion {
   kClosestToBall,     // Table 8
   kClosestToOurGoal,  // the most dangerous attacker
@@ -45,6 +45,8 @@ enum class OpponentCriterion {
   kClosestToShot,  // nearest the line from the ball to their goal: in the way of our shot
   kMostUpfield,    // the smallest x: the deepest toward our goal
   kMostDownfield,  // the largest x
+  kGoalie,         // the one in their defense area, else the deepest toward their goal line
+  kBestPass,       // nearest the ball of those with at least 14 degrees of our goal open
 };
 const char* to_string(OpponentCriterion c);
 std::optional<OpponentCriterion> opponent_criterion_from(std::string_view word);

@@ -84,14 +84,36 @@ double criterion_distance(OpponentCriterion c, const world::Opponent& o,
       return o.pos_m.x;
     case OpponentCriterion::kMostDownfield:
       return -o.pos_m.x;
+    case OpponentCriterion::kGoalie:
+      // The one in their defense area; else the deepest toward their goal line.
+      return (belief.field.in_defense_area(o.pos_m, 1) ? -10.0 : 0.0) - o.pos_m.x;
+    case OpponentCriterion::kBestPass:
+      return (o.pos_m - belief.ball.pos_m).norm();
   }
   return 0.0;
 }
 
-// CMDragons'02's criteria leave their goalie (the opponent in their defense area) to the others.
-bool leaves_goalie(OpponentCriterion c) {
-  return c == OpponentCriterion::kBestShot || c == OpponentCriterion::kClosestToShot ||
-         c == OpponentCriterion::kMostUpfield || c == OpponentCriterion::kMostDownfield;
+// CMDragons'02's criteria leave their goalie (the opponent in their defense area) to the others;
+// its `best_pass` takes only an opponent with a shot of at least 0.2442 rad (14 degrees) open.
+constexpr double kBestPassMinOpenRad = 0.2442;
+
+bool may_fill(OpponentCriterion c, const world::Opponent& o, const world::Belief& belief) {
+  const bool goalie = belief.field.in_defense_area(o.pos_m, 1);
+  switch (c) {
+    case OpponentCriterion::kClosestToBall:
+    case OpponentCriterion::kClosestToOurGoal:
+    case OpponentCriterion::kClosestToTheirGoal:
+    case OpponentCriterion::kGoalie:
+      return true;
+    case OpponentCriterion::kBestPass:
+      return !goalie && open_shot_rad(o, belief) >= kBestPassMinOpenRad;
+    case OpponentCriterion::kBestShot:
+    case OpponentCriterion::kClosestToShot:
+    case OpponentCriterion::kMostUpfield:
+    case OpponentCriterion::kMostDownfield:
+      return !goalie;
+  }
+  return true;
 }
 
 }  // namespace
@@ -139,8 +161,7 @@ void PlayExecutor::bind_opponents(const world::Belief& belief) {
     std::optional<std::size_t> held;
     for (std::size_t k = 0; k < belief.opponents.size(); ++k) {
       if (taken[k]) continue;
-      if (leaves_goalie(criterion) && belief.field.in_defense_area(belief.opponents[k].pos_m, 1))
-        continue;
+      if (!may_fill(criterion, belief.opponents[k], belief)) continue;
       if (holder && belief.opponents[k].track_id == *holder) held = k;
       if (!best || criterion_distance(criterion, belief.opponents[k], belief) <
                        criterion_distance(criterion, belief.opponents[*best], belief))

@@ -27,11 +27,12 @@ constexpr std::size_t kMaxErrors = 20;
 constexpr std::array<std::string_view, 7> kKeywords = {
     "PLAY", "APPLICABLE", "DONE", "TIMEOUT", "FIXEDROLES", "OROLE", "ROLE"};
 
-constexpr std::array<OpponentCriterion, 7> kCriteria = {
+constexpr std::array<OpponentCriterion, 9> kCriteria = {
     OpponentCriterion::kClosestToBall,      OpponentCriterion::kClosestToOurGoal,
     OpponentCriterion::kClosestToTheirGoal, OpponentCriterion::kBestShot,
     OpponentCriterion::kClosestToShot,      OpponentCriterion::kMostUpfield,
-    OpponentCriterion::kMostDownfield,
+    OpponentCriterion::kMostDownfield,      OpponentCriterion::kGoalie,
+    OpponentCriterion::kBestPass,
 };
 
 std::string criterion_list() {
@@ -528,6 +529,10 @@ const char* to_string(OpponentCriterion c) {
       return "most_upfield";
     case OpponentCriterion::kMostDownfield:
       return "most_downfield";
+    case OpponentCriterion::kGoalie:
+      return "goalie";
+    case OpponentCriterion::kBestPass:
+      return "best_pass";
   }
   return "closest_to_ball";
 }

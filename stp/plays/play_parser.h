@@ -9,6 +9,7 @@
 //   FIXEDROLES [<role> ...]          role numbers after it: CMDragons'02
 //   OROLE <n> <criterion>            closest_to_ball | closest_to_our_goal | closest_to_their_goal
 //                                    | best_shot | closest_to_shot | most_upfield | most_downfield
+//                                    | goalie | best_pass
 //   ROLE <n>                         then one tactic per line (Table 2), ended by `none`
 //
 // Both the paper's form and the CMDragons'02 release's (`.ply` files) are read, with no flag;

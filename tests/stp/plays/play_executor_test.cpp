@@ -420,7 +420,7 @@ double distance(Vec2 a, Vec2 b) {
   return (a - b).norm();
 }
 
-TEST(PlayExecutorTest, ReleaseOpponentCriteriaBindTheirOpponentAndLeaveTheGoalie) {
+TEST(PlayExecutorTest, ReleaseOpponentCriteriaBindTheirOpponent) {
   // most_upfield: the smallest x, 10.
   EXPECT_LT(distance(marked_under("most_upfield"), {-0.8, 0.5}), 0.3);
   // most_downfield: the largest x is their goalie 12, left out: 11.
@@ -432,6 +432,13 @@ TEST(PlayExecutorTest, ReleaseOpponentCriteriaBindTheirOpponentAndLeaveTheGoalie
   // ...until one of our robots stands 0.2 m in front of it, in the middle of its view of the goal
   // (the mouth spans 40.8 degrees from 10, the robot 53.5): then 13 has the widest shot.
   EXPECT_LT(distance(marked_under("best_shot", {{-0.966, 0.388}}), {0.2, -0.6}), 0.3);
+  // goalie: the one in their defense area, 12; the marker keeps out of that area (to x <= 1.0),
+  // beyond anyone else's marking distance.
+  EXPECT_GT(marked_under("goalie").x, 0.9);
+  // best_pass: nearest the ball (0.608 m) of those with 14 degrees of our goal open, 11...
+  EXPECT_LT(distance(marked_under("best_pass"), {0.6, 0.1}), 0.3);
+  // ...but with one of our robots 0.2 m in front of 11, toward our goal, the next one, 13.
+  EXPECT_LT(distance(marked_under("best_pass", {{0.4, 0.09}}), {0.2, -0.6}), 0.3);
 }
 
 // --- Opportunism ---------------------------------------------------------------------------

@@ -124,7 +124,7 @@ TEST(PlayParserTest, MalformedPlaysNameLineAndColumn) {
   EXPECT_EQ(first_error("PLAY p\nAPPLICABLE offense\nOROLE 0 nearest\n" + ok_roles),
             "t.play:3:9: unknown opponent criterion 'nearest' (expected closest_to_ball, "
             "closest_to_our_goal, closest_to_their_goal, best_shot, closest_to_shot, "
-            "most_upfield or most_downfield)");
+            "most_upfield, most_downfield, goalie or best_pass)");
   EXPECT_EQ(first_error("APPLICABLE offense\n"),
             "t.play:1:1: expected PLAY <name> first, found 'APPLICABLE'");
   EXPECT_EQ(first_error("PLAY p\nAPLICABLE offense\n" + ok_roles),
