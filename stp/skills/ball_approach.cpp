@@ -90,6 +90,11 @@ Vec2 open_direction(const SkillContext& ctx, Vec2 ball, Vec2 dir, double stage, 
 
 }  // namespace
 
+bool pushes_at_our_goal(const SkillContext& ctx, const BallApproach& a) {
+  const double half_mouth = ctx.belief.field.goal_width_m / 2 + ctx.config.goalie_mouth_margin_m;
+  return a.dir.x < 0.0 && std::abs(a.ball_m.y) <= half_mouth;
+}
+
 BallApproach ball_approach(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
   const double touch = touch_distance(ctx);

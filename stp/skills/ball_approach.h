@@ -38,4 +38,11 @@ struct BallApproach {
 
 BallApproach ball_approach(const SkillContext& ctx);
 
+// The approach pushes the ball toward our goal line (dir has a component toward -x, the team
+// frame's own end) with the ball in front of the goal mouth (within goalie_mouth_margin_m
+// beyond either post): a ball on our goal line can be touched only facing our goal, since the
+// robot's centre cannot stand behind the line, and a clearing goalie that did so pushed it in
+// (22 of 34 goalie own goals in five seed-1 matches).
+bool pushes_at_our_goal(const SkillContext& ctx, const BallApproach& a);
+
 }  // namespace stp::skills

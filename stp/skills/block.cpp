@@ -1,6 +1,7 @@
 // Block; see block.h.
 #include "stp/skills/block.h"
 
+#include "stp/skills/ball_approach.h"
 #include "stp/skills/position.h"
 #include "stp/skills/skill_geometry.h"
 
@@ -12,7 +13,8 @@ std::optional<Transition> block_transition(const SkillContext& ctx) {
   if (ctx.belief.game.run == world::RunState::kRunning && s.ball_valid &&
       (s.ball_is_visible || s.ball_held) &&
       in_defense_area(ctx.belief.field, s.ball_m, -1, ctx.config.goalie_clear_enter_margin_m) &&
-      s.ball_speed_mps < ctx.config.goalie_clear_enter_mps)
+      s.ball_speed_mps < ctx.config.goalie_clear_enter_mps &&
+      !pushes_at_our_goal(ctx, ball_approach(ctx)))
     return Transition{Skill::kGotoBall, Cause::kBallInDefenseArea};
   return std::nullopt;
 }
@@ -30,6 +32,16 @@ RobotCommand block_command(const SkillContext& ctx) {
                                            clearance)
                ? CommandMode::kMove
                : CommandMode::kNavigate;
+  // A slow ball by the goalie's point (one it would not clear, on our goal line): the goalie
+  // keeps off it, since facing it there means pushing it in; a fast one it meets.
+  const BallSensors& s = ctx.sensors;
+  if (ctx.machine == Machine::kGoalie && s.ball_valid &&
+      s.ball_speed_mps < ctx.config.goalie_clear_enter_mps &&
+      (s.ball_m - c.target_m).norm() < touch_distance(ctx) + ctx.config.approach_gap_m) {
+    c.mode = CommandMode::kNavigate;
+    c.avoid_ball = true;
+    c.ball_margin_m = ctx.config.ball_avoid_margin_m;
+  }
   return c;
 }
 

@@ -47,6 +47,8 @@ const char* to_string(Cause c) {
       return "BallComing";
     case Cause::kBallStopped:
       return "BallStopped";
+    case Cause::kBallAtOurGoal:
+      return "BallAtOurGoal";
     case Cause::kBallInDefenseArea:
       return "BallInDefenseArea";
     case Cause::kBallLeftDefenseArea:

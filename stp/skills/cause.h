@@ -37,6 +37,7 @@ enum class Cause {
   kBallInDefenseArea,    // Block (Goalie): the ball lies still in our defense area: clear it
   kBallLeftDefenseArea,  // GotoBall (Goalie): the ball is out of our defense area
   kBallMoving,           // GotoBall (Goalie): the ball moves fast: block instead
+  kBallAtOurGoal,        // GotoBall (Goalie): the only approach pushes the ball at our goal
   kBallPinned,  // DriveToGoal, StealBall, GotoBall: the ball still between us and an opponent
 };
 

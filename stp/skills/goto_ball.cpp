@@ -130,6 +130,8 @@ std::optional<Transition> goto_ball_transition(const SkillContext& ctx) {
         return Transition{Skill::kBlock, Cause::kBallLeftDefenseArea};
       if (!s.ball_on_front && s.ball_speed_mps > cfg.goalie_clear_exit_mps)
         return Transition{Skill::kBlock, Cause::kBallMoving};
+      if (pushes_at_our_goal(ctx, ball_approach(ctx)))
+        return Transition{Skill::kBlock, Cause::kBallAtOurGoal};
       return std::nullopt;
     case Machine::kStop:
     case Machine::kVelocity:

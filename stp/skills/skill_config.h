@@ -190,6 +190,10 @@ struct SkillConfig {
   // the end wall lay until the referee freed them).
   double goalie_clear_enter_margin_m = 0.10;
   double goalie_area_margin_m = 0.13;  // the ball this far out of the area: block again
+  // The goalie does not clear a ball whose approach would push it at our goal (ball_approach.h
+  // pushes_at_our_goal): the mouth's half width plus this (a ball pushed just outside a post
+  // glances in), and holds its block point clear of a slow ball by ball_avoid_margin_m.
+  double goalie_mouth_margin_m = 0.05;
 
   // --- The machine (skill_machine.h) ---
   int max_transitions_per_frame = 3;  // chained transitions within a frame (no endless loops)

@@ -112,6 +112,34 @@ TEST(BlockTest, TheGoalieClearsAStillBallJustOutsideTheArea) {
   EXPECT_EQ(n.skill(), Skill::kBlock);
 }
 
+// A still ball on our goal line in front of the mouth can be touched only facing our goal
+// (the robot cannot stand behind the line): the goalie does not clear it, leaves a clear it
+// began (BallAtOurGoal), and holds its point clear of the ball instead of pushing it in.
+TEST(BlockTest, TheGoalieDoesNotPushABallOnOurGoalLineIntoTheGoal) {
+  const Vec2 on_line{-1.37, 0.0};
+  auto b = belief_with({-1.29, 0.1}, 0.0, on_line);
+  SkillMachine m;
+  const RobotCommand c = m.execute(goalie({-1.29, 0.0}), b, kId);
+  EXPECT_EQ(m.skill(), Skill::kBlock);
+  EXPECT_TRUE(c.avoid_ball);
+  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  // Beside the mouth, at the end wall, it is cleared as before.
+  auto beside = belief_with({-1.29, 0.3}, 0.0, Vec2{-1.37, 0.45});
+  SkillMachine n;
+  n.execute(goalie({-1.29, 0.3}), beside, kId);
+  EXPECT_EQ(n.skill(), Skill::kGotoBall);
+  // Clearing a ball that rolls onto the line: back to Block, for that reason.
+  auto rolling = belief_with({-1.2, 0.3}, 0.0, Vec2{-1.2, 0.2});
+  SkillMachine k;
+  k.execute(goalie({-1.29, 0.2}), rolling, kId);
+  ASSERT_EQ(k.skill(), Skill::kGotoBall);
+  rolling.ball.pos_m = on_line;
+  next_frame(rolling);
+  k.execute(goalie({-1.29, 0.0}), rolling, kId);
+  EXPECT_EQ(k.skill(), Skill::kBlock);
+  EXPECT_EQ(k.stats().count(Skill::kGotoBall, Cause::kBallAtOurGoal, Skill::kBlock), 1);
+}
+
 TEST(BlockTest, TheGoalieDoesNotClearWhileTheGameIsStopped) {
   auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.25, 0.2});
   b.game.run = world::RunState::kStopped;
