@@ -25,13 +25,33 @@ Vec2 wanted_velocity(const TimedCommand* command, double theta_rad, double max_s
   return n > max_speed_mps ? v * (max_speed_mps / n) : v;
 }
 
+// True when a straight move from `a` by `d` stays a robot radius clear of every wall (the
+// field box is convex, so both ends clear means the whole move is).
+bool clear_of_walls(Vec2 a, Vec2 d, const RobotWalls& w) {
+  const Vec2 b = a + d;
+  const double x = w.end_x_m - w.radius_m, y = w.side_y_m - w.radius_m;
+  return std::abs(a.x) <= x && std::abs(a.y) <= y && std::abs(b.x) <= x && std::abs(b.y) <= y;
+}
+
+// Past a wall line by more than this, a state is not a robot on this field (a bad estimate,
+// or a robot lifted off): it moves without walls.
+constexpr double kOutsideMarginM = 0.05;
+
+bool on_field(const Vec<6>& x, const RobotWalls& w) {
+  return std::abs(x(0)) <= w.goal_back_x_m + kOutsideMarginM &&
+         std::abs(x(1)) <= w.side_y_m + kOutsideMarginM;
+}
+
 }  // namespace
 
-OwnRobotFilter::OwnRobotFilter(const OwnRobotFilterConfig& config, sim::wire::TickRate rate)
+OwnRobotFilter::OwnRobotFilter(const OwnRobotFilterConfig& config, sim::wire::TickRate rate,
+                               const sim::wire::FieldGeometry& field, const BodyGeometry& body)
     : config_(config),
       rate_(rate),
       latency_ticks_(rate.ticks(config.radio_latency_s)),
-      timeout_ticks_(rate.ticks(config.command_timeout_s)) {}
+      timeout_ticks_(rate.ticks(config.command_timeout_s)),
+      walls_(robot_walls(field, body.robot_radius_m, body.front_distance_m, config.wall_friction)) {
+}
 
 bool OwnRobotFilter::record_command(const sim::wire::RadioPacket& packet, Time sent) {
   return history_.record(
@@ -49,6 +69,65 @@ void OwnRobotFilter::initialise(Time t, const PoseMeasurement& z) {
   seen_ = true;
   last_seen_ = t;
   outliers_ = 0;
+  past_count_ = 0;
+  commanded_error2_ = 0.0;
+  free_error2_ = 0.0;
+  disturbed_ = false;
+  remember(t);
+}
+
+void OwnRobotFilter::remember(Time t) {
+  past_[past_next_] = {state_.x, t};
+  past_next_ = (past_next_ + 1) % kPastMeans;
+  past_count_ = std::min(past_count_ + 1, kPastMeans);
+}
+
+// Predicts the newest kept posterior at least model_check_horizon_s older than `t` to `t` by
+// both models, smooths their squared errors against `z` and picks the model (see the header).
+void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
+  const std::int64_t horizon = rate_.ticks(config_.model_check_horizon_s);
+  // The newest posterior at least a horizon old, and one a horizon older still.
+  const PastMean* from = nullptr;
+  const PastMean* before = nullptr;
+  for (std::size_t k = 1; k <= past_count_; ++k) {
+    const PastMean& m = past_[(past_next_ + kPastMeans - k) % kPastMeans];
+    if (from == nullptr && t - m.time >= horizon) {
+      from = &m;
+    } else if (from != nullptr && from->time - m.time >= horizon) {
+      before = &m;
+      break;
+    }
+  }
+  if (from == nullptr || before == nullptr) return;
+  // The free model moves on with the motion the measurements showed, not with the velocity
+  // the commands put into the posterior: that is the model on trial.
+  Vec<6> commanded = from->x, free = from->x;
+  const double span_s = rate_.seconds(from->time - before->time);
+  free.segment<2>(3) = (from->x.head<2>() - before->x.head<2>()) / span_s;
+  free(5) = wrap_angle(from->x(2) - before->x(2)) / span_s;
+  advance_mean(commanded, from->time, t);
+  coast(free, from->time, t);
+  // The heading counts at the robot's rim: a turn the robot did not make moves its front.
+  const auto error2 = [&](const Vec<6>& x) {
+    const double rim = walls_.radius_m * wrap_angle(z.theta_rad - x(2));
+    return (Vec2{x(0), x(1)} - z.pos_m).squared_norm() + rim * rim;
+  };
+  const double w = config_.model_error_weight;
+  commanded_error2_ = (1.0 - w) * commanded_error2_ + w * error2(commanded);
+  free_error2_ = (1.0 - w) * free_error2_ + w * error2(free);
+  const double floor2 = config_.model_error_floor_m * config_.model_error_floor_m;
+  const double ratio2 = config_.disturbed_ratio * config_.disturbed_ratio;
+  if (!disturbed_ && commanded_error2_ > floor2 && commanded_error2_ > ratio2 * free_error2_) {
+    disturbed_ = true;
+    // The velocity the commands gave is wrong: let the next measurements find it.
+    const double v = config_.initial_velocity_std_mps * config_.initial_velocity_std_mps;
+    const double o = config_.initial_omega_std_radps * config_.initial_omega_std_radps;
+    state_.P(3, 3) += v;
+    state_.P(4, 4) += v;
+    state_.P(5, 5) += o;
+  } else if (disturbed_ && (commanded_error2_ < floor2 || commanded_error2_ < free_error2_)) {
+    disturbed_ = false;
+  }
 }
 
 void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
@@ -57,6 +136,7 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
     if (z) initialise(t, *z);
     return;
   }
+  if (z) judge_models(t, *z);
   state_ = propagate(state_, t);
   seen_ = false;
   if (!z) {
@@ -68,7 +148,8 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
                  wrap_angle(z->theta_rad - state_.x(2)));
   const Vec<3> r(config_.position_std_m, config_.position_std_m, config_.theta_std_rad);
   const Innovation<3> inn = innovation<6, 3>(state_.P, y, Mat<3>(r.cwiseAbs2().asDiagonal()));
-  if (inn.mahalanobis2 > config_.gate_chi2) {
+  const bool push = y.head<2>().norm() <= config_.push_max_m;
+  if (inn.mahalanobis2 > config_.gate_chi2 && !(disturbed_ && push)) {
     // A wrong identification is ignored once; a robot that was moved by hand resets.
     ++diagnostics.robot_outliers;
     if (++outliers_ >= config_.outliers_to_reset) {
@@ -82,13 +163,22 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
   seen_ = true;
   last_seen_ = t;
   outliers_ = 0;
+  remember(t);
 }
 
 OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to) const {
+  return propagate(s, to, disturbed_);
+}
+
+OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to, bool disturbed) const {
   if (to <= s.time) return s;
   const double dt = rate_.seconds(to - s.time);
-  const bool commanded = history_.active_at(s.time).has_value();
-  advance_mean(s.x, s.time, to);
+  const bool commanded = !disturbed && history_.active_at(s.time).has_value();
+  if (disturbed) {
+    coast(s.x, s.time, to);
+  } else {
+    advance_mean(s.x, s.time, to);
+  }
   propagate_constant_velocity<6>(s.P, dt);
   const double q_lin =
       commanded ? config_.commanded_accel_noise_m2ps3 : config_.free_accel_noise_m2ps3;
@@ -102,6 +192,27 @@ OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to) const {
   return s;
 }
 
+// The free model: constant velocity and turn rate, stopped by the walls.
+void OwnRobotFilter::coast(Vec<6>& x, Time from, Time to) const {
+  const std::int64_t ticks = to - from;
+  if (ticks <= 0) return;
+  const double dt = rate_.dt_s();
+  const Vec2 step = Vec2{x(3), x(4)} * (dt * static_cast<double>(ticks));
+  if (!on_field(x, walls_) || clear_of_walls({x(0), x(1)}, step, walls_)) {
+    x.head<3>() += (dt * static_cast<double>(ticks)) * x.tail<3>();
+    return;
+  }
+  for (std::int64_t k = 0; k < ticks; ++k) {
+    Vec2 p{x(0), x(1)}, v{x(3), x(4)};
+    x(2) += dt * x(5);
+    constrain_by_walls(p, v, x(2), walls_, dt);
+    x(0) = p.x;
+    x(1) = p.y;
+    x(3) = v.x;
+    x(4) = v.y;
+  }
+}
+
 // Splits [from, to) where the command in force changes (a newer command starts, or the last
 // one times out and the watchdog stops the robot) and runs each piece.
 void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
@@ -111,8 +222,7 @@ void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
     Time end = std::min(to, history_.next_change_after(t).value_or(to));
     if (!command) {
       // No command known: constant velocity.
-      const double dt = rate_.seconds(end - t);
-      x.head<3>() += dt * x.tail<3>();
+      coast(x, t, end);
       t = end;
       continue;
     }
@@ -128,8 +238,9 @@ void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
 }
 
 // The robot's servo, one physics tick at a time, in the order of the simulator's tick: the
-// velocity moves toward the wanted one by at most max_accel * dt, then the pose integrates the
-// new velocity (semi-implicit Euler, as Box2D). `command` null: the watchdog stopped the robot.
+// velocity moves toward the wanted one by at most max_accel * dt, the walls take what they
+// block, then the pose integrates the new velocity (semi-implicit Euler, as Box2D). `command`
+// null: the watchdog stopped the robot.
 void OwnRobotFilter::servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks) const {
   const double dt = rate_.dt_s();
   const double max_dv = config_.max_accel_mps2 * dt;
@@ -137,20 +248,32 @@ void OwnRobotFilter::servo_ticks(Vec<6>& x, const TimedCommand* command, std::in
   const double wanted_w =
       command ? std::clamp(command->omega_radps, -config_.max_omega_radps, config_.max_omega_radps)
               : 0.0;
+  const bool walls = on_field(x, walls_);
   for (std::int64_t k = 0; k < ticks; ++k) {
     const Vec2 wanted = wanted_velocity(command, x(2), config_.max_speed_mps);
     Vec2 dv = wanted - Vec2{x(3), x(4)};
-    // Settled on a command without turning: the rest of the piece is a straight line.
+    // Settled on a command without turning, clear of the walls: the rest is a straight line.
     if (dv.squared_norm() < kSettledSpeed2 && x(5) == 0.0 && wanted_w == 0.0) {
-      x.head<2>() += static_cast<double>(ticks - k) * dt * x.segment<2>(3);
-      return;
+      const Vec2 step = Vec2{x(3), x(4)} * (static_cast<double>(ticks - k) * dt);
+      if (!walls || clear_of_walls({x(0), x(1)}, step, walls_)) {
+        x.head<2>() += static_cast<double>(ticks - k) * dt * x.segment<2>(3);
+        return;
+      }
     }
     const double n = dv.norm();
     if (n > max_dv) dv = dv * (max_dv / n);
-    x(3) += dv.x;
-    x(4) += dv.y;
     x(5) += std::clamp(wanted_w - x(5), -max_dw, max_dw);
-    x.head<3>() += dt * x.tail<3>();
+    x(2) += dt * x(5);
+    Vec2 p{x(0), x(1)}, v = Vec2{x(3), x(4)} + dv;
+    if (walls) {
+      constrain_by_walls(p, v, x(2), walls_, dt);
+    } else {
+      p = p + v * dt;
+    }
+    x(0) = p.x;
+    x(1) = p.y;
+    x(3) = v.x;
+    x(4) = v.y;
   }
 }
 

@@ -19,10 +19,11 @@ bool finite(Vec2 v) {
 }
 
 template <std::size_t... I>
-std::array<OwnRobotFilter, sizeof...(I)> make_own_filters(const OwnRobotFilterConfig& config,
+std::array<OwnRobotFilter, sizeof...(I)> make_own_filters(const TrackerConfig& config,
                                                           sim::wire::TickRate rate,
+                                                          const sim::wire::FieldGeometry& field,
                                                           std::index_sequence<I...>) {
-  return {((void)I, OwnRobotFilter(config, rate))...};
+  return {((void)I, OwnRobotFilter(config.own, rate, field, config.body))...};
 }
 
 }  // namespace
@@ -31,7 +32,7 @@ Tracker::Tracker(const TrackerConfig& config, sim::wire::TickRate rate,
                  const sim::wire::FieldGeometry& field)
     : config_(config),
       rate_(rate),
-      own_(make_own_filters(config.own, rate, std::make_index_sequence<kMaxOwnRobots>{})),
+      own_(make_own_filters(config, rate, field, std::make_index_sequence<kMaxOwnRobots>{})),
       opponents_(config.opponents, rate),
       ball_(config.ball, config.body, rate, ball_walls(field, config.body.ball_radius_m)) {}
 

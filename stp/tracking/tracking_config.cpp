@@ -54,6 +54,11 @@ std::optional<std::string> TrackerConfig::validate() const {
                             {"own.max_omega_radps", o.max_omega_radps},
                             {"own.max_alpha_radps2", o.max_alpha_radps2},
                             {"own.command_timeout_s", o.command_timeout_s},
+                            {"own.model_check_horizon_s", o.model_check_horizon_s},
+                            {"own.model_error_weight", o.model_error_weight},
+                            {"own.model_error_floor_m", o.model_error_floor_m},
+                            {"own.disturbed_ratio", o.disturbed_ratio},
+                            {"own.push_max_m", o.push_max_m},
                             {"opponents.position_std_m", p.position_std_m},
                             {"opponents.initial_velocity_std_mps", p.initial_velocity_std_mps},
                             {"opponents.gate_base_m", p.gate_base_m},
@@ -81,6 +86,7 @@ std::optional<std::string> TrackerConfig::validate() const {
                             {"own.commanded_accel_noise_m2ps3", o.commanded_accel_noise_m2ps3},
                             {"own.commanded_alpha_noise_rad2ps3", o.commanded_alpha_noise_rad2ps3},
                             {"own.radio_latency_s", o.radio_latency_s},
+                            {"own.wall_friction", o.wall_friction},
                             {"opponents.accel_noise_m2ps3", p.accel_noise_m2ps3},
                             {"opponents.gate_growth_mps", p.gate_growth_mps}},
                            true)) {
@@ -89,6 +95,7 @@ std::optional<std::string> TrackerConfig::validate() const {
   if (b.roll_ratio >= 1.0) return std::string("ball.roll_ratio must be < 1");
   if (b.wall_restitution > 1.0) return std::string("ball.wall_restitution must be <= 1");
   if (o.outliers_to_reset < 1) return std::string("own.outliers_to_reset must be >= 1");
+  if (o.model_error_weight > 1.0) return std::string("own.model_error_weight must be <= 1");
   if (p.confirm_frames < 1) return std::string("opponents.confirm_frames must be >= 1");
   if (p.gate_max_m < p.gate_base_m) {
     return std::string("opponents.gate_max_m must be >= opponents.gate_base_m");

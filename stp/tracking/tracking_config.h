@@ -117,6 +117,21 @@ struct OwnRobotFilterConfig {
   double max_alpha_radps2 = 40.0;
   double radio_latency_s = 0.015;  // a command sent at t acts from t + latency (DESIGN.md 7)
   double command_timeout_s = 0.1;  // the robot's watchdog: an older command stops the robot
+  // Contact (own_robot_filter.h). The robot's contacts with the walls: Coulomb friction as the
+  // simulator mixes it, sqrt(0.3 robot x 0.2 painted wood); a real team measures its own.
+  double wall_friction = 0.245;
+  // How far back (at least) a frame's posterior is predicted to the new frame to judge the
+  // motion models: about the latency plus a frame, the horizon the belief is predicted over.
+  double model_check_horizon_s = 0.09;
+  // The models' squared errors are smoothed over frames with this weight of the newest.
+  double model_error_weight = 0.6;
+  // The commanded model is given up when its smoothed error exceeds both this floor and
+  // disturbed_ratio times the free model's, and taken back when it falls under either.
+  double model_error_floor_m = 0.004;
+  double disturbed_ratio = 2.0;
+  // A measurement this far from the prediction is a wrong identification or a robot moved by
+  // hand (the gate), not a push: two robot radii.
+  double push_max_m = 0.18;
   bool operator==(const OwnRobotFilterConfig&) const = default;
 };
 
