@@ -43,9 +43,10 @@ struct PoseMeasurement {
 
 class OwnRobotFilter {
  public:
-  // `field` gives the walls, `body` the robot's shape against them.
+  // `field` gives the walls (the default is DESIGN.md's 2004 field), `body` the robot's shape
+  // against them.
   OwnRobotFilter(const OwnRobotFilterConfig& config, sim::wire::TickRate rate,
-                 const sim::wire::FieldGeometry& field, const BodyGeometry& body);
+                 const sim::wire::FieldGeometry& field = {}, const BodyGeometry& body = {});
 
   bool valid() const { return valid_; }
   // A command sent at `sent`; returns false when it is older than the last one kept.
