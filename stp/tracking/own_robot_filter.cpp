@@ -99,6 +99,14 @@ void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
     }
   }
   if (from == nullptr || before == nullptr) return;
+  // With no command in force over the check the commanded model is the free one (constant
+  // velocity): there is nothing to judge, and a switch would only throw away the velocity.
+  if (!history_.active_at(from->time) && history_.next_change_after(from->time).value_or(t) >= t) {
+    commanded_error2_ = 0.0;
+    free_error2_ = 0.0;
+    disturbed_ = false;
+    return;
+  }
   // The free model moves on with the motion the measurements showed, not with the velocity
   // the commands put into the posterior: that is the model on trial.
   Vec<6> commanded = from->x, free = from->x;

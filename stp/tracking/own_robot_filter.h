@@ -18,6 +18,8 @@
 // (disturbed_ratio, above a floor of a few measurement sigmas) the robot is `disturbed`: the
 // filter predicts with the free model and its larger process noise, so the measurements and the
 // observed velocity rule; it returns to the commanded model once that predicts as well again.
+// With no command in force over the check both models coast: nothing is judged, and the robot
+// is not disturbed (a switch would only reset the velocity a spinning robot was tracked with).
 // A measurement farther than push_max_m from the prediction is no push: the outlier gate and
 // the reset for a robot moved by hand stay as they were.
 #pragma once

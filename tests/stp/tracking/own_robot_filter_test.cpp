@@ -28,7 +28,9 @@ PoseMeasurement measure(NoisyCamera& camera, const TruthRobot& r) {
 
 TEST(OwnRobotFilterTest, HeadingWrapsAcrossPiWithoutGlitches) {
   const OwnRobotFilterConfig config;
-  OwnRobotFilter filter(config, kRate);
+  // The truth drives 6 m and knows no walls: the filter gets an open field, or its walls (the
+  // 2004 field's, its default) would stop a prediction the truth drives through.
+  OwnRobotFilter filter(config, kRate, testing::kOpenField);
   TrackingDiagnostics diagnostics;
   NoisyCamera camera(11, "own-robot-test/wrap", 0.002, 0.01);
   // Spinning at 3 rad/s while driving for 20 s: the heading passes +-pi ten times, with the
@@ -79,8 +81,9 @@ TEST(OwnRobotFilterTest, HeadingOscillatingAroundPiIsTrackedBothWays) {
 // servo through the latency; without them it can only extrapolate the velocity.
 TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
   const OwnRobotFilterConfig config;
-  OwnRobotFilter informed(config, kRate);
-  OwnRobotFilter blind(config, kRate);
+  // The truth drives 3 m through where the 2004 field's walls would be: an open field.
+  OwnRobotFilter informed(config, kRate, testing::kOpenField);
+  OwnRobotFilter blind(config, kRate, testing::kOpenField);
   TrackingDiagnostics diagnostics;
   NoisyCamera camera(13, "own-robot-test/commands", 0.002, 0.01);
   const std::int64_t radio_ticks = kRate.ticks(config.radio_latency_s);
@@ -91,7 +94,7 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
   std::vector<RadioPacket> sent;    // the command sent at every tick (one per frame)
   RadioPacket current;
   double worst_informed = 0.0, worst_blind = 0.0, sum_informed = 0.0, sum_blind = 0.0;
-  int compared = 0;
+  int compared = 0, disturbed_frames = 0;
   for (std::int64_t tick = 0; tick < 240 * 4; ++tick) {
     if (tick % kFrameTicks == 0) {
       // A new command each frame: start, swerve, turn, brake.
@@ -115,6 +118,7 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
     const PoseMeasurement z = measure(camera, then);
     informed.update(Time{capture}, z, diagnostics);
     blind.update(Time{capture}, z, diagnostics);
+    if (informed.disturbed()) ++disturbed_frames;
     if (capture < 240) continue;  // after the first second
     const Time now{tick + 1};
     const double e_informed = (informed.belief(0, now).pos_m - truth.pos_m).norm();
@@ -126,6 +130,8 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
     ++compared;
   }
   ASSERT_GT(compared, 60);
+  // The robot does what it was told, only later: the commanded model is never judged worse.
+  EXPECT_EQ(disturbed_frames, 0);
   // Informed: about 3 mm on average, 9 mm at worst (velocity noise times 100 ms);
   // blind: 16 mm on average, 4 cm at worst, where the command changed.
   EXPECT_LT(sum_informed / compared, 0.004);
