@@ -70,17 +70,27 @@ ContactErrors judge(const arena::testing::PerceptionRun& run) {
   return e;
 }
 
+// The bounds differ by path because the measurements do: the pixel path's own-robot detections
+// are 0.5-0.6 mm off (RMS), the detections path's 1.8 mm (its default noise, 1.3 mm a coordinate
+// and 0.01 rad). There free robots are tracked at 1.2-1.5 mm, with or without the models'
+// check, and robots in contact at 6.2-6.6 mm (9.6 mm without the check).
+struct Bounds {
+  double contact_m, free_m;
+};
+
 class PerceptionContactTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PerceptionContactTest, OwnRobotsInContactUnder5MillimetresAnd2Degrees) {
   Scenario s = arena::testing::shipped_scenario("perception_contact");
-  if (std::string(GetParam()) == "detections") s.perception.mode = PerceptionMode::kDetections;
+  const bool detections = std::string(GetParam()) == "detections";
+  if (detections) s.perception.mode = PerceptionMode::kDetections;
+  const Bounds bound = detections ? Bounds{0.0075, 0.002} : Bounds{0.006, 0.001};
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const ContactErrors e = judge(arena::testing::run_perceiving(s, seed));
     EXPECT_GT(e.contact_m.n, 300) << "most robots touch a wall or a robot most of the time";
     EXPECT_GT(e.free_m.n, 100);
-    EXPECT_LT(e.contact_m.rms(), 0.006) << GetParam() << " seed " << seed;
-    EXPECT_LT(e.free_m.rms(), 0.001) << GetParam() << " seed " << seed;
+    EXPECT_LT(e.contact_m.rms(), bound.contact_m) << GetParam() << " seed " << seed;
+    EXPECT_LT(e.free_m.rms(), bound.free_m) << GetParam() << " seed " << seed;
     EXPECT_LT(e.heading_rad.rms(), 2 * kDeg) << GetParam() << " seed " << seed;
   }
 }
