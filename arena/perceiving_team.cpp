@@ -40,7 +40,7 @@ PerceivingTeam::PerceivingTeam(sim::wire::TeamColour colour, const stp::TeamConf
       latency_ticks_(sim::wire::TickRate{world.physics.physics_hz}.ticks(world.camera.latency_s)),
       team_(config, colour, world.field, sim::wire::TickRate{world.physics.physics_hz},
             stream(seed, colour, "decisions")),
-      scorer_(colour, perception.mode, world.robot.radius_m) {
+      scorer_(colour, perception.mode, world.robot.radius_m, world.field) {
   Stopwatch watch;
   if (perception.mode == PerceptionMode::kPixels) {
     camera_.emplace(world.camera, world.field, world.robot, world.ball, colour,

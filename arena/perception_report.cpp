@@ -16,6 +16,11 @@ namespace {
 
 using sim::wire::Vec2;
 
+// A robot whose centre is this close to touching a wall or another robot is in contact: the
+// scripted pushes and the scrums of a game keep robots within it, a free robot passing by
+// leaves it within a frame or two.
+constexpr double kContactGapM = 0.01;
+
 double fraction(std::int64_t part, std::int64_t whole, double if_empty) {
   return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : if_empty;
 }
@@ -116,8 +121,8 @@ double PerceptionReport::perception_s_per_frame() const {
 }
 
 PerceptionScorer::PerceptionScorer(sim::wire::TeamColour team, PerceptionMode mode,
-                                   double robot_radius_m)
-    : robot_radius_m_(robot_radius_m) {
+                                   double robot_radius_m, const sim::wire::FieldGeometry& field)
+    : robot_radius_m_(robot_radius_m), field_(field) {
   report_.team = team;
   report_.mode = mode;
 }
@@ -165,12 +170,27 @@ void PerceptionScorer::score_own(const sim::WorldTruth& truth,
     }
     const double error = (b->pos_m - r.pos_m).norm();
     report_.own_position_m.add(error);
+    (in_contact(truth, r) ? report_.own_contact_m : report_.own_free_m).add(error);
     report_.own_theta_rad.add(sim::wire::wrap_angle(b->theta_rad - r.theta_rad));
     if (error > robot_radius_m_) ids_right = false;
   }
   // Every believed id is one of the robots found above: no extra or phantom ids.
   if (static_cast<int>(belief.own.size()) != on_field) ids_right = false;
   if (ids_right) ++report_.own_ids_correct_lines;
+}
+
+bool PerceptionScorer::in_contact(const sim::WorldTruth& truth,
+                                  const sim::RobotTruth& robot) const {
+  // The wall lines of the playing surface (a goal's mouth counts as wall: the robot is at the
+  // goal line, which is where it stops or is stopped).
+  const double wall = std::min(field_.half_length() - std::abs(robot.pos_m.x),
+                               field_.half_width() - std::abs(robot.pos_m.y));
+  if (wall < robot_radius_m_ + kContactGapM) return true;
+  for (const sim::RobotTruth& o : truth.robots) {
+    if (&o == &robot) continue;
+    if ((o.pos_m - robot.pos_m).norm() < 2 * robot_radius_m_ + kContactGapM) return true;
+  }
+  return false;
 }
 
 void PerceptionScorer::score_opponents(const sim::WorldTruth& truth,
@@ -249,6 +269,8 @@ Json to_json(const PerceptionReport& r) {
   Json own = Json::object();
   own["position"] = stats_json(r.own_position_m, "m");
   own["theta"] = stats_json(r.own_theta_rad, "rad");
+  own["free"] = stats_json(r.own_free_m, "m");
+  own["contact"] = stats_json(r.own_contact_m, "m");
   own["expected"] = r.own_expected;
   own["missing"] = r.own_missing;
   own["ids_correct_fraction"] = round_for_log(r.own_ids_correct_fraction());

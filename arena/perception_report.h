@@ -12,7 +12,9 @@
 // - Own robots, matched by id: position error and heading error (wrapped to (-pi, pi]) of each
 //   robot on the field that the belief has; a robot the belief lacks is counted as missing. A
 //   line has its ids right when every own robot on the field is in the belief under its id,
-//   within one robot radius of the truth, and the belief names no other id.
+//   within one robot radius of the truth, and the belief names no other id. The position error
+//   is also split by situation (issue 16): a robot in contact, its true centre within 1 cm of
+//   touching a wall line of the field or another robot (of either team), and a free one.
 // - Opponents: each true opponent is matched to the nearest believed opponent (several may pick
 //   the same one, as in a crowd the nearest is what a team acts on); none within one robot
 //   diameter is a missing opponent and is not in the position error.
@@ -92,6 +94,8 @@ struct PerceptionReport {
   std::int64_t own_ids_correct_lines = 0;
   ErrorStats own_position_m;
   ErrorStats own_theta_rad;
+  ErrorStats own_free_m;     // own_position_m of the robots touching nothing
+  ErrorStats own_contact_m;  // and of those touching a wall or a robot
 
   std::int64_t opponents_expected = 0;
   std::int64_t opponents_missing = 0;
@@ -118,8 +122,9 @@ struct PerceptionReport {
 class PerceptionScorer {
  public:
   // `robot_radius_m` sets the matching distances (one radius for own robots and detections,
-  // one diameter for opponents).
-  PerceptionScorer(sim::wire::TeamColour team, PerceptionMode mode, double robot_radius_m);
+  // one diameter for opponents); it and `field`'s walls say which robots are in contact.
+  PerceptionScorer(sim::wire::TeamColour team, PerceptionMode mode, double robot_radius_m,
+                   const sim::wire::FieldGeometry& field = {});
 
   // A frame line: the truth at t and the team's belief at t.
   void add_frame_line(const sim::WorldTruth& truth, const stp::tracking::TrackedWorld& belief);
@@ -136,7 +141,10 @@ class PerceptionScorer {
   void score_opponents(const sim::WorldTruth& truth, const stp::tracking::TrackedWorld& belief);
   void score_own_detection(const sim::wire::RobotDetection& d, const sim::WorldTruth& truth);
 
+  bool in_contact(const sim::WorldTruth& truth, const sim::RobotTruth& robot) const;
+
   double robot_radius_m_;
+  sim::wire::FieldGeometry field_;
   std::int64_t frames_delivered_ = 0;  // add_detections() calls
   PerceptionReport report_;
 };

@@ -145,6 +145,9 @@ void print_perception(const arena::PerceptionReport& r) {
             << fixed(r.own_theta_rad.rms() * deg, 2) << " deg RMS, ids right in "
             << percent(r.own_ids_correct_fraction()) << " of frames ("
             << percent(r.own_detection_id_fraction()) << " of detections)\n";
+  std::cout << "          own robots free " << mm(r.own_free_m.rms()) << " RMS ("
+            << r.own_free_m.count << " robot-frames), in contact " << mm(r.own_contact_m.rms())
+            << " RMS (" << r.own_contact_m.count << ")\n";
   std::cout << "          opponents " << mm(r.opponent_position_m.rms()) << " RMS, "
             << r.opponents_missing << " of " << r.opponents_expected << " missing\n";
   std::cout << "          detections (before tracking): ball " << mm(r.ball_detection_m.rms())

@@ -121,6 +121,26 @@ TEST(PerceptionScorerTest, PerfectBeliefScoresZeroAndIdsRight) {
   EXPECT_EQ(r.opponents_missing, 0);
 }
 
+TEST(PerceptionScorerTest, OwnErrorsSplitIntoFreeAndInContact) {
+  PerceptionScorer s = warm_scorer();
+  // Yellow 0 at the centre is free; yellow 2 is 5 mm from touching blue 1 (centres 0.185 m
+  // apart); yellow 3 is 5 mm from touching the side wall; yellow 4 is 2 cm clear of the end
+  // wall, free.
+  sim::WorldTruth t;
+  t.robots = {robot(TeamColour::kYellow, 0, 0, 0), robot(TeamColour::kYellow, 2, 0.6, 0.5),
+              robot(TeamColour::kBlue, 1, 0.785, 0.5), robot(TeamColour::kYellow, 3, 0, 1.055),
+              robot(TeamColour::kYellow, 4, 1.29, -0.3)};
+  TrackedWorld b = belief_of(t);
+  for (auto& o : b.own) o.pos_m.x += o.id == 0 || o.id == 4 ? 0.001 : 0.004;
+  s.add_frame_line(t, b);
+  const PerceptionReport& r = s.report();
+  EXPECT_EQ(r.own_free_m.count, 2);
+  EXPECT_NEAR(r.own_free_m.rms(), 0.001, 1e-12);
+  EXPECT_EQ(r.own_contact_m.count, 2);
+  EXPECT_NEAR(r.own_contact_m.rms(), 0.004, 1e-12);
+  EXPECT_EQ(r.own_position_m.count, 4);
+}
+
 TEST(PerceptionScorerTest, HeadingErrorsWrapAroundPi) {
   PerceptionScorer s = warm_scorer();
   const sim::WorldTruth t = truth_with_robots();  // yellow/0 heads 3.1 rad
