@@ -70,9 +70,8 @@ void OwnRobotFilter::initialise(Time t, const PoseMeasurement& z) {
   last_seen_ = t;
   outliers_ = 0;
   past_count_ = 0;
-  commanded_error2_ = 0.0;
-  free_error2_ = 0.0;
-  disturbed_ = false;
+  linear_ = {};
+  angular_ = {};
   remember(t);
 }
 
@@ -102,9 +101,8 @@ void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
   // With no command in force over the check the commanded model is the free one (constant
   // velocity): there is nothing to judge, and a switch would only throw away the velocity.
   if (!history_.active_at(from->time) && history_.next_change_after(from->time).value_or(t) >= t) {
-    commanded_error2_ = 0.0;
-    free_error2_ = 0.0;
-    disturbed_ = false;
+    linear_ = {};
+    angular_ = {};
     return;
   }
   // The free model moves on with the motion the measurements showed, not with the velocity
@@ -113,28 +111,41 @@ void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
   const double span_s = rate_.seconds(from->time - before->time);
   free.segment<2>(3) = (from->x.head<2>() - before->x.head<2>()) / span_s;
   free(5) = wrap_angle(from->x(2) - before->x(2)) / span_s;
-  advance_mean(commanded, from->time, t);
+  advance_mean(commanded, from->time, t, {});
   coast(free, from->time, t);
-  // The heading counts at the robot's rim: a turn the robot did not make moves its front.
-  const auto error2 = [&](const Vec<6>& x) {
-    const double rim = walls_.radius_m * wrap_angle(z.theta_rad - x(2));
-    return (Vec2{x(0), x(1)} - z.pos_m).squared_norm() + rim * rim;
+  // Translation and rotation are judged apart: a robot held in place still turns as told, and
+  // one spun by a contact may still drive as told.
+  const auto position_error2 = [&](const Vec<6>& x) {
+    return (Vec2{x(0), x(1)} - z.pos_m).squared_norm();
   };
+  const auto heading_error2 = [&](const Vec<6>& x) {
+    const double e = wrap_angle(z.theta_rad - x(2));
+    return e * e;
+  };
+  static constexpr std::array<int, 2> kVelocity{3, 4};
+  static constexpr std::array<int, 1> kTurnRate{5};
+  const double v = config_.initial_velocity_std_mps, o = config_.initial_omega_std_radps;
+  judge(linear_, position_error2(commanded), position_error2(free), config_.model_error_floor_m,
+        kVelocity, v * v);
+  judge(angular_, heading_error2(commanded), heading_error2(free),
+        config_.model_turn_error_floor_rad, kTurnRate, o * o);
+}
+
+// Smooths one channel's squared errors (in the unit of `floor`) and switches its model (see the
+// header). On the switch to the free model the rates the commands gave are wrong: their variance
+// grows by `rate_var` (at the state indices `rates`) so that the next measurements find them.
+void OwnRobotFilter::judge(Channel& c, double commanded_error2, double free_error2, double floor,
+                           std::span<const int> rates, double rate_var) {
   const double w = config_.model_error_weight;
-  commanded_error2_ = (1.0 - w) * commanded_error2_ + w * error2(commanded);
-  free_error2_ = (1.0 - w) * free_error2_ + w * error2(free);
-  const double floor2 = config_.model_error_floor_m * config_.model_error_floor_m;
+  c.commanded_error2 = (1.0 - w) * c.commanded_error2 + w * commanded_error2;
+  c.free_error2 = (1.0 - w) * c.free_error2 + w * free_error2;
+  const double floor2 = floor * floor;
   const double ratio2 = config_.disturbed_ratio * config_.disturbed_ratio;
-  if (!disturbed_ && commanded_error2_ > floor2 && commanded_error2_ > ratio2 * free_error2_) {
-    disturbed_ = true;
-    // The velocity the commands gave is wrong: let the next measurements find it.
-    const double v = config_.initial_velocity_std_mps * config_.initial_velocity_std_mps;
-    const double o = config_.initial_omega_std_radps * config_.initial_omega_std_radps;
-    state_.P(3, 3) += v;
-    state_.P(4, 4) += v;
-    state_.P(5, 5) += o;
-  } else if (disturbed_ && (commanded_error2_ < floor2 || commanded_error2_ < free_error2_)) {
-    disturbed_ = false;
+  if (!c.disturbed && c.commanded_error2 > floor2 && c.commanded_error2 > ratio2 * c.free_error2) {
+    c.disturbed = true;
+    for (const int i : rates) state_.P(i, i) += rate_var;
+  } else if (c.disturbed && (c.commanded_error2 < floor2 || c.commanded_error2 < c.free_error2)) {
+    c.disturbed = false;
   }
 }
 
@@ -157,7 +168,7 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
   const Vec<3> r(config_.position_std_m, config_.position_std_m, config_.theta_std_rad);
   const Innovation<3> inn = innovation<6, 3>(state_.P, y, Mat<3>(r.cwiseAbs2().asDiagonal()));
   const bool push = y.head<2>().norm() <= config_.push_max_m;
-  if (inn.mahalanobis2 > config_.gate_chi2 && !(disturbed_ && push)) {
+  if (inn.mahalanobis2 > config_.gate_chi2 && !(disturbed() && push)) {
     // A wrong identification is ignored once; a robot that was moved by hand resets.
     ++diagnostics.robot_outliers;
     if (++outliers_ >= config_.outliers_to_reset) {
@@ -175,23 +186,23 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
 }
 
 OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to) const {
-  return propagate(s, to, disturbed_);
-}
-
-OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to, bool disturbed) const {
   if (to <= s.time) return s;
   const double dt = rate_.seconds(to - s.time);
-  const bool commanded = !disturbed && history_.active_at(s.time).has_value();
-  if (disturbed) {
+  const bool known = history_.active_at(s.time).has_value();
+  const FreeChannels free{linear_.disturbed, angular_.disturbed};
+  if (free.linear && free.angular) {
     coast(s.x, s.time, to);
   } else {
-    advance_mean(s.x, s.time, to);
+    advance_mean(s.x, s.time, to, free);
   }
   propagate_constant_velocity<6>(s.P, dt);
   const double q_lin =
-      commanded ? config_.commanded_accel_noise_m2ps3 : config_.free_accel_noise_m2ps3;
-  const double q_ang =
-      commanded ? config_.commanded_alpha_noise_rad2ps3 : config_.free_alpha_noise_rad2ps3;
+      known && !free.linear ? config_.commanded_accel_noise_m2ps3 : config_.free_accel_noise_m2ps3;
+  // A pushed robot's turn still follows its command, but the contact torques it too: its turn
+  // is as uncertain as a free one's.
+  const double q_ang = known && !free.angular && !free.linear
+                           ? config_.commanded_alpha_noise_rad2ps3
+                           : config_.free_alpha_noise_rad2ps3;
   add_white_accel_noise<6>(s.P, 0, 3, q_lin, dt);
   add_white_accel_noise<6>(s.P, 1, 4, q_lin, dt);
   add_white_accel_noise<6>(s.P, 2, 5, q_ang, dt);
@@ -223,7 +234,7 @@ void OwnRobotFilter::coast(Vec<6>& x, Time from, Time to) const {
 
 // Splits [from, to) where the command in force changes (a newer command starts, or the last
 // one times out and the watchdog stops the robot) and runs each piece.
-void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
+void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to, FreeChannels free) const {
   Time t = from;
   while (t < to) {
     const std::optional<TimedCommand> command = history_.active_at(t);
@@ -237,9 +248,9 @@ void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
     const Time expiry = command->acts_at + (timeout_ticks_ + 1);
     if (t < expiry) {
       end = std::min(end, expiry);
-      servo_ticks(x, &*command, end - t);
+      servo_ticks(x, &*command, end - t, free);
     } else {
-      servo_ticks(x, nullptr, end - t);
+      servo_ticks(x, nullptr, end - t, free);
     }
     t = end;
   }
@@ -248,17 +259,21 @@ void OwnRobotFilter::advance_mean(Vec<6>& x, Time from, Time to) const {
 // The robot's servo, one physics tick at a time, in the order of the simulator's tick: the
 // velocity moves toward the wanted one by at most max_accel * dt, the walls take what they
 // block, then the pose integrates the new velocity (semi-implicit Euler, as Box2D). `command`
-// null: the watchdog stopped the robot.
-void OwnRobotFilter::servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks) const {
+// null: the watchdog stopped the robot. A channel in `free` is not servoed: it keeps its rate
+// (the free model), the walls still taking what they block.
+void OwnRobotFilter::servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks,
+                                 FreeChannels free) const {
   const double dt = rate_.dt_s();
   const double max_dv = config_.max_accel_mps2 * dt;
   const double max_dw = config_.max_alpha_radps2 * dt;
-  const double wanted_w =
+  const double commanded_w =
       command ? std::clamp(command->omega_radps, -config_.max_omega_radps, config_.max_omega_radps)
               : 0.0;
   const bool walls = on_field(x, walls_);
   for (std::int64_t k = 0; k < ticks; ++k) {
-    const Vec2 wanted = wanted_velocity(command, x(2), config_.max_speed_mps);
+    const double wanted_w = free.angular ? x(5) : commanded_w;
+    const Vec2 wanted =
+        free.linear ? Vec2{x(3), x(4)} : wanted_velocity(command, x(2), config_.max_speed_mps);
     Vec2 dv = wanted - Vec2{x(3), x(4)};
     // Settled on a command without turning, clear of the walls: the rest is a straight line.
     if (dv.squared_norm() < kSettledSpeed2 && x(5) == 0.0 && wanted_w == 0.0) {

@@ -18,6 +18,12 @@
 // (disturbed_ratio, above a floor of a few measurement sigmas) the robot is `disturbed`: the
 // filter predicts with the free model and its larger process noise, so the measurements and the
 // observed velocity rule; it returns to the commanded model once that predicts as well again.
+// Translation and rotation are judged apart, each on its own part of the error (the position;
+// the heading), each with its own floor: a robot held or pushed is mostly still turning as told,
+// and the commands in flight are what keeps the heading's control loop stable through the latency
+// (predicted by the observed turn rate alone, a robot pressing against another overshot its
+// turns each frame and rolled the ball between them off the dribbler). A pushed robot's turn
+// keeps its commanded mean but gets the free model's process noise: the contact torques it.
 // With no command in force over the check both models coast: nothing is judged, and the robot
 // is not disturbed (a switch would only reset the velocity a spinning robot was tracked with).
 // A measurement farther than push_max_m from the prediction is no push: the outlier gate and
@@ -26,6 +32,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 
 #include "sim/wire/field_geometry.h"
 #include "sim/wire/radio_packet.h"
@@ -59,8 +66,11 @@ class OwnRobotFilter {
   // The prediction at `now`; the filter is not changed. Times before the filter's own give
   // its current estimate.
   OwnRobotBelief belief(int id, sim::wire::Time now) const;
-  // The robot's motion disagrees with its commands (held, pushed, spun): the free model rules.
-  bool disturbed() const { return disturbed_; }
+  // The robot's motion disagrees with its commands (held, pushed, spun): the free model rules
+  // its translation (pushed), its rotation (spun), or both.
+  bool pushed() const { return linear_.disturbed; }
+  bool spun() const { return angular_.disturbed; }
+  bool disturbed() const { return pushed() || spun(); }
 
  private:
   struct State {
@@ -76,13 +86,27 @@ class OwnRobotFilter {
   };
   static constexpr std::size_t kPastMeans = 8;
 
+  // One channel's judgement of its motion models: translation or rotation.
+  struct Channel {
+    double commanded_error2 = 0.0;  // smoothed squared prediction errors (m^2 or rad^2)
+    double free_error2 = 0.0;
+    bool disturbed = false;
+  };
+  // Which channels move by the free model instead of the servo's.
+  struct FreeChannels {
+    bool linear = false;
+    bool angular = false;
+  };
+
   State propagate(State s, sim::wire::Time to) const;
-  State propagate(State s, sim::wire::Time to, bool disturbed) const;
-  void advance_mean(Vec<6>& x, sim::wire::Time from, sim::wire::Time to) const;
+  void advance_mean(Vec<6>& x, sim::wire::Time from, sim::wire::Time to, FreeChannels free) const;
   void coast(Vec<6>& x, sim::wire::Time from, sim::wire::Time to) const;
-  void servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks) const;
+  void servo_ticks(Vec<6>& x, const TimedCommand* command, std::int64_t ticks,
+                   FreeChannels free) const;
   void initialise(sim::wire::Time t, const PoseMeasurement& z);
   void judge_models(sim::wire::Time t, const PoseMeasurement& z);
+  void judge(Channel& c, double commanded_error2, double free_error2, double floor,
+             std::span<const int> rates, double rate_var);
   void remember(sim::wire::Time t);
 
   OwnRobotFilterConfig config_;
@@ -99,9 +123,8 @@ class OwnRobotFilter {
   std::array<PastMean, kPastMeans> past_{};  // ring of the last posteriors, newest at past_next_-1
   std::size_t past_next_ = 0;
   std::size_t past_count_ = 0;
-  double commanded_error2_ = 0.0;  // smoothed squared prediction errors (m^2)
-  double free_error2_ = 0.0;
-  bool disturbed_ = false;
+  Channel linear_;
+  Channel angular_;
 };
 
 }  // namespace stp::tracking

@@ -57,6 +57,7 @@ std::optional<std::string> TrackerConfig::validate() const {
                             {"own.model_check_horizon_s", o.model_check_horizon_s},
                             {"own.model_error_weight", o.model_error_weight},
                             {"own.model_error_floor_m", o.model_error_floor_m},
+                            {"own.model_turn_error_floor_rad", o.model_turn_error_floor_rad},
                             {"own.disturbed_ratio", o.disturbed_ratio},
                             {"own.push_max_m", o.push_max_m},
                             {"opponents.position_std_m", p.position_std_m},

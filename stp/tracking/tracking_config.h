@@ -126,8 +126,10 @@ struct OwnRobotFilterConfig {
   // The models' squared errors are smoothed over frames with this weight of the newest.
   double model_error_weight = 0.6;
   // The commanded model is given up when its smoothed error exceeds both this floor and
-  // disturbed_ratio times the free model's, and taken back when it falls under either.
+  // disturbed_ratio times the free model's, and taken back when it falls under either; the
+  // translation's floor is 1.6 position sigmas, the rotation's 1.7 heading sigmas.
   double model_error_floor_m = 0.004;
+  double model_turn_error_floor_rad = 0.025;
   double disturbed_ratio = 2.0;
   // A measurement this far from the prediction is a wrong identification or a robot moved by
   // hand (the gate), not a push: two robot radii.

@@ -124,6 +124,23 @@ TEST(TacticScenariosTest, PassReachesTheReceiver) {
   EXPECT_LT(std::hypot(ball_x(r.frames.back()) - rx.x, ball_y(r.frames.back()) - rx.y), 0.2);
 }
 
+TEST(TacticScenariosTest, ReceiverHoldsThePassInEightOfTenSeeds) {
+  // The passer's tactic stays `pass` after the pass: it follows the ball to the receiver and
+  // presses on it there, the ball between their fronts. The receiver keeps it to the end in 10
+  // of 10 seeds (28 of seeds 1-30, as without contact-aware tracking); 6 of 10 while a robot
+  // pressing against another predicted its own heading by the observed turn rate instead of
+  // its turn commands (own_robot_filter.h), overshooting each turn and rolling the ball off the
+  // receiver's dribbler.
+  const Scenario s = load("tactic_pass");
+  int held = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const ScenarioRun r = run(s, seed);
+    const Pose rx = robot(r.frames.back(), "yellow", 2);
+    if (std::hypot(ball_x(r.frames.back()) - rx.x, ball_y(r.frames.back()) - rx.y) < 0.2) ++held;
+  }
+  EXPECT_GE(held, 8);
+}
+
 TEST(TacticScenariosTest, GoalieStopsASlowShot) {
   const ScenarioRun r = run(load("tactic_goalie"), 1);
   EXPECT_FALSE(goal_for(r.summary, sim::wire::TeamColour::kBlue));

@@ -1,5 +1,6 @@
 // The own-robot filter (stp/tracking/own_robot_filter.cpp): headings across +-pi, the servo
-// model on recorded commands through the latency, the watchdog, and resets.
+// model on recorded commands through the latency, a held robot's translation and rotation
+// judged apart, the watchdog, and resets.
 #include "stp/tracking/own_robot_filter.h"
 
 #include <gtest/gtest.h>
@@ -138,6 +139,62 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
   EXPECT_LT(worst_informed, 0.012);
   EXPECT_LT(sum_informed, 0.33 * sum_blind);
   EXPECT_GT(worst_blind, 0.03);
+}
+
+TEST(OwnRobotFilterTest, HeldRobotIsPushedButStillTurnsByItsCommandsThroughTheLatency) {
+  const OwnRobotFilterConfig config;
+  // Held by something the filter does not know (a robot pressing back, in the open field):
+  // told to drive on at 0.6 m/s it stays where it is, but it turns as told, left and right.
+  OwnRobotFilter filter(config, kRate, testing::kOpenField);
+  TrackingDiagnostics diagnostics;
+  NoisyCamera camera(17, "own-robot-test/held", 0.002, 0.01);
+  const std::int64_t radio_ticks = kRate.ticks(config.radio_latency_s);
+  const std::int64_t latency_ticks = 24;  // capture to now: 100 ms
+  TruthRobot truth;
+  std::vector<TruthRobot> history;
+  std::vector<RadioPacket> sent;
+  RadioPacket current;
+  int compared = 0, pushed = 0, spun = 0;
+  double sum2 = 0.0, pos2 = 0.0;
+  for (std::int64_t tick = 0; tick < 240 * 3; ++tick) {
+    if (tick % kFrameTicks == 0) {
+      const double s = kRate.seconds(tick);
+      const double turn = std::fmod(s, 0.4) < 0.2 ? 3.0 : -3.0;
+      current = {.robot_id = 0, .vx_mps = 0.6, .omega_radps = s < 0.5 ? 0.0 : turn};
+      filter.record_command(current, Time{tick});
+    }
+    sent.push_back(current);
+    history.push_back(truth);
+    const RadioPacket& acting =
+        tick >= radio_ticks ? sent[static_cast<std::size_t>(tick - radio_ticks)] : RadioPacket{};
+    truth.servo_tick({acting.vx_mps, acting.vy_mps}, acting.omega_radps);
+    truth.pos_m = {};  // held
+    truth.vel_mps = {};
+
+    const std::int64_t capture = tick + 1 - latency_ticks;
+    if (capture < 0 || capture % kFrameTicks != 0) continue;
+    filter.update(Time{capture}, measure(camera, history[static_cast<std::size_t>(capture)]),
+                  diagnostics);
+    if (capture < 240) continue;  // after the first second
+    if (filter.pushed()) ++pushed;
+    if (filter.spun()) ++spun;
+    const OwnRobotBelief b = filter.belief(0, Time{tick + 1});
+    const double e = wrap(b.theta_rad - truth.theta_rad);
+    sum2 += e * e;
+    ++compared;
+    pos2 += (b.pos_m - truth.pos_m).squared_norm();
+  }
+  ASSERT_GT(compared, 40);
+  // Its translation is judged disturbed, its rotation never: the heading is predicted through
+  // the latency by the turn commands in flight, 0.8 degrees RMS. By the observed turn rate
+  // alone (the whole pose switched to the free model, as before the channels were judged
+  // apart) it is 17 degrees RMS, off at each reversal.
+  EXPECT_GT(pushed, compared * 9 / 10);
+  EXPECT_EQ(spun, 0);
+  EXPECT_LT(std::sqrt(sum2 / compared), 0.035);
+  // Its place is the measurements' and the observed velocity's (8 mm RMS here at 100 ms with
+  // the camera's 2 mm noise), not the commanded 60 mm further on.
+  EXPECT_LT(std::sqrt(pos2 / compared), 0.01);
 }
 
 TEST(OwnRobotFilterTest, WatchdogStopsThePredictionAfterTheLastCommand) {
