@@ -1,5 +1,6 @@
 // The own-robot filter (stp/tracking/own_robot_filter.cpp): headings across +-pi, the servo
-// model on recorded commands through the latency, the watchdog, and resets.
+// model on recorded commands through the latency, a held robot's translation and rotation
+// judged apart, the watchdog, and resets.
 #include "stp/tracking/own_robot_filter.h"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,9 @@ PoseMeasurement measure(NoisyCamera& camera, const TruthRobot& r) {
 
 TEST(OwnRobotFilterTest, HeadingWrapsAcrossPiWithoutGlitches) {
   const OwnRobotFilterConfig config;
-  OwnRobotFilter filter(config, kRate);
+  // The truth drives 6 m and knows no walls: the filter gets an open field, or its walls (the
+  // 2004 field's, its default) would stop a prediction the truth drives through.
+  OwnRobotFilter filter(config, kRate, testing::kOpenField);
   TrackingDiagnostics diagnostics;
   NoisyCamera camera(11, "own-robot-test/wrap", 0.002, 0.01);
   // Spinning at 3 rad/s while driving for 20 s: the heading passes +-pi ten times, with the
@@ -79,8 +82,9 @@ TEST(OwnRobotFilterTest, HeadingOscillatingAroundPiIsTrackedBothWays) {
 // servo through the latency; without them it can only extrapolate the velocity.
 TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
   const OwnRobotFilterConfig config;
-  OwnRobotFilter informed(config, kRate);
-  OwnRobotFilter blind(config, kRate);
+  // The truth drives 3 m through where the 2004 field's walls would be: an open field.
+  OwnRobotFilter informed(config, kRate, testing::kOpenField);
+  OwnRobotFilter blind(config, kRate, testing::kOpenField);
   TrackingDiagnostics diagnostics;
   NoisyCamera camera(13, "own-robot-test/commands", 0.002, 0.01);
   const std::int64_t radio_ticks = kRate.ticks(config.radio_latency_s);
@@ -91,7 +95,7 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
   std::vector<RadioPacket> sent;    // the command sent at every tick (one per frame)
   RadioPacket current;
   double worst_informed = 0.0, worst_blind = 0.0, sum_informed = 0.0, sum_blind = 0.0;
-  int compared = 0;
+  int compared = 0, disturbed_frames = 0;
   for (std::int64_t tick = 0; tick < 240 * 4; ++tick) {
     if (tick % kFrameTicks == 0) {
       // A new command each frame: start, swerve, turn, brake.
@@ -115,6 +119,7 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
     const PoseMeasurement z = measure(camera, then);
     informed.update(Time{capture}, z, diagnostics);
     blind.update(Time{capture}, z, diagnostics);
+    if (informed.disturbed()) ++disturbed_frames;
     if (capture < 240) continue;  // after the first second
     const Time now{tick + 1};
     const double e_informed = (informed.belief(0, now).pos_m - truth.pos_m).norm();
@@ -126,12 +131,70 @@ TEST(OwnRobotFilterTest, RecordedCommandsCarryThePredictionThroughTheLatency) {
     ++compared;
   }
   ASSERT_GT(compared, 60);
+  // The robot does what it was told, only later: the commanded model is never judged worse.
+  EXPECT_EQ(disturbed_frames, 0);
   // Informed: about 3 mm on average, 9 mm at worst (velocity noise times 100 ms);
   // blind: 16 mm on average, 4 cm at worst, where the command changed.
   EXPECT_LT(sum_informed / compared, 0.004);
   EXPECT_LT(worst_informed, 0.012);
   EXPECT_LT(sum_informed, 0.33 * sum_blind);
   EXPECT_GT(worst_blind, 0.03);
+}
+
+TEST(OwnRobotFilterTest, HeldRobotIsPushedButStillTurnsByItsCommandsThroughTheLatency) {
+  const OwnRobotFilterConfig config;
+  // Held by something the filter does not know (a robot pressing back, in the open field):
+  // told to drive on at 0.6 m/s it stays where it is, but it turns as told, left and right.
+  OwnRobotFilter filter(config, kRate, testing::kOpenField);
+  TrackingDiagnostics diagnostics;
+  NoisyCamera camera(17, "own-robot-test/held", 0.002, 0.01);
+  const std::int64_t radio_ticks = kRate.ticks(config.radio_latency_s);
+  const std::int64_t latency_ticks = 24;  // capture to now: 100 ms
+  TruthRobot truth;
+  std::vector<TruthRobot> history;
+  std::vector<RadioPacket> sent;
+  RadioPacket current;
+  int compared = 0, pushed = 0, spun = 0;
+  double sum2 = 0.0, pos2 = 0.0;
+  for (std::int64_t tick = 0; tick < 240 * 3; ++tick) {
+    if (tick % kFrameTicks == 0) {
+      const double s = kRate.seconds(tick);
+      const double turn = std::fmod(s, 0.4) < 0.2 ? 3.0 : -3.0;
+      current = {.robot_id = 0, .vx_mps = 0.6, .omega_radps = s < 0.5 ? 0.0 : turn};
+      filter.record_command(current, Time{tick});
+    }
+    sent.push_back(current);
+    history.push_back(truth);
+    const RadioPacket& acting =
+        tick >= radio_ticks ? sent[static_cast<std::size_t>(tick - radio_ticks)] : RadioPacket{};
+    truth.servo_tick({acting.vx_mps, acting.vy_mps}, acting.omega_radps);
+    truth.pos_m = {};  // held
+    truth.vel_mps = {};
+
+    const std::int64_t capture = tick + 1 - latency_ticks;
+    if (capture < 0 || capture % kFrameTicks != 0) continue;
+    filter.update(Time{capture}, measure(camera, history[static_cast<std::size_t>(capture)]),
+                  diagnostics);
+    if (capture < 240) continue;  // after the first second
+    if (filter.pushed()) ++pushed;
+    if (filter.spun()) ++spun;
+    const OwnRobotBelief b = filter.belief(0, Time{tick + 1});
+    const double e = wrap(b.theta_rad - truth.theta_rad);
+    sum2 += e * e;
+    ++compared;
+    pos2 += (b.pos_m - truth.pos_m).squared_norm();
+  }
+  ASSERT_GT(compared, 40);
+  // Its translation is judged disturbed, its rotation never: the heading is predicted through
+  // the latency by the turn commands in flight, 0.8 degrees RMS. By the observed turn rate
+  // alone (the whole pose switched to the free model, as before the channels were judged
+  // apart) it is 17 degrees RMS, off at each reversal.
+  EXPECT_GT(pushed, compared * 9 / 10);
+  EXPECT_EQ(spun, 0);
+  EXPECT_LT(std::sqrt(sum2 / compared), 0.035);
+  // Its place is the measurements' and the observed velocity's (8 mm RMS here at 100 ms with
+  // the camera's 2 mm noise), not the commanded 60 mm further on.
+  EXPECT_LT(std::sqrt(pos2 / compared), 0.01);
 }
 
 TEST(OwnRobotFilterTest, WatchdogStopsThePredictionAfterTheLastCommand) {
