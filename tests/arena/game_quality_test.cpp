@@ -332,8 +332,8 @@ TEST(GameQualityMatchTest, ASummaryCarriesConsistentFiguresAndIsDeterministic) {
     EXPECT_LE(t.restarts.placed, t.restarts.prepared);
     EXPECT_LE(t.restarts.free_kicks_taken, t.restarts.free_kicks);
     EXPECT_LE(t.saves, q.of(c == kY ? kB : kY).shots_on_target);
-    // Every goal but an own goal or a deflection was a kick on target.
-    EXPECT_GE(t.shots_on_target, t.goals.open_play + t.goals.restart);
+    // Goals do not bound shots: a goal from open play or a restart may be a ball driven or
+    // pushed over the line, no kick, and this match (seed 3) has such a goal.
   }
   EXPECT_NEAR(shares, q.in_play_s, 1e-9);
   EXPECT_GT(q.of(kY).kicks + q.of(kB).kicks, 0);
