@@ -14,6 +14,24 @@ bool robot_order(const Robot& a, const Robot& b) {
   return std::pair(wire::index(a.team()), a.id()) < std::pair(wire::index(b.team()), b.id());
 }
 
+// A ball whose centre ended a step inside a robot's hull (squeezed between the robot and a
+// corner, through the seam of the hull's convex pieces, robot.cpp) is not pushed back out by
+// Box2D: in seed-1 matches such a ball rode inside a robot for up to half of a match. It is
+// put back just outside the hull's nearest face, moving with the robot.
+void expel_ball(const Robot& robot, const RobotConfig& body, Ball& ball) {
+  const RobotTruth r = robot.truth();
+  const wire::Vec2 rel = (ball.truth().pos_m - r.pos_m).rotated(-r.theta_rad);
+  const double dist = rel.norm();
+  if (dist >= body.radius_m || rel.x >= body.front_distance_m) return;
+  const double ball_r = ball.config().radius_m;
+  const bool by_front = body.front_distance_m - rel.x < body.radius_m - dist &&
+                        std::abs(rel.y) <= body.front_half_width_m();
+  const wire::Vec2 out = by_front || dist < 1e-9
+                             ? wire::Vec2{body.front_distance_m + ball_r, by_front ? rel.y : 0.0}
+                             : rel * ((body.radius_m + ball_r) / dist);
+  ball.place(r.pos_m + out.rotated(r.theta_rad), r.vel_mps);
+}
+
 }  // namespace
 
 World::World(const WorldConfig& config, std::uint64_t match_seed)
@@ -76,6 +94,7 @@ TickEvents World::step() {
   ball_.before_step();
   physics_.step();                          // Box2D: contacts, bounces, integration
   ball_.after_step(physics_.dt_s(), held);  // two-phase carpet friction
+  for (const Robot& r : robots_) expel_ball(r, config_.robot, ball_);
   now_ = now_ + 1;
   collect_touches();         // who touched the ball during this tick
   run_referee();             // goals, fouls, restarts, time; may place the ball

@@ -55,6 +55,31 @@ TEST(WorldTest, BallInTheGoalStopsAgainstTheBackWall) {
   EXPECT_LE(max_x, f.half_length() + f.goal_depth_m - config.ball.radius_m + 0.002);
 }
 
+// A ball found inside a robot after a step (squeezed in at a corner or through a seam of the
+// hull) is put back outside it, the nearer way: by the flat front, or round the body.
+TEST(WorldTest, ABallInsideARobotIsPutBackOutside) {
+  const WorldConfig config = testing::lossless_config();
+  const double r = config.robot.radius_m, front = config.robot.front_distance_m;
+  struct Case {
+    wire::Vec2 rel;  // the ball in the robot's frame
+    int side;        // +1 out by the front, -1 round the back, 0 either
+  };
+  for (const Case c : {Case{{0.06, 0.01}, 1}, Case{{-0.05, 0.03}, -1}, Case{{0.0, 0.0}, 0}}) {
+    World world(config, 3);
+    world.place_robot(TeamColour::kBlue, 2, {0.2, 0.1}, 0.7);
+    world.place_ball(wire::Vec2{0.2, 0.1} + c.rel.rotated(0.7), {});
+    world.inject_referee(wire::RefereeCommand::kStop);
+    for (int i = 0; i < 3; ++i) world.step();
+    const WorldTruth t = world.truth();
+    const RobotTruth& robot = t.robots.front();
+    const wire::Vec2 rel = (t.ball.pos_m - robot.pos_m).rotated(-robot.theta_rad);
+    EXPECT_TRUE(rel.norm() >= r || rel.x >= front) << rel.x << " " << rel.y;
+    if (c.side != 0) {
+      EXPECT_GT(rel.x * c.side, 0.0);
+    }
+  }
+}
+
 TEST(WorldTest, RadioCommandActsExactlyAfterTheLatency) {
   World world(testing::lossless_config(), 3);
   world.place_ball({1.0, 1.0}, {});
