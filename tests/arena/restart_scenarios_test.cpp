@@ -168,7 +168,8 @@ TEST(RestartScenariosTest, OurPenaltyIsPlacedAndTaken) {
                   true,
                   8.0};
   // Measured 9 of 10 since the sim puts a ball squeezed into a robot back out (10 of 10
-  // before): seed 2's robots are not all placed after 3 s; not yet understood.
+  // before): at seed 2's ready timeout yellow 4 is still 0.34 m from its place, arriving at
+  // 0.9 m/s, the late arrival the kickoffs show too (issue 12).
   EXPECT_GE(successes(r), 9);
 }
 
