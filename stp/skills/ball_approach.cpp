@@ -48,14 +48,9 @@ bool in_area_keep_out(const SkillContext& ctx, Vec2 p) {
 // radius and its defense margin).
 bool standable(const SkillContext& ctx, Vec2 p, double wall_m) {
   const world::Belief& b = ctx.belief;
-  const SkillConfig& cfg = ctx.config;
-  if (distance_from_wall(b.field, p) < wall_m) return false;
-  const double apart = 2 * b.robot_radius_m + cfg.approach_robot_margin_m;
-  for (const world::OwnRobot& r : b.own)
-    if (r.id != ctx.robot.id && (r.pos_m - p).norm() < apart) return false;
-  for (const world::Opponent& o : b.opponents)
-    if ((o.pos_m - p).norm() < apart) return false;
-  return !in_area_keep_out(ctx, p);
+  const double apart = 2 * b.robot_radius_m + ctx.config.approach_robot_margin_m;
+  return distance_from_wall(b.field, p) >= wall_m &&
+         segment_clear_of_robots(b, ctx.robot.id, p, p, apart) && !in_area_keep_out(ctx, p);
 }
 
 // The approach along `dir` can be driven: its staging and touching points can be stood on.
