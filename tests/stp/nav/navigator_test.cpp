@@ -6,6 +6,9 @@
 
 #include <cmath>
 
+#include "stp/skills/skill_config.h"
+#include "stp/tactics/goalie.h"
+
 namespace stp::nav {
 namespace {
 
@@ -259,6 +262,19 @@ TEST(NavigatorTest, ABuriedRobotSlidesTowardItsGoalAlongWhatHoldsIt) {
   EXPECT_LE(v.y, 1e-9);                           // not into the side wall it is past
   const Vec2 robot_frame = Vec2{r.packet.vx_mps, r.packet.vy_mps};
   EXPECT_NEAR(robot_frame.norm(), v.norm(), 1e-9);
+}
+
+// Three parts assume the navigator's margins without reading them (the skills sit below nav's
+// config, the goalie tactic beside it): their defaults must agree, or a ball is nobody's again.
+TEST(NavigatorTest, TheSkillsAndTheGoalieAssumeTheNavigatorsMargins) {
+  const NavigatorConfig nav;
+  const skills::SkillConfig skill;
+  const tactics::GoalieConfig goalie;
+  EXPECT_EQ(skill.approach_area_margin_m, nav.defense_margin_m);
+  EXPECT_EQ(skill.goalie_clear_enter_margin_m, nav.goalie_ball_margin_m);
+  EXPECT_EQ(goalie.clear_enter_margin_m, nav.goalie_ball_margin_m);
+  EXPECT_EQ(goalie.clear_area_margin_m, skill.goalie_area_margin_m);
+  EXPECT_GT(skill.goalie_area_margin_m, skill.goalie_clear_enter_margin_m);  // hysteresis
 }
 
 TEST(NavigatorTest, ARobotTrackingLostIsStopped) {
