@@ -32,6 +32,7 @@ add_library(arena STATIC
   tournament_cli.cpp
   ab.cpp
   regret.cpp
+  regret_verdicts.cpp
   junit.cpp
   overlay.cpp
   team_view.cpp

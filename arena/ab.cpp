@@ -54,36 +54,53 @@ AbComparison compare(const std::string& name, const Pairs& p, int opponents,
   c.b = p.rb;
   sim::wire::RandomStream rng(0, "ab/" + digest + "/" + name);
   c.paired = compare_paired(p.a, p.b, ComparisonConfig{}, rng);
+  c.p_corrected = c.paired.wilcoxon.p_value;
   if (c.paired.seeds_needed) {
     const std::int64_t per_seed = 2 * std::max(1, opponents);
     c.seeds_needed = (*c.paired.seeds_needed + per_seed - 1) / per_seed;
   }
-  switch (c.paired.verdict) {
-    case Verdict::kABetter:
-      c.verdict_text = "A better";
-      break;
-    case Verdict::kBBetter:
-      c.verdict_text = "B better";
-      break;
-    case Verdict::kNoDifference: {
-      c.verdict_text = "no significant difference at this sample size";
-      const double effect = c.paired.mean_difference ? std::abs(*c.paired.mean_difference) : 0.0;
-      const std::int64_t seeds_run =
-          static_cast<std::int64_t>(p.a.size()) / (2 * std::max(1, opponents));
-      if (!c.seeds_needed || effect == 0.0) {
-        c.verdict_text += " (no effect observed)";
-      } else if (*c.seeds_needed <= seeds_run) {
-        c.verdict_text += " (the observed effect of " + fixed(effect, 2).substr(1) +
-                          " goals is within the noise; run more seeds)";
-      } else {
-        c.verdict_text += " (about " + std::to_string(*c.seeds_needed) +
-                          " seeds would be needed to detect the observed effect of " +
-                          fixed(effect, 2).substr(1) + " goals)";
-      }
-      break;
-    }
-  }
   return c;
+}
+
+std::string p_text(double p) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, p < 0.001 ? "%.1e" : "%.4f", p);
+  return buffer;
+}
+
+// The verdict on the corrected p: significant below alpha, B better when its signed ranks
+// outweigh A's.
+void decide(AbComparison& c, int seeds_run) {
+  const PairedComparison& p = c.paired;
+  const double alpha = ComparisonConfig{}.alpha;
+  const bool significant = c.p_corrected < alpha && p.wilcoxon.w_plus != p.wilcoxon.w_minus;
+  std::string test =
+      "Wilcoxon signed-rank on B - A, W+ = " + fixed(p.wilcoxon.w_plus, 1).substr(1) +
+      ", p = " + p_text(p.wilcoxon.p_value);
+  if (c.family > 1)
+    test += ", Holm-corrected over " + std::to_string(c.family) +
+            " opponents p = " + p_text(c.p_corrected);
+  test += ", n = " + std::to_string(p.pairs) + " pairs";
+  if (significant) {
+    c.verdict = p.wilcoxon.w_plus > p.wilcoxon.w_minus ? Verdict::kBBetter : Verdict::kABetter;
+    c.verdict_text =
+        std::string(c.verdict == Verdict::kBBetter ? "B better" : "A better") + " (" + test + ")";
+    return;
+  }
+  c.verdict = Verdict::kNoDifference;
+  c.verdict_text = "no significant difference at this sample size";
+  const double effect = p.mean_difference ? std::abs(*p.mean_difference) : 0.0;
+  if (!c.seeds_needed || effect == 0.0) {
+    c.verdict_text += " (no effect observed";
+  } else if (*c.seeds_needed <= seeds_run) {
+    c.verdict_text += " (the observed effect of " + fixed(effect, 2).substr(1) +
+                      " goals is within the noise; run more seeds";
+  } else {
+    c.verdict_text += " (about " + std::to_string(*c.seeds_needed) +
+                      " seeds would be needed to detect the observed effect of " +
+                      fixed(effect, 2).substr(1) + " goals";
+  }
+  c.verdict_text += "; " + test + ")";
 }
 
 Json rates_json(const Rates& r) {
@@ -109,9 +126,12 @@ Json comparison_json(const AbComparison& c) {
             {"sign_test_p", p.sign_test_p},
             {"a", rates_json(c.a)},
             {"b", rates_json(c.b)},
-            {"verdict", c.paired.verdict == Verdict::kABetter   ? "a_better"
-                        : c.paired.verdict == Verdict::kBBetter ? "b_better"
-                                                                : "no_difference"},
+            {"wilcoxon_w_plus", p.wilcoxon.w_plus},
+            {"wilcoxon_p_corrected", c.p_corrected},
+            {"corrected_over", c.family},
+            {"verdict", c.verdict == Verdict::kABetter   ? "a_better"
+                        : c.verdict == Verdict::kBBetter ? "b_better"
+                                                         : "no_difference"},
             {"verdict_text", c.verdict_text}};
   j["seeds_needed"] = c.seeds_needed ? Json(*c.seeds_needed) : Json(nullptr);
   return j;
@@ -198,12 +218,23 @@ AbReport ab_report(const TournamentSpec& spec, const std::vector<Json>& entries)
   for (const auto& [key, b_gd] : gd_of["B"])
     if (gd_of["A"].find(key) == gd_of["A"].end()) ++report.missing_pairs;
   const int opponents = static_cast<int>(spec.teams.size()) - 2;
+  const int seeds = static_cast<int>(spec.seeds.size());
+  std::vector<double> raw;
   for (std::size_t k = 2; k < spec.teams.size(); ++k) {
     const std::string& name = spec.teams[k].name;
     report.opponents.push_back(compare(name, by_opponent[name], 1, spec.digest));
+    raw.push_back(report.opponents.back().paired.wilcoxon.p_value);
+  }
+  const std::vector<double> corrected = holm_adjust(raw);
+  for (std::size_t i = 0; i < report.opponents.size(); ++i) {
+    AbComparison& c = report.opponents[i];
+    c.p_corrected = corrected[i];
+    c.family = opponents;
+    decide(c, seeds);
+    report.gate_fails = report.gate_fails || c.verdict == Verdict::kABetter;
   }
   report.overall = compare("overall", all, opponents, spec.digest);
-  report.gate_fails = gate_fails(report.overall.paired);
+  decide(report.overall, seeds);
   return report;
 }
 
@@ -214,6 +245,9 @@ Json to_json(const AbReport& r) {
           {"overall", comparison_json(r.overall)},
           {"missing_pairs", r.missing_pairs},
           {"gate_fails", r.gate_fails},
+          {"gate",
+           "fails when any opponent's verdict is a_better after Holm's correction of the "
+           "Wilcoxon p-values over the opponents"},
           {"difference",
            "b_minus_a: goal difference of B minus that of A on the same seed, "
            "colour and opponent; positive means B did better"}};
@@ -229,6 +263,9 @@ std::string format_ab(const AbReport& r) {
   for (const AbComparison& c : r.opponents)
     out += "verdict   " + c.opponent + ": " + c.verdict_text + "\n";
   out += "verdict   overall: " + r.overall.verdict_text + "\n";
+  out += "          per-opponent verdicts are decided after Holm's correction over the " +
+         std::to_string(r.opponents.size()) +
+         " opponents; the gate fails when one of them is A better\n";
   if (r.missing_pairs > 0)
     out += "warning   " + std::to_string(r.missing_pairs) +
            " matches have no partner (a failed match); they are left out\n";

@@ -8,8 +8,12 @@
 // For each opponent and over all of them: A's and B's mean goal difference, the paired mean
 // difference B - A with its 95 % bootstrap interval, win/draw/loss rates, the Wilcoxon
 // signed-rank and sign test p-values, and the verdict (statistics.h, compare_paired) with the
-// number of seeds that would detect the observed effect. The gate (`--gate`, for CI) fails when
-// B is significantly worse than A overall.
+// number of seeds that would detect the observed effect. The per-opponent verdicts are decided on
+// Wilcoxon's p after Holm's correction over the opponents (statistics.h, holm_adjust): with
+// several opponents, 5 % per opponent would find a difference somewhere far more often than 5 %
+// of the time. The overall verdict is one test on all pairs and needs no correction. The gate
+// (`--gate`, for CI) fails when any opponent's verdict, after the correction, is that B is
+// significantly worse than A.
 #pragma once
 
 #include <filesystem>
@@ -47,14 +51,18 @@ struct AbComparison {
   PairedComparison paired;
   Rates a, b;
   std::optional<std::int64_t> seeds_needed;  // seeds (each gives 2 pairs per opponent)
-  std::string verdict_text;                  // with seeds, not pairs
+  // Wilcoxon's p after Holm over the opponents (the overall's own p: one test, no family).
+  double p_corrected = 1.0;
+  int family = 1;                            // the tests it was corrected over
+  Verdict verdict = Verdict::kNoDifference;  // decided on p_corrected
+  std::string verdict_text;                  // the verdict, with the test, W+, p and the pairs
 };
 
 struct AbReport {
   std::vector<AbComparison> opponents;
   AbComparison overall;
-  int missing_pairs = 0;  // matches of A or B without their partner (failed matches)
-  bool gate_fails = false;
+  int missing_pairs = 0;    // matches of A or B without their partner (failed matches)
+  bool gate_fails = false;  // some opponent: A better after the correction
 };
 
 // The report from a finished comparison's journal entries.

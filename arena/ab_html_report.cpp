@@ -45,11 +45,12 @@ std::string rates_text(const Rates& r) {
 std::string verdict_table(const AbReport& r) {
   HtmlTable t;
   t.caption = "Paired comparison per opponent and overall (W/D/L: wins, draws, losses)";
-  t.header = {"opponent",   "pairs",  "mean A",  "mean B",  "B \u2212 A",   "95% CI",
-              "Wilcoxon p", "sign p", "A W/D/L", "B W/D/L", "seeds needed", "verdict"};
+  t.header = {"opponent", "pairs",  "mean A",  "mean B",  "B \u2212 A",   "95% CI", "Wilcoxon p",
+              "Holm p",   "sign p", "A W/D/L", "B W/D/L", "seeds needed", "verdict"};
   t.header_kinds = {CellKind::kText,   CellKind::kNumber, CellKind::kNumber, CellKind::kNumber,
                     CellKind::kNumber, CellKind::kNumber, CellKind::kNumber, CellKind::kNumber,
-                    CellKind::kNumber, CellKind::kNumber, CellKind::kNumber, CellKind::kText};
+                    CellKind::kNumber, CellKind::kNumber, CellKind::kNumber, CellKind::kNumber,
+                    CellKind::kText};
   for (const AbComparison* c : comparisons(r)) {
     const PairedComparison& p = c->paired;
     t.rows.push_back(
@@ -60,8 +61,10 @@ std::string verdict_table(const AbReport& r) {
              p.difference_ci ? std::optional(std::pair{p.difference_ci->low, p.difference_ci->high})
                              : std::nullopt,
              2)),
-         number_cell(fixed_text(p.wilcoxon.p_value, 4)), number_cell(fixed_text(p.sign_test_p, 4)),
-         number_cell(rates_text(c->a)), number_cell(rates_text(c->b)),
+         number_cell(fixed_text(p.wilcoxon.p_value, 4)),
+         number_cell(c->family > 1 ? fixed_text(c->p_corrected, 4) : "\u2013"),
+         number_cell(fixed_text(p.sign_test_p, 4)), number_cell(rates_text(c->a)),
+         number_cell(rates_text(c->b)),
          number_cell(c->seeds_needed ? std::to_string(*c->seeds_needed) : "\u2013"),
          text_cell(c->verdict_text)});
   }
@@ -77,9 +80,17 @@ std::string ab_html(const TournamentHtmlInput& in, const AbReport& r, bool gate)
     comparison += html_paragraph(std::to_string(r.missing_pairs) +
                                  " matches have no partner (a failed match); they are left out.");
   }
+  comparison += html_paragraph(
+      "The verdict against each opponent is decided on Wilcoxon's p after Holm's correction over "
+      "the " +
+      std::to_string(r.opponents.size()) +
+      " opponents (Holm p); the overall verdict is one test on all pairs. The gate decides on "
+      "the corrected per-opponent verdicts: it fails when one of them is A better.");
   if (gate) {
-    comparison += html_paragraph(r.gate_fails ? "Gate: FAILED (B is significantly worse than A)."
-                                              : "Gate: passed.");
+    comparison += html_paragraph(
+        r.gate_fails ? "Gate: FAILED (after Holm's correction, B is significantly worse than A "
+                       "against at least one opponent)."
+                     : "Gate: passed (no opponent's corrected verdict is A better).");
   }
   s.add("comparison", "A/B comparison", comparison);
   add_tournament_sections(in, s);

@@ -31,8 +31,11 @@ Json usage_rows(const std::vector<stp::plays::PlayUsage>& usage) {
 }
 
 // Each play the team ran and the result its weight was updated with (the late one when a
-// referee outcome was credited to it afterwards), with the weight of the play and of every
-// playbook entry after the record's updates (the rule replayed, regret.h); breaks are left out.
+// referee outcome was credited to it afterwards), its end time, selection probability, the
+// entries that were applicable when it was selected and the results its weight was updated
+// with in order (the contextual regret and its null replays, regret.h), with the weight of the play
+// and of every playbook entry after the record's updates (the rule replayed, regret.h); breaks are
+// left out.
 Json records_json(const TeamPlaySummary& p, const stp::TeamConfig& config) {
   const std::vector<std::vector<double>> weights =
       config.playbook
@@ -47,7 +50,15 @@ Json records_json(const TeamPlaySummary& p, const stp::TeamConfig& config) {
                 {"play", r.name},
                 {"result", stp::plays::to_string(result)},
                 {"credited", r.credited || r.late_result.has_value()},
-                {"t", round_for_log(r.start_s)}};
+                {"t", round_for_log(r.start_s)},
+                {"end_t", round_for_log(r.end_s.value_or(r.start_s))},
+                {"p", round_for_log(r.probability)},
+                {"applicable", r.applicable}};
+    // The results the rule was updated with, in the engine's order (regret.h's null replays).
+    Json updates = Json::array();
+    if (r.credited) updates.push_back(stp::plays::to_string(*r.result));
+    if (r.late_result) updates.push_back(stp::plays::to_string(*r.late_result));
+    row["updates"] = std::move(updates);
     if (i < weights.size() && r.play < weights[i].size()) {
       Json all = Json::array();
       for (double w : weights[i]) all.push_back(round_for_log(w));

@@ -1,6 +1,8 @@
 // The HTML report of the adaptation regret (regret_html_report.h).
 #include "arena/regret_html_report.h"
 
+#include <cmath>
+
 #include "arena/html_document.h"
 #include "arena/html_report_tables.h"
 #include "arena/svg_plot.h"
@@ -9,32 +11,121 @@ namespace arena {
 
 namespace {
 
-std::string join(const std::vector<std::string>& parts) {
+std::string join(const std::vector<std::string>& parts, const std::string& by = ", ") {
   std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  for (const std::string& p : parts) out += (out.empty() ? "" : by) + p;
   return out;
+}
+
+std::string interval(const std::optional<Interval>& i, int digits) {
+  return interval_text(i ? std::optional(std::pair{i->low, i->high}) : std::nullopt, digits);
+}
+
+std::string rate(const RunRate& r, int digits) {
+  if (r.runs == 0) return "\u2013";
+  return fixed_text(r.mean, digits) + (r.ci ? " " + interval(r.ci, digits) : "");
+}
+
+// One verdict as a table row: the question's answer with its test and numbers.
+std::vector<HtmlCell> verdict_row(const std::string& what, const TestVerdict& v) {
+  return {text_cell(what),
+          text_cell(v.verdict),
+          text_cell(v.test),
+          text_cell(v.statistic_name + " = " +
+                    (std::isfinite(v.statistic) ? fixed_text(v.statistic, 3) : "inf")),
+          number_cell(p_text(v.p)),
+          number_cell(std::to_string(v.n) + " " + v.n_unit),
+          text_cell(v.significant ? "yes" : "no")};
+}
+
+HtmlTable verdict_table(const std::string& caption) {
+  HtmlTable t;
+  t.caption = caption;
+  t.header = {"question", "verdict", "test", "statistic", "p", "n", "significant at 5%"};
+  t.header_kinds = {CellKind::kText,   CellKind::kText,   CellKind::kText, CellKind::kText,
+                    CellKind::kNumber, CellKind::kNumber, CellKind::kText};
+  return t;
 }
 
 std::string baselines_table(const OpponentRegret& r) {
   if (r.baselines.empty()) return html_paragraph("No fixed-play baselines.");
   HtmlTable t;
   t.caption = "Fixed offensive plays against " + r.opponent +
-              ", best first: mean reward per selection with its 95% bootstrap interval";
+              ", best first: mean reward per selection (measured only where the play applies) "
+              "with its 95% bootstrap interval";
   t.header = {"Play", "selections", "mean reward", "95% CI"};
   t.header_kinds = {CellKind::kText, CellKind::kNumber, CellKind::kNumber, CellKind::kNumber};
   for (const PlayBaseline& b : r.baselines) {
-    t.rows.push_back(
-        {text_cell(b.play), number_cell(std::to_string(b.selections)),
-         number_cell(fixed_text(b.mean_reward, 3)),
-         number_cell(interval_text(
-             b.ci ? std::optional(std::pair{b.ci->low, b.ci->high}) : std::nullopt, 3))});
+    t.rows.push_back({text_cell(b.play), number_cell(std::to_string(b.selections)),
+                      number_cell(fixed_text(b.mean_reward, 3)), number_cell(interval(b.ci, 3))});
   }
+  return html_table(t);
+}
+
+std::string rules_table(const OpponentRegret& r) {
+  HtmlTable t;
+  t.caption = "Rules against " + r.opponent +
+              " by rates (mean over the runs with its 95% interval): never after different "
+              "numbers of selections";
+  t.header = {"rule",
+              "selections / match",
+              "reward / selection",
+              "reward / minute",
+              "goal diff. / match",
+              "regret / selection",
+              "realised regret / selection"};
+  t.header_kinds = {CellKind::kText,   CellKind::kNumber, CellKind::kNumber, CellKind::kNumber,
+                    CellKind::kNumber, CellKind::kNumber, CellKind::kNumber};
+  for (const RuleResult& rule : r.rules) {
+    t.rows.push_back({text_cell(rule.rule), number_cell(rate(rule.selections, 1)),
+                      number_cell(rate(rule.reward_per_selection, 3)),
+                      number_cell(rate(rule.reward_per_minute, 3)),
+                      number_cell(rate(rule.goal_difference, 2)),
+                      number_cell(rate(rule.regret_per_selection, 3)),
+                      number_cell(rate(rule.realised_regret_per_selection, 3))});
+  }
+  t.rows.push_back({heading_cell("oracle"), number_cell("\u2013"),
+                    number_cell(fixed_text(r.oracle.reward_per_selection, 3)),
+                    number_cell(rate(r.oracle.reward_per_minute, 3)), number_cell("\u2013"),
+                    number_cell("0"), number_cell("\u2013")});
+  return html_table(t) +
+         html_paragraph(
+             "Regret per selection is the contextual pseudo-regret: at each "
+             "offensive selection, the best baseline value among the plays that "
+             "applied minus the chosen play's baseline value (docs/regret.md). The "
+             "oracle plays the best fixed play of each applicability context at every "
+             "selection the adaptive teams made.");
+}
+
+std::string contexts_table(const OpponentRegret& r) {
+  if (r.oracle.contexts.empty()) return "";
+  HtmlTable t;
+  t.caption = "Applicability contexts met against " + r.opponent +
+              " (the offensive plays that applied at a selection), most frequent first, with the "
+              "oracle's play";
+  t.header = {"plays that applied", "selections", "oracle's play", "its value"};
+  t.header_kinds = {CellKind::kText, CellKind::kNumber, CellKind::kText, CellKind::kNumber};
+  for (const ApplicabilityContext& c : r.oracle.contexts) {
+    t.rows.push_back({text_cell(join(c.plays)), number_cell(std::to_string(c.selections)),
+                      text_cell(c.best), number_cell(fixed_text(c.value, 3))});
+  }
+  return html_table(t);
+}
+
+std::string opponent_verdicts(const OpponentRegret& r) {
+  HtmlTable t = verdict_table("Verdicts against " + r.opponent);
+  t.rows.push_back(
+      verdict_row("Is a fixed play better than the median play?", r.median_test.verdict));
+  for (const RuleResult& rule : r.rules)
+    for (const VersusNone& v : rule.versus_none)
+      t.rows.push_back(
+          verdict_row("Does " + rule.rule + " beat none on " + v.metric + "?", v.verdict));
   return html_table(t);
 }
 
 std::string regret_plot(const OpponentRegret& r) {
   LinePlot plot;
-  plot.title = "Regret against the best fixed play, vs " + r.opponent;
+  plot.title = "Contextual regret, vs " + r.opponent;
   plot.x_label = "offensive selections";
   plot.y_label = "regret (reward)";
   plot.x_counts = true;
@@ -48,38 +139,38 @@ std::string regret_plot(const OpponentRegret& r) {
     plot.series.push_back(std::move(s));
   }
   return html_figure(line_plot_svg(plot),
-                     "Mean pseudo-regret over the runs after k offensive selections: k times the "
-                     "best fixed play's mean reward minus the reward collected; the band is the "
-                     "95% normal interval of the mean.");
+                     "Mean contextual pseudo-regret over the runs after k offensive selections, up "
+                     "to the shortest run: the sum over selections of the best baseline value "
+                     "among the plays that applied minus the chosen play's; the band is the 95% "
+                     "normal interval of the mean. Compare rules by the rates in the table, not "
+                     "by where the curves end.");
 }
 
 std::string weights_plot(const OpponentRegret& r, const RuleResult& rule) {
   LinePlot plot;
   plot.title = "Offensive play weights under " + rule.rule + ", vs " + r.opponent;
-  plot.x_label = "offensive selections";
+  plot.x_label = "match time (s)";
   plot.y_label = "weight";
-  plot.x_counts = true;
   for (const WeightTrajectory& t : rule.weights) {
     PlotSeries s;
     s.name = t.play;
-    for (std::size_t k = 0; k < t.mean.size(); ++k)
-      s.points.push_back({static_cast<double>(k), t.mean[k]});
+    for (std::size_t k = 0; k < t.mean.size() && k < r.times_s.size(); ++k)
+      s.points.push_back({r.times_s[k], t.mean[k]});
+    s.low = t.low;
+    s.high = t.high;
     plot.series.push_back(std::move(s));
   }
   return html_figure(line_plot_svg(plot),
-                     "Each offensive play's weight after the adaptive team's k-th offensive "
-                     "selection (0: the playbook's weight), mean over the runs.");
+                     "Each offensive play's weight against match time: the mean over the runs, "
+                     "with a band from the 10th to the 90th percentile of the runs.");
 }
 
 std::string rule_part(const OpponentRegret& r, const RuleResult& rule) {
-  std::string out = html_paragraph(
-      "Mean reward " + fixed_text(rule.mean_reward, 3) + " per offensive selection; regret after " +
-      std::to_string(rule.regret.mean.size()) + " selections " +
-      (rule.regret.mean.empty()
-           ? std::string("\u2013")
-           : fixed_text(rule.regret.mean.back(), 2) + " " +
-                 interval_text(std::pair{rule.regret.low.back(), rule.regret.high.back()}, 2)) +
-      " over " + std::to_string(rule.regret.runs) + " runs.");
+  std::string out;
+  if (rule.skipped > 0)
+    out += html_paragraph(std::to_string(rule.skipped) +
+                          " offensive selections had no comparator (no play that applied has a "
+                          "baseline value) and are left out of the regret.");
   out += weights_plot(r, rule);
   out +=
       usage_table_html(rule.half_time,
@@ -88,46 +179,42 @@ std::string rule_part(const OpponentRegret& r, const RuleResult& rule) {
                            r.opponent + " (" + rule.rule + ", mean over runs; as Tables 9 and 10)");
   out += usage_table_html(rule.end, "Offensive weights at the end of the match against " +
                                         r.opponent + " (" + rule.rule + ", mean over runs)");
-  out += html_paragraph("Ranking by final weight: " + join(rule.ranking) + ".");
   return out;
 }
 
-std::string ranking_section(const std::vector<OpponentRegret>& report) {
-  if (report.size() < 2)
-    return html_paragraph("One opponent: nothing to compare the ranking of the plays with.");
-  HtmlTable t;
-  t.caption = "Offensive plays by final weight, best first, per rule and opponent";
-  t.header = {"rule", "opponent", "ranking", "same as the first opponent"};
-  std::string summary;
-  for (std::size_t i = 0; i < report.front().rules.size(); ++i) {
-    const RuleResult& first = report.front().rules[i];
-    bool same = true;
-    for (const OpponentRegret& o : report) {
-      if (i >= o.rules.size()) continue;
-      const bool equal = o.rules[i].ranking == first.ranking;
-      same = same && equal;
-      t.rows.push_back({text_cell(first.rule), text_cell(o.opponent),
-                        text_cell(join(o.rules[i].ranking)), text_cell(equal ? "yes" : "no")});
-    }
-    summary += html_paragraph(
-        "Under " + first.rule + " the ranking of the plays " +
-        (same ? "is the same against every opponent." : "differs between the opponents."));
-  }
-  return summary + html_table(t);
+std::string between_section(const RegretReport& report) {
+  HtmlTable t = verdict_table("Verdicts between the opponents");
+  t.rows.push_back(
+      verdict_row("Is the best play different between the opponents?", report.best_play.verdict));
+  for (const RuleRanking& k : report.rankings)
+    t.rows.push_back(verdict_row("Under " + k.rule +
+                                     ", do the final weights rank the plays differently beyond "
+                                     "what the selection counts explain (Tables 9 and 10)?",
+                                 k.test.verdict));
+  std::string out = html_table(t);
+  if (!report.best_play.plays.empty())
+    out += html_paragraph("Plays in the permutation test (selected against every opponent): " +
+                          join(report.best_play.plays) +
+                          "; best on the pooled baselines: " + report.best_play.pooled_best + ".");
+  out += html_paragraph(
+      "Every verdict is decided at alpha = 0.05 on the p-value shown, after the correction the "
+      "test names; a verdict without a test is not given.");
+  return out;
 }
 
 }  // namespace
 
-std::string regret_html(const TournamentHtmlInput& in, const std::vector<OpponentRegret>& report) {
+std::string regret_html(const TournamentHtmlInput& in, const RegretReport& report) {
   HtmlSections s;
-  for (std::size_t i = 0; i < report.size(); ++i) {
-    const OpponentRegret& r = report[i];
-    std::string content = baselines_table(r) + regret_plot(r);
+  for (std::size_t i = 0; i < report.opponents.size(); ++i) {
+    const OpponentRegret& r = report.opponents[i];
+    std::string content = baselines_table(r) + rules_table(r) + opponent_verdicts(r) +
+                          regret_plot(r) + contexts_table(r);
     for (const RuleResult& rule : r.rules)
       content += html_subsection("Rule " + rule.rule, rule_part(r, rule));
     s.add("opponent-" + std::to_string(i + 1), "Against " + r.opponent, content);
   }
-  s.add("ranking", "Ranking of the plays", ranking_section(report));
+  s.add("between", "Between the opponents", between_section(report));
   add_quality_section(in, s);
   add_match_rows_section(in, s);
   return batch_page(in, s);

@@ -1,23 +1,25 @@
-// The HTML report of `arena regret` (issue 6, sections 4 and 5; paper section 5.4, Tables 9 and
-// 10): DIR/report.html. Per opponent: the fixed-play baselines (mean reward per selection with
-// its bootstrap interval), a line plot of each rule's regret curve with its 95 % band against
-// the best fixed play, and per rule a line plot of each offensive play's weight against the
-// number of offensive selections (mean over the runs), its Tables 9 and 10 at half time and at
-// the end, and its ranking of the plays; then whether the ranking differs between the opponents
-// (the paper's point: different opponents need different plays), each team's game-quality
-// figures with their intervals (game_quality_html.h), and the per-match rows with
-// their replay commands (tournament_html_report.h).
+// The HTML report of `arena regret` (issues 6 and 13; paper section 5.4, Tables 9 and 10):
+// DIR/report.html. Per opponent: the fixed-play baselines (mean reward per selection with its
+// bootstrap interval) and the tested verdict on whether a play beats the median play; the rules
+// and the oracle compared by rates (selections, reward per selection and per minute, goal
+// difference per match, contextual regret per selection, each with its interval over the runs);
+// the verdicts of each rule against `none`; a line plot of each rule's contextual regret curve with
+// its 95 % band; the applicability contexts the teams met with the oracle's play in each; and per
+// rule a plot of each offensive play's weight against match time (mean and 10-90 % band over the
+// runs) and its Tables 9 and 10 at half time and at the end. Then the verdicts between the
+// opponents (is the best play different; do the rankings of Tables 9 and 10 differ beyond what
+// the selection counts explain), each with its test, statistic, p and n; each team's
+// game-quality figures (game_quality_html.h) and the per-match rows with their replay commands
+// (tournament_html_report.h). Every verdict sentence comes with its test (regret_verdicts.h).
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "arena/regret.h"
 #include "arena/tournament_html_report.h"
 
 namespace arena {
 
-std::string regret_html(const TournamentHtmlInput& input,
-                        const std::vector<OpponentRegret>& report);
+std::string regret_html(const TournamentHtmlInput& input, const RegretReport& report);
 
 }  // namespace arena

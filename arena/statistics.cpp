@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <vector>
+
+#include <boost/math/distributions/students_t.hpp>
 
 namespace arena {
 namespace {
@@ -307,6 +310,85 @@ PairedComparison compare_paired(std::span<const double> a, std::span<const doubl
 
 bool gate_fails(const PairedComparison& comparison) {
   return comparison.verdict == Verdict::kABetter;
+}
+
+std::vector<double> holm_adjust(std::span<const double> p_values) {
+  const std::size_t m = p_values.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t i, std::size_t j) { return p_values[i] < p_values[j]; });
+  std::vector<double> adjusted(m, 1.0);
+  double running = 0.0;  // the step-down maximum keeps the adjusted p-values monotone
+  for (std::size_t rank = 0; rank < m; ++rank) {
+    const double p = p_values[order[rank]];
+    const double scaled = std::isnan(p) ? 1.0 : std::min(1.0, static_cast<double>(m - rank) * p);
+    running = std::max(running, scaled);
+    adjusted[order[rank]] = running;
+  }
+  return adjusted;
+}
+
+std::optional<WelchResult> welch_t_test(std::span<const double> a, std::span<const double> b) {
+  if (a.size() < 2 || b.size() < 2) return std::nullopt;
+  WelchResult r;
+  r.n_a = static_cast<int>(a.size());
+  r.n_b = static_cast<int>(b.size());
+  const double sa = *sample_standard_deviation(a);
+  const double sb = *sample_standard_deviation(b);
+  const double va = sa * sa / static_cast<double>(a.size());
+  const double vb = sb * sb / static_cast<double>(b.size());
+  r.mean_difference = *mean(a) - *mean(b);
+  const double se = std::sqrt(va + vb);
+  if (se == 0.0) {
+    r.df = static_cast<double>(a.size() + b.size() - 2);
+    if (r.mean_difference == 0.0) {
+      r.p_greater = 0.5;
+      return r;
+    }
+    r.t = r.mean_difference > 0.0 ? std::numeric_limits<double>::infinity()
+                                  : -std::numeric_limits<double>::infinity();
+    r.p_two_sided = 0.0;
+    r.p_greater = r.mean_difference > 0.0 ? 0.0 : 1.0;
+    return r;
+  }
+  r.t = r.mean_difference / se;
+  // Welch-Satterthwaite; a sample without spread contributes nothing to the sum below.
+  const double tail_a = a.size() > 1 ? va * va / static_cast<double>(a.size() - 1) : 0.0;
+  const double tail_b = b.size() > 1 ? vb * vb / static_cast<double>(b.size() - 1) : 0.0;
+  r.df = (va + vb) * (va + vb) / (tail_a + tail_b);
+  const boost::math::students_t dist(r.df);
+  r.p_greater = boost::math::cdf(boost::math::complement(dist, r.t));
+  r.p_two_sided =
+      std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(r.t))));
+  return r;
+}
+
+std::optional<double> kendall_distance(std::span<const double> x, std::span<const double> y) {
+  if (x.size() != y.size() || x.size() < 2) return std::nullopt;
+  const auto sign = [](double v) { return v > 0.0 ? 1 : (v < 0.0 ? -1 : 0); };
+  double discordant = 0.0;
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      const int sx = sign(x[i] - x[j]);
+      const int sy = sign(y[i] - y[j]);
+      if (sx * sy < 0) {
+        discordant += 1.0;
+      } else if ((sx == 0) != (sy == 0)) {
+        discordant += 0.5;
+      }
+      ++pairs;
+    }
+  }
+  return discordant / static_cast<double>(pairs);
+}
+
+std::optional<double> sample_quantile(std::span<const double> sample, double p) {
+  if (sample.empty() || !(p >= 0.0 && p <= 1.0)) return std::nullopt;
+  std::vector<double> sorted(sample.begin(), sample.end());
+  std::sort(sorted.begin(), sorted.end());
+  return sorted_quantile(sorted, p);
 }
 
 }  // namespace arena

@@ -26,6 +26,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sim/wire/random_stream.h"
 
@@ -140,5 +141,41 @@ PairedComparison compare_paired(std::span<const double> a, std::span<const doubl
 
 // The regression gate of CI: B (the candidate) is significantly worse than A (the baseline).
 bool gate_fails(const PairedComparison& comparison);
+
+// Holm's step-down adjustment of m p-values for the family-wise error rate (S. Holm, "A simple
+// sequentially rejective multiple test procedure", Scand. J. Statist. 6, 1979): with the p-values
+// sorted, p_(1) <= ... <= p_(m), the adjusted p_(i) is max_{j <= i} min(1, (m - j + 1) p_(j));
+// rejecting every hypothesis whose adjusted p is below alpha keeps the probability of any false
+// rejection at most alpha whatever the dependence between the tests. The result is in the input's
+// order (R's p.adjust(method = "holm")); ties keep their input order.
+std::vector<double> holm_adjust(std::span<const double> p_values);
+
+// Welch's two-sample t-test of the means of a and b without assuming equal variances (B. L.
+// Welch, "The generalization of Student's problem when several different population variances
+// are involved", Biometrika 34, 1947): t = (mean a - mean b) / sqrt(s_a^2 / n_a + s_b^2 / n_b)
+// with the Welch-Satterthwaite degrees of freedom, p from Student's t distribution
+// (Boost.Math). Nothing when either sample has fewer than 2 values. When both samples are
+// constant (no spread) t is +-inf for different means (p 0 on the side of the difference) and
+// 0 for equal ones (p 1 two-sided, 0.5 one-sided).
+struct WelchResult {
+  int n_a = 0;
+  int n_b = 0;
+  double mean_difference = 0.0;  // mean a - mean b
+  double t = 0.0;
+  double df = 0.0;
+  double p_two_sided = 1.0;
+  double p_greater = 1.0;  // H1: mean a > mean b
+};
+std::optional<WelchResult> welch_t_test(std::span<const double> a, std::span<const double> b);
+
+// Kendall's distance between two orderings of the same items given by scores (higher first):
+// the fraction of item pairs ordered oppositely, a pair tied in one ordering and not in the
+// other counting 1/2 (0: the same ranking, 1: reversed). Nothing for fewer than 2 items or
+// different sizes.
+std::optional<double> kendall_distance(std::span<const double> x, std::span<const double> y);
+
+// Quantile p of a sample, interpolated between order statistics (Hyndman and Fan 1996 type 7);
+// nothing for an empty sample or p outside [0, 1].
+std::optional<double> sample_quantile(std::span<const double> sample, double p);
 
 }  // namespace arena

@@ -113,25 +113,26 @@ std::vector<JunitCase> match_cases(const std::string& classname, const std::vect
   return cases;
 }
 
-// The matches, then a case per opponent and rule with its regret at the last selection: a
-// report, not a test, so it fails only when the rule had no selection to judge.
-std::vector<JunitCase> regret_cases(const std::vector<OpponentRegret>& report,
-                                    const std::vector<Json>& entries) {
+// The matches, then a case per opponent and rule with its contextual regret per selection and
+// its verdicts: a report, not a test, so it fails only when the rule had no selection to judge.
+std::vector<JunitCase> regret_cases(const RegretReport& report, const std::vector<Json>& entries) {
   std::vector<JunitCase> cases = match_cases("regret.matches", entries);
-  for (const OpponentRegret& o : report) {
+  for (const OpponentRegret& o : report.opponents) {
     for (const RuleResult& r : o.rules) {
       JunitCase c;
       c.classname = "regret." + o.opponent;
       c.name = r.rule;
-      if (r.regret.mean.empty()) {
+      if (r.reward_per_selection.runs == 0) {
         c.failure = "no offensive selection against " + o.opponent;
       } else {
-        char text[160];
+        char text[200];
         std::snprintf(text, sizeof text,
-                      "regret %.2f after %zu selections (mean over %d runs), reward %.3f per "
-                      "selection",
-                      r.regret.mean.back(), r.regret.mean.size(), r.regret.runs, r.mean_reward);
+                      "contextual regret %.3f per selection, reward %.3f per selection and %.3f "
+                      "per minute (mean over %d runs)",
+                      r.regret_per_selection.mean, r.reward_per_selection.mean,
+                      r.reward_per_minute.mean, r.reward_per_selection.runs);
         c.output = text;
+        for (const VersusNone& v : r.versus_none) c.output += "; " + verdict_line(v.verdict);
       }
       cases.push_back(std::move(c));
     }
@@ -335,8 +336,7 @@ int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
       << " matches, " << o.jobs << " workers\n";
   const Result<TournamentResult> r = run_tournament(spec.value(), o);
   if (!r.ok()) return fail(err, r.error().what());
-  const std::vector<OpponentRegret> report =
-      regret_report(spec.value(), journal_entries(o.out_dir));
+  const RegretReport report = regret_report(spec.value(), journal_entries(o.out_dir));
   if (!write_file(o.out_dir / "regret.json", to_json(report).dump(2) + "\n"))
     return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
   out << "\n" << format_regret(report);
@@ -424,8 +424,11 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
       jc.classname = "ab";
       jc.name = "B vs A against " + c->opponent;
       jc.output = c->verdict_text;
-      if (f.gate && c == &report.overall && report.gate_fails)
-        jc.failure = "B is significantly worse than A: " + c->verdict_text;
+      if (f.gate && c != &report.overall && c->verdict == Verdict::kABetter)
+        jc.failure =
+            "B is significantly worse than A after Holm's correction over the "
+            "opponents: " +
+            c->verdict_text;
       cases.push_back(std::move(jc));
     }
     std::vector<JunitCase> matches = match_cases("ab.matches", entries);
@@ -446,10 +449,11 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
   if (r.value().failed > 0) {
     code = kMismatch;
   } else if (f.gate && report.gate_fails) {
-    out << "gate      FAILED: B is significantly worse than A\n";
+    out << "gate      FAILED: B is significantly worse than A against an opponent (after Holm's "
+           "correction over the opponents)\n";
     code = kGateFailed;
   } else if (f.gate) {
-    out << "gate      passed\n";
+    out << "gate      passed (no opponent's verdict after Holm's correction is A better)\n";
   }
   if (!write_report(o.out_dir, html, out))
     return fail(err, (o.out_dir / "report.html").string() + ": cannot write");

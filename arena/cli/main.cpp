@@ -399,7 +399,8 @@ int run(int argc, char** argv) {
   ab->add_option("--config", ab_flags.config, "Match config JSON (a scenario's \"config\")");
   ab->add_flag("--resume", ab_flags.resume, "Continue the comparison in --out");
   ab->add_flag("--gate", ab_flags.gate,
-               "Exit 3 when B is significantly worse than A overall (for CI)");
+               "Exit 3 when, after Holm's correction over the opponents, B is significantly "
+               "worse than A against some opponent (for CI)");
   ab->add_option("--junit", ab_flags.junit, "Also write a JUnit XML summary to this file");
   ab->add_option("--logs", ab_flags.logs, "Per-match logs: none (default), all, failures");
 

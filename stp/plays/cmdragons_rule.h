@@ -16,12 +16,26 @@
 // multiplication, so it never drifts: a success followed by a failure leaves it exactly where
 // it was. The rule ignores the selection probability.
 //
-// The floor keeps every play selectable so that the team can come back to it when the opponent
-// changes (a play at the floor of 0.01 next to plays of weight 1 is still tried about once in a
-// hundred selections). The ceiling (1e6, ten net goals above a weight of 1, which a match
-// never reaches) keeps long runs finite: the bandit tool's thousands of rounds would otherwise
-// overflow 4^n. A clamp forgets the history below the floor or above the ceiling, as the
-// repeated multiplication w = clamp(w * m) does.
+// The bounds (DESIGN.md section 7 gives the multipliers; the bounds are ours, issue 13):
+//  - the floor, 0.01, keeps every play selectable so that the team can come back to it when the
+//    opponent changes (a play at the floor next to plays of weight 1 is still tried about once
+//    in a hundred selections). The paper's Table 9 shows weights down to 0.015 after a half.
+//  - the ceiling, 16 = 4^2, two net successes above a playbook weight of 1: a play that did well
+//    is never more than two failures from an ordinary weight, so the team re-adapts within a few
+//    selections when it stops working. Without it a play that keeps completing climbs by 4/3
+//    each time (issue 13: a defensive play reached 875 in one match), and every other play
+//    applicable beside it is then hardly ever tried again. The paper's largest weight
+//    after a half is 2.631 (Table 9), well inside it. The bound also keeps the bandit tool's
+//    thousands of rounds finite (4^n would overflow).
+// A clamp forgets the history below the floor or above the ceiling, as the repeated
+// multiplication w = clamp(w * m) does.
+//
+// When every outcome is a failure, every play that is tried falls to the floor (after
+// log_4(w0 / 0.01) failures, 4 for w0 = 1) and stays there; plays at the floor are selected
+// uniformly among themselves (the probability is w_j over the applicable weights, and the
+// weights are equal), so the team keeps trying all of its applicable plays in equal shares, as
+// with fresh equal weights, and the first non-failure lifts that play above the others. No
+// play is ever excluded and nothing divides by zero (the floor is > 0).
 #pragma once
 
 #include <cstddef>
@@ -38,7 +52,7 @@ struct CmdragonsConfig {
   double success_factor = 4.0;           // x on succeeded, / on failed; > 1
   double completion_factor = 4.0 / 3.0;  // x on completed, / on aborted; >= 1
   double min_weight = 0.01;              // the floor, > 0, in the playbook's weight units
-  double max_weight = 1e6;               // the ceiling, > min_weight
+  double max_weight = 16.0;              // the ceiling, > min_weight: 4^2, see above
   bool operator==(const CmdragonsConfig&) const = default;
 
   // The first field that is out of range ("min_weight must be > 0, got 0"), or nothing.

@@ -132,6 +132,9 @@ bool PlayEngine::start(const world::Belief& belief, world::Predicates& predicate
   const std::optional<PlaySelection> pick = rule_.select(ok, decisions);
   if (!pick) return false;
   running_.emplace(playbook_.entries[pick->play].play, belief, config_.executor);
+  std::vector<std::size_t> choice;
+  for (std::size_t i = 0; i < ok.size(); ++i)
+    if (ok[i]) choice.push_back(i);
   history_.push_back({pick->play,
                       playbook_.entries[pick->play].play.name,
                       belief.time_s(),
@@ -140,7 +143,8 @@ bool PlayEngine::start(const world::Belief& belief, world::Predicates& predicate
                       {},
                       {},
                       false,
-                      {}});
+                      {},
+                      std::move(choice)});
   ++selections_[pick->play];
   return true;
 }

@@ -76,6 +76,10 @@ struct PlayRecord {
   bool credited = false;  // its weight was updated with its own result
   // A later referee outcome credited to this play (the blame window).
   std::optional<PlayResult> late_result;
+  // The playbook entries that were applicable when it was selected, in playbook order: the
+  // choice the rule had (the contextual regret of arena/regret.h compares against the best of
+  // them). Not written to the log's frame lines, only to the tournament journal.
+  std::vector<std::size_t> applicable;
   bool operator==(const PlayRecord&) const = default;
 };
 

@@ -70,10 +70,45 @@ TEST(AbReportTest, BWorseOnEverySeedIsABetterAndFailsTheGate) {
   EXPECT_DOUBLE_EQ(*r.overall.paired.mean_difference, -3.0);
   EXPECT_EQ(r.overall.a.wins, 16);
   EXPECT_EQ(r.overall.b.losses, 16);
-  EXPECT_EQ(r.overall.verdict_text, "A better");
+  EXPECT_EQ(r.overall.verdict_text.rfind("A better (Wilcoxon signed-rank on B - A", 0), 0u)
+      << r.overall.verdict_text;
+  EXPECT_EQ(r.opponents[0].verdict, Verdict::kABetter);
   // 16 pairs all on one side: the sign test gives 2 / 2^16.
   EXPECT_NEAR(r.overall.paired.sign_test_p, 2.0 / 65536, 1e-12);
   EXPECT_TRUE(r.gate_fails);
+}
+
+// Against wall B loses 12 of 16 pairs by a goal and wins 4: Wilcoxon's p is 0.049 (normal
+// approximation with ties, z = 33.5 / 17), "A better" at 5 % for one opponent. Against press
+// nothing changes (p = 1). Holm over the two opponents doubles the smaller p to 0.098: no verdict,
+// and the gate passes. The case: "wall: B better" on p = 0.0425 with no correction.
+TEST(AbReportTest, HolmOverTheOpponentsDecidesTheVerdictsAndTheGate) {
+  const TournamentSpec spec = spec_with({"wall", "press"});
+  std::vector<Json> entries;
+  int pair = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    for (bool yellow : {true, false}) {
+      entries.push_back(line("A", "wall", seed, yellow, 1, 0));
+      const bool b_wins = pair++ % 4 == 0;
+      entries.push_back(line("B", "wall", seed, yellow, b_wins ? 2 : 0, 0));
+      entries.push_back(line("A", "press", seed, yellow, 1, 1));
+      entries.push_back(line("B", "press", seed, yellow, 1, 1));
+    }
+  }
+  const AbReport r = ab_report(spec, entries);
+  ASSERT_EQ(r.opponents.size(), 2u);
+  const AbComparison& wall = r.opponents[0];
+  EXPECT_EQ(wall.opponent, "wall");
+  EXPECT_NEAR(wall.paired.wilcoxon.p_value, 2.0 * normal_cdf(-33.5 / 17.0), 1e-12);
+  EXPECT_LT(wall.paired.wilcoxon.p_value, 0.05);
+  EXPECT_NEAR(wall.p_corrected, 2.0 * wall.paired.wilcoxon.p_value, 1e-12);
+  EXPECT_EQ(wall.family, 2);
+  EXPECT_EQ(wall.verdict, Verdict::kNoDifference);
+  EXPECT_NE(wall.verdict_text.find("Holm-corrected over 2 opponents p = 0.0975"), std::string::npos)
+      << wall.verdict_text;
+  EXPECT_FALSE(r.gate_fails);
+  EXPECT_NE(format_ab(r).find("after Holm's correction over the 2 opponents"), std::string::npos);
+  EXPECT_EQ(to_json(r).at("opponents").at(0).at("verdict"), "no_difference");
 }
 
 TEST(AbReportTest, PartnersAreMatchedBySeedAndColourAndOrphansAreCounted) {

@@ -219,41 +219,72 @@ RuleResult rule_result(const std::string& rule, const std::vector<std::string>& 
   r.regret.low = {0.0, 0.1, 0.1};
   r.regret.high = {0.2, 0.5, 0.7};
   r.regret.runs = 4;
+  r.reward_per_selection = {4, 0.412, Interval{0.35, 0.47}};
+  r.regret_per_selection = {4, 0.031, Interval{0.01, 0.05}};
   for (const char* play : {"o1_a", "o1_b", "o2_c"})
-    r.weights.push_back({play, {1.0, 1.5, 2.0, 1.0}});
+    r.weights.push_back({play, {1.0, 1.5, 2.0, 1.0}, {1.0, 1.0, 1.5, 0.5}, {1.0, 2.0, 2.5, 1.5}});
   r.half_time = {{"o1_a", 2.0, 3.0, 60.0}, {"o1_b", 0.5, 1.5, 30.0}, {"o2_c", 0.25, 0.5, 10.0}};
   r.end = r.half_time;
   r.ranking = ranking;
   return r;
 }
 
-TEST(RegretHtmlTest, OneCurvePerRuleWithItsBandAndAWeightTrajectoryPerOffensivePlay) {
+TestVerdict verdict(const std::string& sentence, double p, bool significant) {
+  TestVerdict v;
+  v.test = "a test";
+  v.statistic_name = "T";
+  v.statistic = 1.5;
+  v.p = p;
+  v.n = 40;
+  v.n_unit = "selections";
+  v.significant = significant;
+  v.verdict = sentence;
+  return v;
+}
+
+TEST(RegretHtmlTest, CurvesRatesTrajectoriesWithBandsAndEveryVerdictWithItsTest) {
   OpponentRegret wall;
   wall.opponent = "wall";
   wall.baselines = {{"o1_a", 12, 0.6, Interval{0.4, 0.8}}, {"o1_b", 10, 0.3, std::nullopt}};
+  wall.times_s = {0.0, 10.0, 20.0, 30.0};
   wall.rules = {rule_result("cmdragons", {"o1_a", "o1_b", "o2_c"}),
                 rule_result("exp3", {"o1_a", "o1_b", "o2_c"})};
+  wall.median_test.verdict =
+      verdict("no play is significantly better than the median play", 0.4, false);
+  wall.oracle.reward_per_selection = 0.5;
+  wall.oracle.contexts = {{{"o1_a", "o1_b"}, 7, "o1_a", 0.6}};
   OpponentRegret press = wall;
   press.opponent = "press";
-  press.rules[0].ranking = {"o2_c", "o1_a", "o1_b"};
-  const std::string html = regret_html(small_tournament(), {wall, press});
+  RegretReport report;
+  report.opponents = {wall, press};
+  report.best_play.verdict = verdict("the best play differs between the opponents", 0.0123, true);
+  report.rankings = {{"cmdragons", {}}};
+  report.rankings[0].test.verdict = verdict("rankings differ no more than counts", 0.6, false);
+  const std::string html = regret_html(small_tournament(), report);
   // Per opponent: one regret curve per rule, each with its band ...
   EXPECT_EQ(count(html, "<polyline class=\"series\" data-series=\"cmdragons (4 runs)\""), 2);
   EXPECT_EQ(count(html, "<polygon class=\"band\" data-series=\"exp3 (4 runs)\""), 2);
-  // ... and per rule a trajectory for each offensive play: 2 opponents x 2 rules.
+  // ... and per rule a trajectory for each offensive play, with its band over the runs.
   EXPECT_EQ(count(html, "<polyline class=\"series\" data-series=\"o1_b\""), 4);
+  EXPECT_EQ(count(html, "<polygon class=\"band\" data-series=\"o1_b\""), 4);
   EXPECT_EQ(count(html, "<polyline class=\"series\""), 2 * (2 + 2 * 3));
   // Tables 9 and 10 at half time and at the end, per rule and opponent.
   EXPECT_EQ(count(html, "<caption>Offensive weights at the end of the first half"), 4);
   EXPECT_PRED2(contains, html,
                "<td>o1_a</td><td class=\"num\">2.000</td><td class=\"num\">3</td><td "
                "class=\"num\">60.0%</td>");
-  EXPECT_PRED2(contains, html,
-               "<td>o1_b</td><td class=\"num\">0.500</td><td "
-               "class=\"num\">1.5</td>");  // a mean over runs keeps a decimal
   EXPECT_PRED2(contains, html, "<td class=\"num\">[0.400, 0.800]</td>");
-  EXPECT_PRED2(contains, html, "Under cmdragons the ranking of the plays differs between");
-  EXPECT_PRED2(contains, html, "Under exp3 the ranking of the plays is the same against every");
+  // The rules by rates, with the oracle row, and the contexts the oracle chose in.
+  EXPECT_PRED2(contains, html, "<td class=\"num\">0.412 [0.350, 0.470]</td>");
+  EXPECT_PRED2(contains, html, "<td class=\"head\">oracle</td>");
+  EXPECT_PRED2(contains, html, "<td>o1_a, o1_b</td><td class=\"num\">7</td><td>o1_a</td>");
+  // Every verdict with its test, statistic, p and n; no untested ranking sentence.
+  EXPECT_PRED2(contains, html,
+               "<td>the best play differs between the opponents</td><td>a "
+               "test</td><td>T = 1.500</td><td class=\"num\">0.012</td><td "
+               "class=\"num\">40 selections</td><td>yes</td>");
+  EXPECT_EQ(count(html, "<td>a test</td>"), 4);
+  EXPECT_FALSE(contains(html, "the ranking of the plays differs"));
   EXPECT_PRED2(contains, html, "<section id=\"matches\">");
   EXPECT_FALSE(contains(html, "nan"));
 }
@@ -305,6 +336,10 @@ TEST(MatchRecordTest, JournalLinesCarryTable11AndTheWeightsAfterEachRecord) {
   r.name = book.entries[1].play.name;
   r.result = stp::plays::PlayResult::kSucceeded;
   r.credited = true;
+  r.start_s = 2.0;
+  r.end_s = 6.5;
+  r.probability = 0.25;
+  r.applicable = {0, 1, 4};
   plays.history = {r};
   s.plays = {plays};
   TeamSkillSummary skills;
@@ -322,23 +357,33 @@ TEST(MatchRecordTest, JournalLinesCarryTable11AndTheWeightsAfterEachRecord) {
   EXPECT_DOUBLE_EQ(rec.at("weight").get<double>(), 4.0 * book.entries[1].weight);
   ASSERT_EQ(rec.at("weights").size(), book.entries.size());
   EXPECT_DOUBLE_EQ(rec.at("weights").at(0).get<double>(), book.entries[0].weight);
+  // What the contextual regret and its null replays read (regret.h): the plays that applied at
+  // the selection, its probability, its end and the results its weight was updated with.
+  EXPECT_EQ(rec.at("applicable"), Json::parse("[0, 1, 4]"));
+  EXPECT_DOUBLE_EQ(rec.at("p").get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(rec.at("end_t").get<double>(), 6.5);
+  EXPECT_EQ(rec.at("updates"), Json::parse(R"(["succeeded"])"));
   EXPECT_FALSE(j.at("wall").is_null());
 }
 
 // A record of the adaptive team: entry, play name, result and the weights after it.
 Json record(const stp::plays::Playbook& book, std::size_t entry, const std::string& result,
-            const std::vector<double>& weights) {
+            const std::vector<double>& weights, double end_s) {
   return {{"entry", entry},
           {"play", book.entries[entry].play.name},
           {"result", result},
+          {"end_t", end_s},
           {"weights", weights}};
 }
 
-TEST(RegretTrajectoryTest, TheMeanWeightOfEachOffensivePlayAfterEachOffensiveSelection) {
+TEST(RegretTrajectoryTest, TheWeightsOfEachOffensivePlayAgainstMatchTimeWithABandOverRuns) {
   RegretSetup setup;
   setup.team = kTeams + "cmdragons.json";
   setup.opponents = {kTeams + "wall.json"};
   setup.seeds = {1, 2};
+  Result<MatchConfig> match = with_half_duration(MatchConfig{}, 30.0);
+  ASSERT_TRUE(match.ok());
+  setup.match = match.value();
   const Result<TournamentSpec> spec = regret_spec(setup);
   ASSERT_TRUE(spec.ok()) << spec.error().what();
   const stp::plays::Playbook& book = *spec.value().teams[0].as_yellow.setup.config.playbook;
@@ -351,33 +396,37 @@ TEST(RegretTrajectoryTest, TheMeanWeightOfEachOffensivePlayAfterEachOffensiveSel
     std::vector<double> a = w, b = w, c = w;
     a[off[0]] = first;
     b = a;
-    b[defensive] = 9.0;  // a defensive play's update: not an offensive selection
+    b[defensive] = 9.0;  // a defensive play's update: not an offensive play's weight
     c = b;
     c[off[1]] = second;
-    Json records =
-        Json::array({record(book, off[0], "succeeded", a), record(book, defensive, "completed", b),
-                     record(book, off[1], "aborted", c)});
+    Json records = Json::array({record(book, off[0], "succeeded", a, 5.0),
+                                record(book, defensive, "completed", b, 9.0),
+                                record(book, off[1], "aborted", c, 25.0)});
     return Json{{"yellow", "adaptive_cmdragons"},
                 {"blue", "wall"},
                 {"seed", seed},
                 {"plays", {{"yellow", {{"records", records}, {"usage", Json::array()}}}}}};
   };
-  const std::vector<OpponentRegret> r =
-      regret_report(spec.value(), {run(1, 4.0, 0.5), run(2, 2.0, 0.25)});
-  ASSERT_EQ(r.size(), 1u);
-  ASSERT_EQ(r[0].rules.size(), 1u);
-  const std::vector<WeightTrajectory>& t = r[0].rules[0].weights;
+  const RegretReport r = regret_report(spec.value(), {run(1, 4.0, 0.5), run(2, 2.0, 0.25)});
+  ASSERT_EQ(r.opponents.size(), 1u);
+  ASSERT_EQ(r.opponents[0].rules.size(), 1u);
+  // 61 times from 0 to the match's 60 s, one a second.
+  const std::vector<double>& times = r.opponents[0].times_s;
+  ASSERT_EQ(times.size(), 61u);
+  EXPECT_DOUBLE_EQ(times[10], 10.0);
+  const std::vector<WeightTrajectory>& t = r.opponents[0].rules[0].weights;
   ASSERT_EQ(t.size(), 9u);  // one per offensive play, in playbook order
   EXPECT_EQ(t[0].play, book.entries[off[0]].play.name);
-  // k = 0 is the playbook weight, then the mean over the two runs after each offensive selection.
-  ASSERT_EQ(t[0].mean.size(), 3u);
-  EXPECT_DOUBLE_EQ(t[0].mean[0], book.entries[off[0]].weight);
-  EXPECT_DOUBLE_EQ(t[0].mean[1], 3.0);
-  EXPECT_DOUBLE_EQ(t[0].mean[2], 3.0);
-  EXPECT_DOUBLE_EQ(t[1].mean[1], 1.0);
-  EXPECT_DOUBLE_EQ(t[1].mean[2], 0.375);
+  // The playbook weight until the first record ends at 5 s, then the mean over the two runs.
+  EXPECT_DOUBLE_EQ(t[0].mean[4], book.entries[off[0]].weight);
+  EXPECT_DOUBLE_EQ(t[0].mean[5], 3.0);
+  EXPECT_DOUBLE_EQ(t[0].low[5], 2.2);   // 10th percentile of {2, 4}
+  EXPECT_DOUBLE_EQ(t[0].high[5], 3.8);  // 90th
+  EXPECT_DOUBLE_EQ(t[1].mean[24], 1.0);
+  EXPECT_DOUBLE_EQ(t[1].mean[25], 0.375);
+  EXPECT_DOUBLE_EQ(t[1].mean[60], 0.375);
   const Json j = to_json(r);
-  EXPECT_EQ(j.at(0).at("rules").at(0).at("weight_trajectories").size(), 9u);
+  EXPECT_EQ(j.at("opponents").at(0).at("rules").at(0).at("weight_trajectories").size(), 9u);
 }
 
 TEST(MatchHtmlTest, ScoreGoalTimesPlaysTablesAndTheReplayCommand) {

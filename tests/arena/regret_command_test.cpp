@@ -1,7 +1,9 @@
-// `arena regret` end to end (arena/tournament_cli.cpp, issue 6 section 4): on very short halves,
-// the command plays the adaptive team and one fixed-play baseline per offensive play against an
-// opponent, and writes regret.json with a curve, report.html with its plots, and a JUnit summary
-// with a case per opponent and rule besides the matches.
+// `arena regret` end to end (arena/tournament_cli.cpp, issues 6 and 13): on very short halves on
+// the detections path, the command plays the adaptive teams (cmdragons and none) and one
+// fixed-play baseline per offensive play against an opponent, and writes regret.json with the
+// contextual regret, the rates, the oracle and every verdict with its test, statistic, p and n,
+// report.html with its plots, and a JUnit summary with a case per opponent and rule besides the
+// matches.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -26,24 +28,57 @@ std::string read_text(const std::filesystem::path& p) {
 
 TEST(RegretCommandTest, WritesTheCurveThePageAndAJunitCasePerRule) {
   testing::TempDir dir;
-  const std::filesystem::path config = dir.write(
-      "m.json", R"({"perception": "detections", "referee": {"half_time_break_s": 0.5}})");
+  const std::filesystem::path config =
+      dir.write("m.json", R"({"perception": "detections", "referee": {"half_time_break_s": 0.5}})");
   const std::filesystem::path out = dir.path() / "r";
   const std::filesystem::path junit = dir.path() / "r.xml";
   const auto run = testing::run_arena(
       "regret --team " + testing::quoted(kTeams / "cmdragons.json") + " --opponent " +
-      testing::quoted(kTeams / "wall.json") + " --seeds 1 --half-s 3 --jobs 2 --config " +
-      testing::quoted(config) + " --out " + testing::quoted(out) + " --junit " +
-      testing::quoted(junit));
+      testing::quoted(kTeams / "wall.json") +
+      " --seeds 1 --half-s 3 --rules cmdragons,none --jobs 2 --config " + testing::quoted(config) +
+      " --out " + testing::quoted(out) + " --junit " + testing::quoted(junit));
   ASSERT_EQ(run.exit_code, 0) << run.output;
 
   const Json report = parse_json_file(out / "regret.json");
-  ASSERT_TRUE(report.is_array());
-  ASSERT_EQ(report.size(), 1u);  // one opponent
-  const Json& rules = report.at(0).at("rules");
-  ASSERT_EQ(rules.size(), 1u);  // the team's own rule
+  ASSERT_TRUE(report.is_object());
+  EXPECT_EQ(report.at("definition"), "docs/regret.md");
+  ASSERT_EQ(report.at("opponents").size(), 1u);  // one opponent
+  const Json& wall = report.at("opponents").at(0);
+  const Json& rules = wall.at("rules");
+  ASSERT_EQ(rules.size(), 2u);
   EXPECT_EQ(rules.at(0).at("rule"), "cmdragons");
-  EXPECT_FALSE(report.at(0).at("baselines").empty());
+  EXPECT_EQ(rules.at(1).at("rule"), "none");
+  EXPECT_FALSE(wall.at("baselines").empty());
+  // Every verdict has its test, statistic, p, n and sentence.
+  const auto is_verdict = [](const Json& v) {
+    for (const char* key : {"test", "statistic_name", "p", "n", "n_unit", "significant", "verdict"})
+      if (!v.contains(key)) return false;
+    return v.at("p").get<double>() > 0.0 && v.at("p").get<double>() <= 1.0;
+  };
+  EXPECT_TRUE(is_verdict(wall.at("median_play_test").at("verdict")));
+  EXPECT_TRUE(is_verdict(report.at("best_play_between_opponents").at("verdict")));
+  ASSERT_EQ(report.at("ranking_between_opponents").size(), 2u);
+  EXPECT_TRUE(is_verdict(report.at("ranking_between_opponents").at(0).at("verdict")));
+  // The rules by rates, cmdragons against none paired by seed and colour, and the oracle.
+  const Json& cmd = rules.at(0);
+  for (const char* key : {"reward_per_minute", "goal_difference_per_match", "selections_per_match"})
+    EXPECT_EQ(cmd.at(key).at("runs"), 2) << key;  // seed 1, both colours
+  // Per selection only over the runs that had an offensive selection (3 s halves may have none).
+  for (const char* key : {"reward_per_selection", "regret_per_selection"})
+    EXPECT_LE(cmd.at(key).at("runs").get<int>(), 2) << key;
+  ASSERT_EQ(cmd.at("versus_none").size(), 2u);
+  EXPECT_EQ(cmd.at("versus_none").at(0).at("metric"), "reward per minute");
+  EXPECT_EQ(cmd.at("versus_none").at(0).at("pairs"), 2);
+  EXPECT_TRUE(is_verdict(cmd.at("versus_none").at(0).at("verdict")));
+  EXPECT_TRUE(rules.at(1).at("versus_none").empty());
+  EXPECT_GE(wall.at("oracle").at("reward_per_selection").get<double>(), 0.0);
+  // The weights against match time, with the band over the runs.
+  EXPECT_EQ(wall.at("weight_times_s").size(), 61u);
+  const Json& trajectory = cmd.at("weight_trajectories").at(0);
+  EXPECT_EQ(trajectory.at("mean").size(), 61u);
+  EXPECT_EQ(trajectory.at("p10").size(), 61u);
+  EXPECT_EQ(run.output.find("adaptation ranks the plays"), std::string::npos);
+  EXPECT_NE(run.output.find("verdict: "), std::string::npos) << run.output;
 
   const std::string page = read_text(out / "report.html");
   EXPECT_NE(page.find("<svg"), std::string::npos);

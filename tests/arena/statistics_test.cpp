@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/math/distributions/binomial.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -395,6 +397,109 @@ TEST(ComparePairedTest, DeterministicPerStream) {
   const PairedComparison y = compare_paired(a, b, fast_config(), r2);
   EXPECT_EQ(*x.difference_ci, *y.difference_ci);
   EXPECT_EQ(x.verdict_text, y.verdict_text);
+}
+
+// R: p.adjust(c(0.01, 0.04, 0.03, 0.2), "holm") is 0.04 0.09 0.09 0.20 (the step-down maximum
+// lifts 0.08 to 0.09).
+TEST(HolmTest, MatchesRsPAdjust) {
+  const std::vector<double> p = {0.01, 0.04, 0.03, 0.2};
+  const std::vector<double> h = holm_adjust(p);
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_DOUBLE_EQ(h[0], 0.04);
+  EXPECT_DOUBLE_EQ(h[1], 0.09);
+  EXPECT_DOUBLE_EQ(h[2], 0.09);
+  EXPECT_DOUBLE_EQ(h[3], 0.2);
+  EXPECT_EQ(holm_adjust(std::vector<double>{0.5, 0.9}), (std::vector<double>{1.0, 1.0}));
+  EXPECT_TRUE(holm_adjust(std::vector<double>{}).empty());
+}
+
+// The largest number of false positives a level-0.05 procedure may show in `repetitions`: the
+// 99.9 % quantile of Binomial(repetitions, 0.05).
+int binomial_bound(int repetitions) {
+  return static_cast<int>(boost::math::quantile(boost::math::binomial(repetitions, 0.05), 0.999));
+}
+
+// Welch: for two samples of 5 with equal variances 2.5 the degrees of freedom are exactly 8 and
+// t = -2; R's t.test gives p = 0.08052 (two-sided), pt(-2, 8) = 0.04026.
+TEST(WelchTest, KnownValue) {
+  const std::vector<double> a = {1, 2, 3, 4, 5};
+  const std::vector<double> b = {3, 4, 5, 6, 7};
+  const std::optional<WelchResult> r = welch_t_test(a, b);
+  ASSERT_TRUE(r);
+  EXPECT_DOUBLE_EQ(r->t, -2.0);
+  EXPECT_NEAR(r->df, 8.0, 1e-12);
+  EXPECT_NEAR(r->p_two_sided, 0.0805162, 1e-6);
+  EXPECT_NEAR(r->p_greater, 1.0 - 0.0402581, 1e-6);
+  EXPECT_FALSE(welch_t_test(std::vector<double>{1.0}, b));
+  const std::vector<double> c = {2, 2, 2};
+  EXPECT_DOUBLE_EQ(welch_t_test(c, c)->p_two_sided, 1.0);
+  EXPECT_DOUBLE_EQ(welch_t_test(std::vector<double>{3, 3}, c)->p_greater, 0.0);
+}
+
+// Welch's test on normal samples of unequal sizes and variances: with no difference it rejects at
+// most at the level; with a difference of one standard deviation on 40 and 12 values nearly always.
+TEST(WelchTest, FalsePositiveRateAndPower) {
+  constexpr int kRepetitions = 2000;
+  RandomStream rng(11, "welch");
+  int false_positives = 0, detected = 0;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
+    std::vector<double> a, b, c;
+    for (int i = 0; i < 12; ++i) a.push_back(rng.normal(0.0, 1.0));
+    for (int i = 0; i < 30; ++i) b.push_back(rng.normal(0.0, 3.0));
+    for (int i = 0; i < 40; ++i) c.push_back(rng.normal(1.0, 1.0));
+    false_positives += welch_t_test(a, b)->p_two_sided < 0.05;
+    detected += welch_t_test(c, a)->p_greater < 0.05;
+  }
+  EXPECT_LE(false_positives, binomial_bound(kRepetitions));
+  EXPECT_GE(false_positives, kRepetitions / 50) << "far below the level: the p is wrong";
+  EXPECT_GT(detected, kRepetitions * 8 / 10);
+}
+
+// Wilcoxon's signed-rank test with Holm over three opponents (the A/B and regret verdicts): under
+// the null the family rejects anything at most at the level; with a shift in one opponent it
+// finds it.
+TEST(WilcoxonHolmTest, FamilyWiseFalsePositiveRateAndPower) {
+  constexpr int kRepetitions = 1000;
+  RandomStream rng(12, "wilcoxon-holm");
+  int false_positives = 0, detected = 0;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
+    std::vector<double> null_p, shifted_p;
+    for (int o = 0; o < 3; ++o) {
+      std::vector<double> d, e;
+      for (int i = 0; i < 16; ++i) {
+        // Goal differences: integers, with ties and zeros, as the matches give them.
+        d.push_back(std::round(rng.normal(0.0, 2.0)));
+        e.push_back(std::round(rng.normal(o == 0 ? 2.0 : 0.0, 2.0)));
+      }
+      null_p.push_back(wilcoxon_signed_rank(d).p_value);
+      shifted_p.push_back(wilcoxon_signed_rank(e).p_value);
+    }
+    const std::vector<double> h = holm_adjust(null_p);
+    false_positives += *std::min_element(h.begin(), h.end()) < 0.05;
+    detected += holm_adjust(shifted_p)[0] < 0.05;
+  }
+  EXPECT_LE(false_positives, binomial_bound(kRepetitions));
+  EXPECT_GT(detected, kRepetitions * 8 / 10);
+}
+
+TEST(KendallDistanceTest, SameReversedAndTies) {
+  const std::vector<double> x = {3, 2, 1};
+  EXPECT_DOUBLE_EQ(*kendall_distance(x, x), 0.0);
+  EXPECT_DOUBLE_EQ(*kendall_distance(x, std::vector<double>{1, 2, 3}), 1.0);
+  // One swapped pair of three.
+  EXPECT_DOUBLE_EQ(*kendall_distance(x, std::vector<double>{2, 3, 1}), 1.0 / 3);
+  // A tie in one ordering only counts a half: (0, 1) tied, (0, 2) and (1, 2) agree.
+  EXPECT_DOUBLE_EQ(*kendall_distance(x, std::vector<double>{2, 2, 1}), 0.5 / 3);
+  EXPECT_FALSE(kendall_distance(std::vector<double>{1}, std::vector<double>{1}));
+}
+
+TEST(SampleQuantileTest, Type7) {
+  const std::vector<double> v = {4, 1, 3, 2};
+  EXPECT_DOUBLE_EQ(*sample_quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(*sample_quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(*sample_quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(*sample_quantile(v, 0.1), 1.3);
+  EXPECT_FALSE(sample_quantile(std::vector<double>{}, 0.5));
 }
 
 }  // namespace

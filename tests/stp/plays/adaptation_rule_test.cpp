@@ -94,7 +94,7 @@ TEST(AdaptationRuleTest, ParamsTextRoundTrips) {
   const std::string text = rule_params_text(c);
   EXPECT_EQ(text,
             "success_factor=4,completion_factor=1.3333333333333333,min_weight=0.01,"
-            "max_weight=1e+06");
+            "max_weight=16");
   AdaptationConfig back;
   back.cmdragons = CmdragonsConfig{2, 2, 2, 2};
   EXPECT_FALSE(parse_rule_params(text, back).error.has_value());

@@ -37,12 +37,15 @@ TEST(CmdragonsRuleTest, OneResultMultipliesByItsFactor) {
 }
 
 // 60 results in a fixed pattern that keeps 4^(S-F) (4/3)^(C-A) between 1/16 * (3/4)^4 and
-// 4^3 * (4/3)^5, well inside the default floor (0.01) and ceiling (1e6) for w0 = 1.5. After
-// every result the weight equals the closed form bit for bit.
+// 4^3 * (4/3)^5, inside the default floor (0.01) and a ceiling of 1e6 (above the default 16, so
+// that the closed form is exercised over a wide range) for w0 = 1.5. After every result the
+// weight equals the closed form bit for bit.
 TEST(CmdragonsRuleTest, WeightIsTheClosedFormExactly) {
   const std::string pattern = "SCCAFSCACCSAFFCASSCAAFACCFSSAFCACFSCAAFSCCSAFFSACCAASFFCSACS";
   ASSERT_EQ(pattern.size(), 60u);
-  CmdragonsRule rule(CmdragonsConfig{}, {1.5, 1.0});
+  CmdragonsConfig wide;
+  wide.max_weight = 1e6;
+  CmdragonsRule rule(wide, {1.5, 1.0});
   int s = 0, c = 0, a = 0, f = 0;
   for (std::size_t i = 0; i < pattern.size(); ++i) {
     const char r = pattern[i];
@@ -110,7 +113,40 @@ TEST(CmdragonsRuleTest, CeilingHoldsAndForgetsTheHistoryAboveIt) {
 
 TEST(CmdragonsRuleTest, StartingWeightsAreClampedIntoTheBounds) {
   const CmdragonsRule rule(CmdragonsConfig{}, {1e9, 0.0, 0.5});
-  EXPECT_EQ(rule.weights(), (std::vector<double>{1e6, 0.01, 0.5}));
+  EXPECT_EQ(rule.weights(), (std::vector<double>{16.0, 0.01, 0.5}));
+}
+
+// The documented default bounds (cmdragons_rule.h): two net successes above 1 reach the ceiling
+// of 16 and no number of successes or completions passes it; a play that keeps completing
+// (x4/3, the way a defensive play climbed to 875 before the ceiling) stops there too.
+TEST(CmdragonsRuleTest, DefaultCeilingIsSixteen) {
+  CmdragonsRule rule(CmdragonsConfig{}, {1.0, 1.0});
+  rule.update(0, PlayResult::kSucceeded, 1.0);
+  rule.update(0, PlayResult::kSucceeded, 1.0);
+  EXPECT_DOUBLE_EQ(rule.weights()[0], 16.0);
+  rule.update(0, PlayResult::kSucceeded, 1.0);
+  EXPECT_DOUBLE_EQ(rule.weights()[0], 16.0);
+  for (int i = 0; i < 40; ++i) rule.update(1, PlayResult::kCompleted, 1.0);
+  EXPECT_DOUBLE_EQ(rule.weights()[1], 16.0);
+  rule.update(1, PlayResult::kFailed, 1.0);
+  rule.update(1, PlayResult::kFailed, 1.0);
+  EXPECT_DOUBLE_EQ(rule.weights()[1], 1.0) << "two failures bring a play at the ceiling back to 1";
+}
+
+// When every outcome is a failure every play falls to the floor and stays there, and the plays
+// at the floor are chosen uniformly: the team keeps trying all of them; the first success lifts
+// one play to 4 times the others' chance.
+TEST(CmdragonsRuleTest, AllFailuresLeaveEveryPlayAtTheFloorChosenUniformly) {
+  CmdragonsRule rule(CmdragonsConfig{}, {1.0, 2.0, 0.5});
+  for (int round = 0; round < 20; ++round)
+    for (std::size_t play = 0; play < 3; ++play) rule.update(play, PlayResult::kFailed, 1.0);
+  EXPECT_EQ(rule.weights(), (std::vector<double>{0.01, 0.01, 0.01}));
+  const std::vector<double> p = rule.probabilities({true, true, true});
+  for (double x : p) EXPECT_DOUBLE_EQ(x, 1.0 / 3.0);
+  rule.update(1, PlayResult::kSucceeded, 1.0);
+  const std::vector<double> q = rule.probabilities({true, true, true});
+  EXPECT_DOUBLE_EQ(q[1], 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(q[0], 1.0 / 6.0);
 }
 
 TEST(CmdragonsRuleTest, SelectsByWeightAndIgnoresTheProbability) {
