@@ -436,6 +436,12 @@ void decide(VersusNone& v, const std::string& rule, const std::string& opponent,
   t.p = v.p_holm;
   t.n = p.pairs;
   t.n_unit = "pairs (seed x colour)";
+  if (p.pairs < 2) {
+    t.tested = false;
+    t.verdict =
+        "not tested: " + rule + " and none have fewer than 2 matches in common against " + opponent;
+    return;
+  }
   const double d = p.mean_difference.value_or(0.0);
   t.significant = v.p_holm < t.alpha && p.wilcoxon.w_plus != p.wilcoxon.w_minus;
   char effect[96];

@@ -28,6 +28,11 @@ std::string rate(const RunRate& r, int digits) {
 
 // One verdict as a table row: the question's answer with its test and numbers.
 std::vector<HtmlCell> verdict_row(const std::string& what, const TestVerdict& v) {
+  if (!v.tested) {
+    return {text_cell(what),        text_cell(v.verdict),  text_cell(v.test),
+            text_cell("\u2013"),    number_cell("\u2013"), number_cell("\u2013"),
+            text_cell("not tested")};
+  }
   return {text_cell(what),
           text_cell(v.verdict),
           text_cell(v.test),

@@ -73,8 +73,9 @@ std::string p_text(double p) {
 Json to_json(const TestVerdict& v) {
   return {{"test", v.test},
           {"statistic_name", v.statistic_name},
-          {"statistic", std::isfinite(v.statistic) ? Json(v.statistic) : Json(nullptr)},
-          {"p", v.p},
+          {"statistic", v.tested && std::isfinite(v.statistic) ? Json(v.statistic) : Json(nullptr)},
+          {"p", v.tested ? Json(v.p) : Json(nullptr)},
+          {"tested", v.tested},
           {"n", v.n},
           {"n_unit", v.n_unit},
           {"alpha", v.alpha},
@@ -83,6 +84,7 @@ Json to_json(const TestVerdict& v) {
 }
 
 std::string verdict_line(const TestVerdict& v) {
+  if (!v.tested) return v.verdict;
   return v.verdict + " (" + v.test + "; " + v.statistic_name + " = " +
          (std::isfinite(v.statistic) ? fixed(v.statistic, 3) : std::string("inf")) +
          ", p = " + p_text(v.p) + ", n = " + std::to_string(v.n) + " " + v.n_unit + ")";
@@ -134,6 +136,7 @@ MedianTest median_play_test(const std::vector<PlaySample>& plays, int permutatio
   for (const PlaySample* p : tested) out.verdict.n += static_cast<int>(p->rewards.size());
   if (tested.size() < 2 || permutations < 1) {
     out.verdict.test = "none: fewer than 2 plays with 2 or more selections";
+    out.verdict.tested = false;
     out.verdict.verdict = "not tested: too few plays were selected at least twice";
     return out;
   }
@@ -205,6 +208,7 @@ BestPlayTest best_play_permutation_test(const std::vector<OpponentSamples>& oppo
            std::to_string(permutations) + " permutations, seed " + std::to_string(seed) +
            "); T = sum over opponents of (best play's mean - the pooled best play's mean)";
   if (opponents.size() < 2 || permutations < 1) {
+    v.tested = false;
     v.verdict = "not tested: needs two opponents";
     return out;
   }
@@ -217,6 +221,7 @@ BestPlayTest best_play_permutation_test(const std::vector<OpponentSamples>& oppo
     if (everywhere) columns.push_back(j);
   }
   if (columns.size() < 2) {
+    v.tested = false;
     v.verdict = "not tested: fewer than 2 plays were selected against every opponent";
     return out;
   }
@@ -313,11 +318,13 @@ RankingTest ranking_null_test(
   bool every = runs.size() >= 2 && offensive.size() >= 2 && !adaptation.validate();
   for (const std::vector<ReplayRun>& o : runs) every = every && !o.empty();
   if (!every) {
+    v.tested = false;
     v.verdict = "not tested: needs two opponents with runs and two offensive plays";
     return out;
   }
   if (adaptation.rule == stp::plays::RuleKind::kFixed) {
     v.test = "none: the rule never changes the weights";
+    v.tested = false;
     v.verdict =
         "not tested: under none the final weights are the playbook's against every "
         "opponent";

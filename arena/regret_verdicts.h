@@ -46,6 +46,7 @@ struct TestVerdict {
   int n = 0;
   std::string n_unit;  // what n counts: "selections", "pairs (seed x colour)", ...
   double alpha = 0.05;
+  bool tested = true;  // false: too little data; the sentence says why, and there is no p
   bool significant = false;
   std::string verdict;  // the sentence, with the numbers
 };
