@@ -50,13 +50,18 @@ TEST(RegretCommandTest, WritesTheCurveThePageAndAJunitCasePerRule) {
   EXPECT_EQ(rules.at(1).at("rule"), "none");
   EXPECT_FALSE(wall.at("baselines").empty());
   // Every verdict has its test, statistic, p, n and sentence.
+  // (A test without the data for it says so and has no p: one opponent, or the none rule.)
   const auto is_verdict = [](const Json& v) {
-    for (const char* key : {"test", "statistic_name", "p", "n", "n_unit", "significant", "verdict"})
+    for (const char* key :
+         {"test", "statistic_name", "p", "n", "n_unit", "tested", "significant", "verdict"})
       if (!v.contains(key)) return false;
+    if (!v.at("tested").get<bool>())
+      return v.at("p").is_null() && v.at("verdict").get<std::string>().rfind("not tested", 0) == 0;
     return v.at("p").get<double>() > 0.0 && v.at("p").get<double>() <= 1.0;
   };
   EXPECT_TRUE(is_verdict(wall.at("median_play_test").at("verdict")));
   EXPECT_TRUE(is_verdict(report.at("best_play_between_opponents").at("verdict")));
+  EXPECT_FALSE(report.at("best_play_between_opponents").at("verdict").at("tested"));
   ASSERT_EQ(report.at("ranking_between_opponents").size(), 2u);
   EXPECT_TRUE(is_verdict(report.at("ranking_between_opponents").at(0).at("verdict")));
   // The rules by rates, cmdragons against none paired by seed and colour, and the oracle.
