@@ -655,21 +655,31 @@ RegretReport regret_report(const TournamentSpec& spec, const std::vector<Json>& 
   for (const SpecTeam& t : spec.teams) {
     if (t.name.rfind("adaptive_", 0) != 0) continue;
     std::vector<std::vector<ReplayRun>> replay_runs;
+    std::vector<std::vector<std::vector<stp::plays::PlayResult>>> own(offensive.size());
     for (const std::string& opp : opponent_order) {
       std::vector<ReplayRun> rs;
       for (const Run& run : runs[opp][t.name]) {
         ReplayRun rr;
-        for (const Record& rec : run.records) rr.push_back(rec.replay);
+        for (const Record& rec : run.records) {
+          rr.push_back(rec.replay);
+          const std::optional<std::size_t> slot = slot_of(offensive_index, rec.entry);
+          if (slot && offensive[*slot] == rec.play) own[*slot].push_back(rec.replay.updates);
+        }
         rs.push_back(std::move(rr));
       }
       replay_runs.push_back(std::move(rs));
     }
     std::vector<double> initial;
     for (const stp::plays::PlaybookEntry& e : playbook_of(t).entries) initial.push_back(e.weight);
-    report.rankings.push_back(
-        {t.name.substr(9), ranking_null_test(t.as_yellow.setup.config.plays.adaptation, initial,
-                                             offensive_index, replay_runs, pool, kNullReplays,
-                                             seed_of(spec.digest, t.name), report.alpha)});
+    const stp::plays::AdaptationConfig& rule = t.as_yellow.setup.config.plays.adaptation;
+    RuleRanking ranking{t.name.substr(9), {}, {}};
+    ranking.test = ranking_null_test(rule, initial, offensive_index, replay_runs, pool,
+                                     kNullReplays, seed_of(spec.digest, t.name), report.alpha);
+    ranking.own_results =
+        ranking_null_test(rule, initial, offensive_index, replay_runs, own, kNullReplays,
+                          seed_of(spec.digest, "own/" + t.name), report.alpha,
+                          "this rule's own runs against all opponents pooled");
+    report.rankings.push_back(std::move(ranking));
   }
   return report;
 }
@@ -794,7 +804,11 @@ Json to_json(const RegretReport& report) {
                         {"null_mean", k.test.null_mean},
                         {"replays", k.test.replays},
                         {"seed", k.test.seed},
-                        {"verdict", to_json(k.test.verdict)}});
+                        {"verdict", to_json(k.test.verdict)},
+                        {"own_results_check",
+                         {{"null_mean", k.own_results.null_mean},
+                          {"seed", k.own_results.seed},
+                          {"verdict", to_json(k.own_results.verdict)}}}});
   }
   const BestPlayTest& b = report.best_play;
   return {{"definition", "docs/regret.md"},
@@ -854,8 +868,11 @@ std::string format_regret(const RegretReport& report) {
   }
   out += "\nbetween the opponents\n";
   out += "  verdict: " + verdict_line(report.best_play.verdict) + "\n";
-  for (const RuleRanking& k : report.rankings)
+  for (const RuleRanking& k : report.rankings) {
     out += "  verdict (" + k.rule + ", Tables 9 and 10): " + verdict_line(k.test.verdict) + "\n";
+    if (k.own_results.verdict.tested)
+      out += "    check with the rule's own results: " + verdict_line(k.own_results.verdict) + "\n";
+  }
   return out;
 }
 

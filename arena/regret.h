@@ -161,7 +161,10 @@ struct OpponentRegret {
 
 struct RuleRanking {
   std::string rule;
-  RankingTest test;
+  RankingTest test;  // the null's results from the baselines (docs/regret.md)
+  // The check: the null's results from this rule's own runs, pooled over the opponents, so that a
+  // difference between the adaptive and the baseline teams' results cannot cause a rejection.
+  RankingTest own_results;
 };
 
 struct RegretReport {

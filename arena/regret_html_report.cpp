@@ -196,6 +196,12 @@ std::string between_section(const RegretReport& report) {
                                      ", do the final weights rank the plays differently beyond "
                                      "what the selection counts explain (Tables 9 and 10)?",
                                  k.test.verdict));
+  for (const RuleRanking& k : report.rankings)
+    if (k.own_results.verdict.tested)
+      t.rows.push_back(verdict_row("The same under " + k.rule +
+                                       ", the null's results drawn from the rule's own runs "
+                                       "(a check)",
+                                   k.own_results.verdict));
   std::string out = html_table(t);
   if (!report.best_play.plays.empty())
     out += html_paragraph("Plays in the permutation test (selected against every opponent): " +

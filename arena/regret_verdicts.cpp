@@ -302,7 +302,7 @@ RankingTest ranking_null_test(
     const stp::plays::AdaptationConfig& adaptation, const std::vector<double>& initial,
     const std::vector<std::size_t>& offensive, const std::vector<std::vector<ReplayRun>>& runs,
     const std::vector<std::vector<std::vector<stp::plays::PlayResult>>>& pool, int replays,
-    std::uint64_t seed, double alpha) {
+    std::uint64_t seed, double alpha, const std::string& pool_source) {
   RankingTest out;
   out.replays = replays;
   out.seed = seed;
@@ -311,9 +311,8 @@ RankingTest ranking_null_test(
   v.statistic_name = "mean Kendall distance";
   v.n_unit = "runs";
   v.test = "null of " + std::to_string(replays) +
-           " baseline-matched replays (each run's own selections, results drawn from the "
-           "baselines of all opponents pooled; seed " +
-           std::to_string(seed) + ")";
+           " baseline-matched replays (each run's own selections, results drawn from " +
+           pool_source + "; seed " + std::to_string(seed) + ")";
   for (const std::vector<ReplayRun>& o : runs) v.n += static_cast<int>(o.size());
   bool every = runs.size() >= 2 && offensive.size() >= 2 && !adaptation.validate();
   for (const std::vector<ReplayRun>& o : runs) every = every && !o.empty();
@@ -375,7 +374,9 @@ RankingTest ranking_null_test(
   v.significant = v.p < alpha;
   v.verdict = v.significant
                   ? "the final weights rank the plays differently between the opponents beyond "
-                    "what the selection counts explain"
+                    "what the selection counts explain (a difference in the opponents' overall "
+                    "level of reward counts too; which play is best is the best-play test's "
+                    "question)"
                   : "the final weights' rankings differ between the opponents no more than the "
                     "selection counts alone would make them (null mean " +
                         fixed(out.null_mean, 3) + ")";

@@ -119,12 +119,14 @@ struct RankingTest {
 };
 // `offensive`: the entries of the offensive plays; `pool[j]`: the update lists of offensive play
 // j's records in the baseline runs, all opponents together (a play without any keeps its own
-// results in the replay). `runs[o]`: opponent o's adaptive runs.
+// results in the replay); `pool_source` says where they come from, for the verdict. `runs[o]`:
+// opponent o's adaptive runs.
 RankingTest ranking_null_test(
     const stp::plays::AdaptationConfig& adaptation, const std::vector<double>& initial,
     const std::vector<std::size_t>& offensive, const std::vector<std::vector<ReplayRun>>& runs,
     const std::vector<std::vector<std::vector<stp::plays::PlayResult>>>& pool, int replays,
-    std::uint64_t seed, double alpha = 0.05);
+    std::uint64_t seed, double alpha = 0.05,
+    const std::string& pool_source = "the baselines of all opponents pooled");
 
 // The final weights of a run replayed through the rule (nothing replayed: the initial weights).
 std::vector<double> replay_final_weights(const stp::plays::AdaptationConfig& adaptation,

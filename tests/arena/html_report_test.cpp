@@ -258,7 +258,7 @@ TEST(RegretHtmlTest, CurvesRatesTrajectoriesWithBandsAndEveryVerdictWithItsTest)
   RegretReport report;
   report.opponents = {wall, press};
   report.best_play.verdict = verdict("the best play differs between the opponents", 0.0123, true);
-  report.rankings = {{"cmdragons", {}}};
+  report.rankings = {{"cmdragons", {}, {}}};
   report.rankings[0].test.verdict = verdict("rankings differ no more than counts", 0.6, false);
   const std::string html = regret_html(small_tournament(), report);
   // Per opponent: one regret curve per rule, each with its band ...
