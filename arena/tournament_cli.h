@@ -12,8 +12,9 @@
 // Every batch command takes --junit FILE: a JUnit XML summary (junit.h) for CI systems, a case
 // per match (tournament, merge), per re-played match (verify, failed on a digest mismatch), per
 // verdict (ab), or per opponent and rule besides the matches (regret). `ab` (ab.h) writes
-// DIR/ab.json besides the tournament files and prints the comparison; with --gate it exits 3 when B
-// is significantly worse than A.
+// DIR/ab.json besides the tournament files and prints the comparison; with --gate it exits 3 when,
+// after Holm's correction over the opponents, B is significantly worse than A against one of them.
+// `regret` (regret.h) writes DIR/regret.json and prints the rates and every verdict with its test.
 //
 // `tournament` plays a spec (the built-in default without one) into DIR (default
 // runs/tournaments/<spec name>), printing progress, then the standings and one replay command.
