@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "stp/skills/skill_geometry.h"
 
@@ -68,9 +69,12 @@ Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_
     d = (q - p).norm();
     n = (q - p) / d;
   } else {
-    // Inside (or on the boundary): the nearest face is the way out; deeper is forbidden.
-    const double to_face[4] = {p.x - box.min_m.x, box.max_m.x - p.x, p.y - box.min_m.y,
-                               box.max_m.y - p.y};
+    // Inside (or on the boundary): the nearest face is the way out; deeper is forbidden. The box
+    // is a defense area at one end of the field: its face beyond the goal line (the one farther
+    // from the centre line) is no way out, only the way into the goal's back.
+    double to_face[4] = {p.x - box.min_m.x, box.max_m.x - p.x, p.y - box.min_m.y,
+                         box.max_m.y - p.y};
+    to_face[box.min_m.x + box.max_m.x < 0.0 ? 0 : 1] = std::numeric_limits<double>::infinity();
     const int k = static_cast<int>(std::min_element(to_face, to_face + 4) - to_face);
     const Vec2 inward[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
     n = inward[k];
@@ -231,9 +235,15 @@ void Navigator::guard_our_defense_area(const skills::RobotCommand& command,
   const Box box = defense_area(belief.field, -1, reach, config_.defense_guard_margin_m);
   const double heading = self.theta_rad + 0.5 * packet.omega_radps * belief.dt_s;
   const Vec2 world = Vec2{packet.vx_mps, packet.vy_mps}.rotated(heading);
-  const Vec2 guarded = guard_box(
+  Vec2 guarded = guard_box(
       self.pos_m, world, box, config_.defense_guard_accel_share * config_.limits.max_accel_mps2,
       belief.dt_s, config_.defense_guard_escape_gain_per_s, config_.defense_guard_escape_max_mps);
+  // In our goal (it followed the ball in, or was pushed) the only way out is the mouth: out
+  // through the box's nearest side face it would drive into the goal's side wall. Seen in a
+  // match: a field robot escaping through the face behind the goal line sat in the goal for
+  // the last 425 s, touching every ball that came in (four penalties).
+  if (self.pos_m.x < -belief.field.half_length())
+    guarded = {std::max(world.x, config_.defense_guard_escape_max_mps), world.y};
   if ((guarded - world).squared_norm() <= 0.0) return;
   const Vec2 robot = guarded.rotated(-heading);
   packet.vx_mps = robot.x;

@@ -84,8 +84,9 @@ bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotComma
                            const NavigatorConfig& config);
 // The world velocity `v_mps` of a robot at `p` with its component toward `box` limited so that,
 // braking at `accel_mps2`, it stops at the box's boundary (the command holds for `dt_s`); inside
-// the box, a component out through its nearest face of at least escape_gain_per_s times the
-// depth (at most escape_max_mps). Tangential motion is kept.
+// the box, a component out through its nearest face (never the one beyond the goal line: the box
+// is a defense area) of at least escape_gain_per_s times the depth (at most escape_max_mps).
+// Tangential motion is kept.
 Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
                double escape_gain_per_s, double escape_max_mps);
 // The obstacle set for robot `robot_id` executing `command` (exposed for tests and the overlay).

@@ -313,6 +313,30 @@ TEST(DefenseGuardTest, BrakesTheApproachKeepsTangentialMotionAndPushesOut) {
   EXPECT_NEAR(out.y, 0.2, 1e-12);
   // Deep inside, nearest the side face: out through it, at most 0.5 m/s.
   EXPECT_NEAR(guard_box({-1.3, 0.45}, {}, box, a, dt, 10.0, 0.5).y, 0.5, 1e-9);
+  // Nearest the face behind the goal line: out through the front instead, never into the goal.
+  const Vec2 back = guard_box({-1.55, 0.0}, {}, box, a, dt, 10.0, 0.5);
+  EXPECT_NEAR(back.x, 0.5, 1e-9);
+  EXPECT_NEAR(back.y, 0.0, 1e-12);
+}
+
+// A field robot in our own goal leaves through the mouth, whatever its command: the way out of
+// the defense area through a side face would run it into the goal's side wall, and the face
+// behind the goal line into the goal's back. The goalie is not held.
+TEST(DefenseGuardTest, AFieldRobotInOurGoalDrivesOutThroughTheMouth) {
+  world::Belief b;
+  b.ball.valid = false;
+  world::OwnRobot self = own_robot(1, {-1.49, -0.2}, 0.0);
+  b.own.push_back(self);
+  NavigatorConfig config;
+  RobotCommand c = command(CommandMode::kVelocity);
+  c.vx_mps = -0.3;  // deeper in: what a skill chasing the ball into the goal asks
+  c.vy_mps = -0.2;
+  c.avoid_our_defense_area = true;
+  Navigator nav(1, config, stream());
+  const NavigationResult r = nav.drive(c, b);
+  EXPECT_NEAR(r.packet.vx_mps, config.defense_guard_escape_max_mps, 1e-9);  // heading 0
+  c.avoid_our_defense_area = false;                                         // the goalie
+  EXPECT_NEAR(nav.drive(c, b).packet.vx_mps, -0.3, 1e-9);
 }
 
 }  // namespace
