@@ -11,6 +11,7 @@
 #include "stp/tactics/defend_lane.h"
 #include "stp/tactics/defend_line.h"
 #include "stp/tactics/defend_point.h"
+#include "stp/tactics/defend_zone.h"
 #include "stp/tactics/dribble_to_position.h"
 #include "stp/tactics/dribble_to_region.h"
 #include "stp/tactics/dribble_to_shoot.h"
@@ -112,6 +113,7 @@ std::unique_ptr<Tactic> make_checked(const TacticSpec& spec) {
   if (n == "stop") return std::make_unique<Stop>();
   if (n == "velocity" && d0 && d1 && d2) return std::make_unique<Velocity>(*d0, *d1, *d2);
   if (n == "position" && c0 && d1) return std::make_unique<Position>(*c0, *d1);
+  if (n == "defend_zone" && region) return std::make_unique<DefendZone>(*region);
   return nullptr;
 }
 

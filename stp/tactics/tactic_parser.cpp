@@ -69,6 +69,8 @@ const std::vector<Signature>& signatures() {
       {"stop", {}, 0},
       {"velocity", {Kind::kSpeed, Kind::kSpeed, Kind::kAngularSpeed}, 3},
       {"position", {Kind::kCoordinate, Kind::kAngle}, 1},
+      // Arena additions beyond Table 2 (docs/play-language.md).
+      {"defend_zone", {Kind::kRegion}, 1},
   };
   return table;
 }

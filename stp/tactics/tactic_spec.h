@@ -50,7 +50,7 @@ struct TacticParse {
 TacticParse parse_tactic_line(std::string_view line);
 // The line in canonical form (millimetres and degrees), which parses back to the same spec.
 std::string to_string(const TacticSpec& spec);
-// The tactic names of Table 2, in the table's order.
+// The tactic names of Table 2, in the table's order, then the arena's additions.
 std::vector<std::string_view> tactic_names();
 std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec);
 // The spec with its non-dynamic side-dependent coordinates bound to the sides `belief` gives

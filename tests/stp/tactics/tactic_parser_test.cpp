@@ -137,9 +137,11 @@ TEST(TacticParserTest, WrongTypesNameWhatWasExpected) {
 
 TEST(TacticParserTest, TableTwoNamesInOrder) {
   const auto names = tactic_names();
-  ASSERT_EQ(names.size(), 28u);
+  // Table 2's 28, then the arena's additions (defend_zone, docs/play-language.md).
+  ASSERT_EQ(names.size(), 29u);
   EXPECT_EQ(names.front(), "shoot");
-  EXPECT_EQ(names.back(), "position");
+  EXPECT_EQ(names[27], "position");
+  EXPECT_EQ(names.back(), "defend_zone");
 }
 
 TEST(TacticParserTest, SideLettersOfSection523) {
