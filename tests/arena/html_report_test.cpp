@@ -343,7 +343,7 @@ TEST(RegretTrajectoryTest, TheMeanWeightOfEachOffensivePlayAfterEachOffensiveSel
   ASSERT_TRUE(spec.ok()) << spec.error().what();
   const stp::plays::Playbook& book = *spec.value().teams[0].as_yellow.setup.config.playbook;
   const std::vector<std::size_t> off = offensive_entries(book);
-  ASSERT_EQ(off.size(), 9u);
+  ASSERT_EQ(off.size(), 7u);  // the CMDragons playbook's seven offensive plays
   std::size_t defensive = 0;
   while (std::find(off.begin(), off.end(), defensive) != off.end()) ++defensive;
   std::vector<double> w(book.entries.size(), 1.0);
@@ -367,7 +367,7 @@ TEST(RegretTrajectoryTest, TheMeanWeightOfEachOffensivePlayAfterEachOffensiveSel
   ASSERT_EQ(r.size(), 1u);
   ASSERT_EQ(r[0].rules.size(), 1u);
   const std::vector<WeightTrajectory>& t = r[0].rules[0].weights;
-  ASSERT_EQ(t.size(), 9u);  // one per offensive play, in playbook order
+  ASSERT_EQ(t.size(), 7u);  // one per offensive play, in playbook order
   EXPECT_EQ(t[0].play, book.entries[off[0]].play.name);
   // k = 0 is the playbook weight, then the mean over the two runs after each offensive selection.
   ASSERT_EQ(t[0].mean.size(), 3u);
@@ -377,7 +377,7 @@ TEST(RegretTrajectoryTest, TheMeanWeightOfEachOffensivePlayAfterEachOffensiveSel
   EXPECT_DOUBLE_EQ(t[1].mean[1], 1.0);
   EXPECT_DOUBLE_EQ(t[1].mean[2], 0.375);
   const Json j = to_json(r);
-  EXPECT_EQ(j.at(0).at("rules").at(0).at("weight_trajectories").size(), 9u);
+  EXPECT_EQ(j.at(0).at("rules").at(0).at("weight_trajectories").size(), 7u);
 }
 
 TEST(MatchHtmlTest, ScoreGoalTimesPlaysTablesAndTheReplayCommand) {

@@ -42,8 +42,8 @@ TEST(OffensiveEntriesTest, ThePlaysThatRequireOffenseInEveryLine) {
   std::vector<std::string> names;
   for (std::size_t k : offensive_entries(*p.playbook))
     names.push_back(p.playbook->entries[k].play.name);
-  // The six CMDragons offensive plays and the paper's three; no defense or restart play.
-  EXPECT_EQ(names.size(), 9u);
+  // The seven CMDragons offensive plays; no defense or restart play.
+  EXPECT_EQ(names.size(), 7u);
   EXPECT_EQ(names.front(), "o1_deep_stagger");
   for (const std::string& n : names) EXPECT_NE(n.rfind("d_", 0), 0u) << n;
 }
@@ -69,9 +69,9 @@ TEST(RegretReportTest, BaselinesComeFromTheFixedTeamsAndTheRegretFromTheAdaptive
   s.seeds = {1};
   const Result<TournamentSpec> spec = regret_spec(s);
   ASSERT_TRUE(spec.ok()) << spec.error().what();
-  // adaptive_cmdragons, nine fixed<k> teams, the opponent; entries 0 and 1 are the first two
+  // adaptive_cmdragons, seven fixed<k> teams, the opponent; entries 0 and 1 are the first two
   // offensive plays (o1_deep_stagger, o1_points_deep).
-  ASSERT_EQ(spec.value().teams.size(), 11u);
+  ASSERT_EQ(spec.value().teams.size(), 9u);
   EXPECT_EQ(spec.value().teams[0].name, "adaptive_cmdragons");
   EXPECT_EQ(spec.value().teams[1].name, "fixed0");
   const std::vector<Json> entries = {
