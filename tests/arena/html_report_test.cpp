@@ -388,7 +388,7 @@ TEST(RegretTrajectoryTest, TheWeightsOfEachOffensivePlayAgainstMatchTimeWithABan
   ASSERT_TRUE(spec.ok()) << spec.error().what();
   const stp::plays::Playbook& book = *spec.value().teams[0].as_yellow.setup.config.playbook;
   const std::vector<std::size_t> off = offensive_entries(book);
-  ASSERT_EQ(off.size(), 9u);
+  ASSERT_EQ(off.size(), 7u);  // the CMDragons playbook's seven offensive plays
   std::size_t defensive = 0;
   while (std::find(off.begin(), off.end(), defensive) != off.end()) ++defensive;
   std::vector<double> w(book.entries.size(), 1.0);
@@ -415,7 +415,7 @@ TEST(RegretTrajectoryTest, TheWeightsOfEachOffensivePlayAgainstMatchTimeWithABan
   ASSERT_EQ(times.size(), 61u);
   EXPECT_DOUBLE_EQ(times[10], 10.0);
   const std::vector<WeightTrajectory>& t = r.opponents[0].rules[0].weights;
-  ASSERT_EQ(t.size(), 9u);  // one per offensive play, in playbook order
+  ASSERT_EQ(t.size(), 7u);  // one per offensive play, in playbook order
   EXPECT_EQ(t[0].play, book.entries[off[0]].play.name);
   // The playbook weight until the first record ends at 5 s, then the mean over the two runs.
   EXPECT_DOUBLE_EQ(t[0].mean[4], book.entries[off[0]].weight);
@@ -426,7 +426,7 @@ TEST(RegretTrajectoryTest, TheWeightsOfEachOffensivePlayAgainstMatchTimeWithABan
   EXPECT_DOUBLE_EQ(t[1].mean[25], 0.375);
   EXPECT_DOUBLE_EQ(t[1].mean[60], 0.375);
   const Json j = to_json(r);
-  EXPECT_EQ(j.at("opponents").at(0).at("rules").at(0).at("weight_trajectories").size(), 9u);
+  EXPECT_EQ(j.at("opponents").at(0).at("rules").at(0).at("weight_trajectories").size(), 7u);
 }
 
 TEST(MatchHtmlTest, ScoreGoalTimesPlaysTablesAndTheReplayCommand) {

@@ -44,8 +44,8 @@ TEST(OffensiveEntriesTest, ThePlaysThatRequireOffenseInEveryLine) {
   std::vector<std::string> names;
   for (std::size_t k : offensive_entries(*p.playbook))
     names.push_back(p.playbook->entries[k].play.name);
-  // The six CMDragons offensive plays and the paper's three; no defense or restart play.
-  EXPECT_EQ(names.size(), 9u);
+  // The seven CMDragons offensive plays; no defense or restart play.
+  EXPECT_EQ(names.size(), 7u);
   EXPECT_EQ(names.front(), "o1_deep_stagger");
   for (const std::string& n : names) EXPECT_NE(n.rfind("d_", 0), 0u) << n;
 }
@@ -101,19 +101,19 @@ const stp::plays::Playbook& book_of(const TournamentSpec& spec) {
 TEST(RegretReportTest, TheComparatorIsTheBestPlayAmongThoseThatApplied) {
   const TournamentSpec spec = spec_of("cmdragons");
   const stp::plays::Playbook& book = book_of(spec);
-  // adaptive_cmdragons, nine fixed<k> teams, the opponent; entries 0, 1 and 2 are the first three
-  // offensive plays (o1_deep_stagger, o1_points_deep, o2_deflection_deep); 9 is defensive.
-  ASSERT_EQ(spec.teams.size(), 11u);
+  // adaptive_cmdragons, seven fixed<k> teams, the opponent; entries 0, 1 and 2 are the first
+  // three offensive plays (o1_deep_stagger, o1_points_deep, o2_deflection_deep); 7 is defensive.
+  ASSERT_EQ(spec.teams.size(), 9u);
   EXPECT_EQ(spec.teams[0].name, "adaptive_cmdragons");
   EXPECT_EQ(spec.teams[1].name, "fixed0");
   const std::vector<Json> entries = {
       // Baselines, measured where each play applied: v0 = 0.625, v1 = 0.25, v2 = 1.
-      line(book, "fixed0", "wall", 1, {{0, "succeeded", {0}}, {0, "aborted", {0, 9}}}),
-      line(book, "fixed1", "wall", 1, {{1, "aborted", {1}}, {9, "failed", {9}}}),
+      line(book, "fixed0", "wall", 1, {{0, "succeeded", {0}}, {0, "aborted", {0, 7}}}),
+      line(book, "fixed1", "wall", 1, {{1, "aborted", {1}}, {7, "failed", {7}}}),
       line(book, "fixed2", "wall", 1, {{2, "succeeded", {2}}, {2, "succeeded", {2}}}),
       line(book, "adaptive_cmdragons", "wall", 1,
-           {{1, "aborted", {0, 1, 9}},  // b = v0 = 0.625, chose v1 = 0.25: regret 0.375
-            {9, "completed", {9}},      // defensive: not an offensive selection
+           {{1, "aborted", {0, 1, 7}},  // b = v0 = 0.625, chose v1 = 0.25: regret 0.375
+            {7, "completed", {7}},      // defensive: not an offensive selection
             {0, "succeeded", {0}},      // b = 0.625, chose it: 0 (realised 0.625 - 1)
             {2, "completed", {1, 2}},   // b = v2 = 1, chose it: 0 (realised 1 - 0.75)
             {0, "aborted", {}}})};      // no "applicable": no comparator, left out
