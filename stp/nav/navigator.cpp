@@ -176,7 +176,6 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   const MotionState state{self->pos_m, self->vel_mps, self->theta_rad, self->omega_radps};
   out.motion = motion_command(state, {target, command.theta_rad}, limits, belief.dt_s);
   if (buried) slide(obstacles, self->pos_m, out.motion);
-  if (planned) guard_teammates_of(belief, *self, out.motion);
   out.packet.vx_mps = out.motion.vx_mps;
   out.packet.vy_mps = out.motion.vy_mps;
   out.packet.omega_radps = out.motion.omega_radps;
@@ -188,30 +187,13 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
 // velocity turned as motion control turned it (motion_control.h: the heading expected half-way
 // through the period).
 void Navigator::slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& motion) {
-  set_world_velocity(motion, slide_velocity(obstacles, at_m, motion.world_vel_mps));
-}
-
-void Navigator::guard_teammates_of(const world::Belief& belief, const world::OwnRobot& self,
-                                   MotionCommand& motion) const {
-  std::vector<Vec2> teammates;
-  for (const world::OwnRobot& o : belief.own)
-    if (o.id != robot_id_) teammates.push_back(o.pos_m);
-  set_world_velocity(
-      motion, guard_teammates(self.pos_m, motion.world_vel_mps, teammates, belief.robot_radius_m,
-                              config_.limits.max_accel_mps2, belief.dt_s, config_.teammate_guard));
-}
-
-// A new world velocity for the motion, its robot-frame velocity turned by the same angle as
-// motion control turned the old one (motion_control.h: the heading expected half-way through
-// the period).
-void Navigator::set_world_velocity(MotionCommand& motion, Vec2 world_mps) {
   const Vec2 robot{motion.vx_mps, motion.vy_mps};
   const Vec2 world = motion.world_vel_mps;
   const double turn = std::atan2(robot.cross(world), robot.dot(world));
-  motion.world_vel_mps = world_mps;
-  const Vec2 turned = world_mps.rotated(-turn);
-  motion.vx_mps = turned.x;
-  motion.vy_mps = turned.y;
+  motion.world_vel_mps = slide_velocity(obstacles, at_m, world);
+  const Vec2 slid = motion.world_vel_mps.rotated(-turn);
+  motion.vx_mps = slid.x;
+  motion.vy_mps = slid.y;
 }
 
 Vec2 Navigator::held_target(const skills::RobotCommand& command) {

@@ -7,8 +7,7 @@
 // kVelocity sends the velocity as it is; kStop sends zero. Kick and dribble pass through.
 // Whatever the mode, a robot that must keep out of our defense area is kept from driving into
 // it (guard_box): the one foul the referee punishes with a penalty (sim/referee.h), which a
-// skill's direct move, a dribble or an overshoot would otherwise commit. A planned move also
-// brakes before a teammate (teammate_guard.h).
+// skill's direct move, a dribble or an overshoot would otherwise commit.
 //
 // A command that holds its target (RobotCommand::hold_target_m, a robot taking its place for a
 // restart) keeps the target it was driving to while the new one stays that close to it.
@@ -24,7 +23,6 @@
 #include "stp/nav/errt.h"
 #include "stp/nav/motion_control.h"
 #include "stp/nav/obstacles.h"
-#include "stp/nav/teammate_guard.h"
 #include "stp/skills/robot_command.h"
 #include "stp/world/belief.h"
 
@@ -68,8 +66,6 @@ struct NavigatorConfig {
   // Intermediate way-points are driven through rather than stopped at: the motion target is
   // pushed along the path's direction this far past a way-point that is not the goal.
   double waypoint_lookahead_m = 0.3;
-  // A planned move brakes before a teammate (teammate_guard.h).
-  TeammateGuardConfig teammate_guard;
 };
 
 struct NavigationResult {
@@ -105,9 +101,6 @@ class Navigator {
                               const world::OwnRobot& self, sim::wire::RadioPacket& packet) const;
 
   static void slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& motion);
-  void guard_teammates_of(const world::Belief& belief, const world::OwnRobot& self,
-                          MotionCommand& motion) const;
-  static void set_world_velocity(MotionCommand& motion, Vec2 world_mps);
   // The target driven to when the command holds its target (RobotCommand::hold_target_m).
   Vec2 held_target(const skills::RobotCommand& command);
 
