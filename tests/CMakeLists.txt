@@ -29,3 +29,12 @@ if(STP_ARENA_BENCHMARKS)
     target_link_libraries(${name} PRIVATE sim stp arena benchmark::benchmark)
   endforeach()
 endif()
+
+# The house's behaviour guard: every shipped scenario and the default tournament give the log
+# digests committed in tests/golden/house_digests.txt (scripts/house-digests; --update rewrites it
+# when a change alters behaviour on purpose).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/house-digests
+          --arena $<TARGET_FILE:arena_cli> --jobs 2)
+set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
