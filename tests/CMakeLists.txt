@@ -38,3 +38,10 @@ add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/house-digests
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
 set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
+
+# The scripts' own tests (Python standard library only), each given the built arena.
+file(GLOB script_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*_test.py)
+foreach(test ${script_tests})
+  get_filename_component(name ${test} NAME_WE)
+  add_test(NAME Scripts.${name} COMMAND ${Python3_EXECUTABLE} ${test} $<TARGET_FILE:arena_cli>)
+endforeach()
