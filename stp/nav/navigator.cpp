@@ -58,6 +58,25 @@ Vec2 motion_target(const PlanResult& plan, double lookahead_m) {
 
 }  // namespace
 
+namespace {
+
+// v_mps with its component along the unit n (toward a forbidden zone `d` away, or `depth` inside
+// it) limited: see guard_box.
+Vec2 guard_toward(Vec2 v_mps, Vec2 n, double d, double depth, double accel_mps2, double dt_s,
+                  double escape_gain_per_s, double escape_max_mps) {
+  // The fastest approach from which braking at accel_mps2 after one period still stops in d.
+  const double a = accel_mps2;
+  // Inside, the robot was pushed in (an opponent, the ball on its dribbler): it backs out.
+  const double allowed =
+      d > 0.0 ? std::max(0.0, -a * dt_s + std::sqrt(a * a * dt_s * dt_s + 2.0 * a * d))
+              : -std::min(escape_max_mps, escape_gain_per_s * depth);
+  const double toward = v_mps.dot(n);
+  if (toward <= allowed) return v_mps;
+  return v_mps - n * (toward - allowed);
+}
+
+}  // namespace
+
 Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
                double escape_gain_per_s, double escape_max_mps) {
   const Vec2 q{std::clamp(p.x, box.min_m.x, box.max_m.x),
@@ -80,15 +99,17 @@ Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_
     n = inward[k];
     depth = to_face[k];
   }
-  // The fastest approach from which braking at accel_mps2 after one period still stops in d.
-  const double a = accel_mps2;
-  // Inside, the robot was pushed in (an opponent, the ball on its dribbler): it backs out.
-  const double allowed =
-      d > 0.0 ? std::max(0.0, -a * dt_s + std::sqrt(a * a * dt_s * dt_s + 2.0 * a * d))
-              : -std::min(escape_max_mps, escape_gain_per_s * depth);
-  const double toward = v_mps.dot(n);
-  if (toward <= allowed) return v_mps;
-  return v_mps - n * (toward - allowed);
+  return guard_toward(v_mps, n, d, depth, accel_mps2, dt_s, escape_gain_per_s, escape_max_mps);
+}
+
+Vec2 guard_circle(Vec2 p, Vec2 v_mps, Vec2 centre_m, double radius_m, double accel_mps2,
+                  double dt_s, double escape_gain_per_s, double escape_max_mps) {
+  const Vec2 to_centre = centre_m - p;
+  const double dist = to_centre.norm();
+  // On the centre itself any way is out: the one it is driving, else +x (toward their goal).
+  const Vec2 n = dist > 1e-9 ? to_centre / dist : -skills::normalized_or(v_mps, Vec2{-1.0, 0.0});
+  return guard_toward(v_mps, n, std::max(0.0, dist - radius_m), std::max(0.0, radius_m - dist),
+                      accel_mps2, dt_s, escape_gain_per_s, escape_max_mps);
 }
 
 bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
@@ -217,9 +238,27 @@ void Navigator::guard_our_defense_area(const skills::RobotCommand& command,
   const Box box = defense_area(belief.field, -1, reach, config_.defense_guard_margin_m);
   const double heading = self.theta_rad + 0.5 * packet.omega_radps * belief.dt_s;
   const Vec2 world = Vec2{packet.vx_mps, packet.vy_mps}.rotated(heading);
-  Vec2 guarded = guard_box(
-      self.pos_m, world, box, config_.defense_guard_accel_share * config_.limits.max_accel_mps2,
-      belief.dt_s, config_.defense_guard_escape_gain_per_s, config_.defense_guard_escape_max_mps);
+  const double accel = config_.defense_guard_accel_share * config_.limits.max_accel_mps2;
+  Vec2 guarded = world;
+  // The goalie's ball: the planned paths keep off it, but a robot already within the margin (the
+  // ball rolled at it, or came into the goalie's band beside it) has it left out of its
+  // obstacles. Here it backs away instead, whatever its skill: seen in a match, a field robot
+  // 1 cm from a ball just inside the area turned on the spot as the goalie came to clear it,
+  // touched it, and gave a penalty.
+  if (keep_off_goalies_ball(belief, command, config_)) {
+    const double keep_m =
+        belief.robot_radius_m + belief.ball_radius_m + config_.goalie_ball_margin_m;
+    guarded =
+        guard_circle(self.pos_m, guarded, belief.ball.pos_m, keep_m, accel, belief.dt_s,
+                     config_.defense_guard_escape_gain_per_s, config_.defense_guard_escape_max_mps);
+    // Holding it, the robot lets go: an opponent pushing robot and ball toward the area would
+    // otherwise carry both over the line faster than the robot can back out (seen against
+    // press: dribbling off the end wall beside the area, shoved across its corner).
+    if ((self.pos_m - belief.ball.pos_m).norm() < keep_m) packet.dribble = false;
+  }
+  guarded =
+      guard_box(self.pos_m, guarded, box, accel, belief.dt_s,
+                config_.defense_guard_escape_gain_per_s, config_.defense_guard_escape_max_mps);
   // In our goal (it followed the ball in, or was pushed) the only way out is the mouth: out
   // through the box's nearest side face it would drive into the goal's side wall. Seen in a
   // match: a field robot escaping through the face behind the goal line sat in the goal for

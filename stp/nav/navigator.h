@@ -7,7 +7,8 @@
 // kVelocity sends the velocity as it is; kStop sends zero. Kick and dribble pass through.
 // Whatever the mode, a robot that must keep out of our defense area is kept from driving into
 // it (guard_box): the one foul the referee punishes with a penalty (sim/referee.h), which a
-// skill's direct move, a dribble or an overshoot would otherwise commit.
+// skill's direct move, a dribble or an overshoot would otherwise commit; and one near the
+// goalie's ball (keep_off_goalies_ball) is kept from closing on it, or backs away (guard_circle).
 //
 // A command that holds its target (RobotCommand::hold_target_m, a robot taking its place for a
 // restart) keeps the target it was driving to while the new one stays that close to it.
@@ -85,6 +86,11 @@ bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotComma
 // Tangential motion is kept.
 Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
                double escape_gain_per_s, double escape_max_mps);
+// The same for a disc of `radius_m` about `centre_m` (the goalie's ball grown by the robot's
+// radius and the margin): the approach braked to stop at its edge, and inside, a component
+// straight away from the centre.
+Vec2 guard_circle(Vec2 p, Vec2 v_mps, Vec2 centre_m, double radius_m, double accel_mps2,
+                  double dt_s, double escape_gain_per_s, double escape_max_mps);
 // The obstacle set for robot `robot_id` executing `command` (exposed for tests and the overlay).
 ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
                           const skills::RobotCommand& command, const NavigatorConfig& config);

@@ -1,10 +1,39 @@
 // PullOffWall; see pull_off_wall.h.
 #include "stp/skills/pull_off_wall.h"
 
+#include <algorithm>
+
 #include "stp/skills/ball_approach.h"
 #include "stp/skills/skill_geometry.h"
 
 namespace stp::skills {
+
+namespace {
+
+// Within this of our defense area a pull is turned off any heading toward it.
+constexpr double kAreaNear_m = 0.5;
+
+// `away` with its component toward our defense area (team frame: the area in front of the goal
+// at -x) removed when the ball is near the area, and straight out into the field if little is
+// left. A ball on our end wall between the corner and the area pulls off along the corner's
+// bisector, which points at the area's side: the ball was carried over its line, or an opponent
+// pushing from behind shoved robot and ball across it, a penalty each time (seen against press).
+Vec2 away_from_our_area(const sim::wire::FieldGeometry& field, Vec2 ball, Vec2 away) {
+  const double goal_x = -field.half_length();
+  const Vec2 nearest{
+      std::clamp(ball.x, goal_x, goal_x + field.defense_area_depth_m),
+      std::clamp(ball.y, -field.defense_area_width_m / 2, field.defense_area_width_m / 2)};
+  const Vec2 to_area = nearest - ball;
+  const double dist = to_area.norm();
+  if (dist > kAreaNear_m || dist < 1e-9) return away;
+  const Vec2 n = to_area / dist;
+  const double toward = away.dot(n);
+  if (toward <= 0.0) return away;
+  const Vec2 kept = away - n * toward;
+  return kept.norm() > 0.3 ? kept / kept.norm() : Vec2{1.0, 0.0};
+}
+
+}  // namespace
 
 std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx) {
   const BallSensors& s = ctx.sensors;
@@ -35,7 +64,9 @@ RobotCommand pull_off_wall_command(const SkillContext& ctx) {
   } else {
     // Straight away from the wall(s) by the ball; straight back if no wall is near any more.
     const Vec2 out = wall_normal(ctx.belief.field, ctx.sensors.ball_m, 0.5);
-    const Vec2 away = out.norm() > 0.5 ? -out : -unit_vector(ctx.robot.theta_rad);
+    const Vec2 away =
+        away_from_our_area(ctx.belief.field, ctx.sensors.ball_m,
+                           out.norm() > 0.5 ? -out : -unit_vector(ctx.robot.theta_rad));
     c.target_m = ctx.robot.pos_m + away * cfg.pull_step_m;
   }
   c.avoid_ball = false;

@@ -339,5 +339,55 @@ TEST(DefenseGuardTest, AFieldRobotInOurGoalDrivesOutThroughTheMouth) {
   EXPECT_NEAR(nav.drive(c, b).packet.vx_mps, -0.3, 1e-9);
 }
 
+// guard_circle: the approach to the disc is braked so the robot stops at its edge; motion along
+// it or away is kept; inside, the robot backs straight away from the centre.
+TEST(DefenseGuardTest, CircleGuardBrakesTheApproachAndBacksOut) {
+  const Vec2 ball{-1.15, 0.0};
+  const double keep = 0.09 + 0.0215 + 0.10, a = 1.5, dt = 1.0 / 30;
+  // Far away: untouched.
+  EXPECT_NEAR(guard_circle({0.0, 0.0}, {-1.0, 0.0}, ball, keep, a, dt, 10.0, 0.5).x, -1.0, 1e-12);
+  // 2 cm outside the disc, closing at 1 m/s: braked to what stops in 2 cm; tangential kept.
+  const Vec2 near =
+      guard_circle({ball.x + keep + 0.02, 0.0}, {-1.0, 0.4}, ball, keep, a, dt, 10.0, 0.5);
+  EXPECT_GT(near.x, -0.3);
+  EXPECT_LT(near.x, 0.0);
+  EXPECT_NEAR(near.y, 0.4, 1e-12);
+  // 3 cm inside, asked to drive at the ball: backs away at 0.3 m/s.
+  const Vec2 out =
+      guard_circle({ball.x + keep - 0.03, 0.0}, {-0.5, 0.0}, ball, keep, a, dt, 10.0, 0.5);
+  EXPECT_NEAR(out.x, 0.3, 1e-9);
+  // Deep inside: at most the cap.
+  EXPECT_NEAR(guard_circle({ball.x + 0.12, 0.0}, {}, ball, keep, a, dt, 10.0, 0.5).x, 0.5, 1e-9);
+}
+
+// A field robot 1 cm from a ball just inside our defense area (the goalie's ball), whatever its
+// command, does not close on it: it backs away, its dribbler off. Its planned paths have no
+// obstacle for a ball it is already that near (add_circle_unless_inside), so this guard is what
+// keeps it off. The goalie is not held, nor a field robot near a ball out in the field.
+TEST(DefenseGuardTest, AFieldRobotNearTheGoaliesBallBacksAway) {
+  world::Belief b;
+  b.ball.valid = true;
+  b.ball.pos_m = {-1.16, -0.05};
+  // The robot's surface 1 cm from the ball's, straight out in front of it (+x).
+  world::OwnRobot self = own_robot(2, {-1.16 + 0.09 + 0.0215 + 0.01, -0.05}, 0.0);
+  b.own.push_back(self);
+  NavigatorConfig config;
+  RobotCommand c = command(CommandMode::kVelocity);
+  c.vx_mps = -0.4;  // at the ball: what GotoBall or a spin asks
+  c.dribble = true;
+  c.avoid_our_defense_area = true;
+  Navigator nav(2, config, stream());
+  const NavigationResult r = nav.drive(c, b);
+  EXPECT_GT(r.packet.vx_mps, 0.5 * config.defense_guard_escape_max_mps);  // heading 0: away
+  EXPECT_FALSE(r.packet.dribble);                                         // and lets go of it
+  c.dribble = false;
+  c.avoid_our_defense_area = false;  // the goalie
+  EXPECT_NEAR(nav.drive(c, b).packet.vx_mps, -0.4, 1e-9);
+  c.avoid_our_defense_area = true;
+  b.ball.pos_m = {0.0, -0.05};  // a ball out in the field: its to play
+  b.own[0].pos_m = {0.0 + 0.09 + 0.0215 + 0.01, -0.05};
+  EXPECT_NEAR(nav.drive(c, b).packet.vx_mps, -0.4, 1e-9);
+}
+
 }  // namespace
 }  // namespace stp::nav

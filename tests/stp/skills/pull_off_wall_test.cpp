@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "skill_test_world.h"
@@ -72,6 +73,33 @@ TEST(PullOffWallTest, LosingTheBallEndsIt) {
   m.execute(r, b, kId);
   EXPECT_EQ(m.skill(), Skill::kGotoBall);
   EXPECT_EQ(m.stats().count(Skill::kPullOffWall, Cause::kBallNotOnFront, Skill::kGotoBall), 1);
+}
+
+// On our end wall between the corner and our defense area the corner's bisector points at the
+// area's side: the pull turns straight out into the field instead, so the ball is not carried
+// over the area's line (a penalty). The same spot on their end wall keeps the bisector.
+TEST(PullOffWallTest, BesideOurDefenseAreaThePullTurnsAwayFromIt) {
+  const double hl = 1.4;
+  for (const double side : {-1.0, 1.0}) {
+    const Vec2 ball{side * (hl - kBallR), -0.75};
+    const double facing = side < 0 ? std::numbers::pi : 0.0;
+    const Vec2 robot = ball - Vec2{side * (kTouch + 0.005), 0.0};
+    auto b = belief_with(robot, facing, ball);
+    SkillMachine m;
+    m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+    next_frame(b);
+    robot_of(b).pos_m = ball - Vec2{side * (kTouch - 0.005), 0.0};  // on the dribbler
+    const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+    ASSERT_EQ(m.skill(), Skill::kPullOffWall) << "side " << side;
+    const Vec2 step = c.target_m - robot_of(b).pos_m;
+    if (side < 0) {
+      EXPECT_NEAR(step.x, 0.15, kTol);  // straight out of our end, not toward the area (+y)
+      EXPECT_NEAR(step.y, 0.0, kTol);
+    } else {
+      EXPECT_NEAR(step.x, -0.15 / std::sqrt(2.0), kTol);  // the corner's bisector
+      EXPECT_NEAR(step.y, 0.15 / std::sqrt(2.0), kTol);
+    }
+  }
 }
 
 }  // namespace
