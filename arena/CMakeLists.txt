@@ -1,63 +1,34 @@
-# arena: the harness around the world (DESIGN.md section 1): strict JSON input, scenarios,
-# team configs, perceiving and acting teams and their error reports, the match log with its
-# SHA-256 digest, camera views as PNG, field pictures from logs as SVG, and the `arena` command
-# line program.
-add_library(arena STATIC
-  json_reader.cpp
-  json_writer.cpp
-  shell_word.cpp
-  config_json.cpp
-  scenario.cpp
-  sha256.cpp
-  bandit.cpp
-  playbook_cli.cpp
-  log.cpp
-  play_log.cpp
-  png_writer.cpp
-  team_config_json.cpp
-  team_setup.cpp
-  perception_config.cpp
-  perception_report.cpp
-  perceiving_team.cpp
-  game_quality.cpp
-  game_quality_totals.cpp
-  game_quality_html.cpp
-  scenario_run.cpp
-  formation.cpp
-  match.cpp
-  match_report.cpp
-  match_record.cpp
-  tournament_spec.cpp
-  tournament.cpp
-  tournament_cli.cpp
-  ab.cpp
-  regret.cpp
-  regret_verdicts.cpp
-  junit.cpp
-  overlay.cpp
-  team_view.cpp
-  field_svg.cpp
-  log_frame.cpp
-  journal.cpp
-  statistics.cpp
-  standings.cpp
-  html_escape.cpp
-  svg_plot.cpp
-  html_document.cpp
-  html_report_tables.cpp
-  team_totals_report.cpp
-  tournament_html_report.cpp
-  ab_html_report.cpp
-  regret_html_report.cpp
-  match_html_report.cpp
-)
-target_include_directories(arena PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(arena PUBLIC sim stp nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+# arena: the harness around the world (DESIGN.md section 1), in rooms that are build targets,
+# lowest first (docs/architecture.md): each room's library links only the rooms below it, and
+# check_rooms.cmake fails the build when a file includes a room above its own.
+#
+#   io      strict JSON input and output, configs, team setups, SHA-256, PNG, number text
+#   log     the match log: sinks, frame lines, the play part of a line
+#   run     a scenario or match: perceiving and acting teams, their scores, the summary
+#   batch   many matches: tournaments, journals, standings, statistics, A/B, regret, bandits
+#   report  pictures and pages: HTML reports, SVG plots and fields, camera views
+#   cli     the `arena` command line program, one file per subcommand
+add_custom_target(arena_rooms
+  COMMAND ${CMAKE_COMMAND} -DARENA_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_rooms.cmake
+  COMMENT "Checking that no arena room includes a room above it")
 
-# The `arena` executable, at the top of the build directory (build/arena).
-add_executable(arena_cli cli/main.cpp)
-target_link_libraries(arena_cli PRIVATE arena CLI11::CLI11)
-target_compile_definitions(arena_cli PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
-set_target_properties(arena_cli PROPERTIES
-  OUTPUT_NAME arena
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# A room's library: its sources, the rooms (and other libraries) it links publicly.
+function(arena_room name)
+  cmake_parse_arguments(ROOM "" "" "SOURCES;LINKS" ${ARGN})
+  add_library(arena_${name} STATIC ${ROOM_SOURCES})
+  target_include_directories(arena_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(arena_${name} PUBLIC ${ROOM_LINKS})
+  add_dependencies(arena_${name} arena_rooms)
+endfunction()
+
+add_subdirectory(io)
+add_subdirectory(log)
+add_subdirectory(run)
+add_subdirectory(batch)
+add_subdirectory(report)
+add_subdirectory(cli)
+
+# Every room, for the tests and benchmarks.
+add_library(arena INTERFACE)
+target_link_libraries(arena INTERFACE arena_commands)

@@ -38,3 +38,9 @@ add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/house-digests
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
 set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
+
+# The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
+# the same check before compiling them; the test says so in the suite's results too.
+add_test(NAME ArenaRooms.NoFileIncludesARoomAboveIts
+  COMMAND ${CMAKE_COMMAND} -DARENA_DIR=${PROJECT_SOURCE_DIR}/arena
+          -P ${PROJECT_SOURCE_DIR}/arena/check_rooms.cmake)

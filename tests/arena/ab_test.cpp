@@ -1,11 +1,11 @@
-// Tests for the A/B comparison (arena/ab.cpp, issue 6 section 3) and the JUnit summaries
-// (arena/junit.cpp): pairing by opponent, seed and colour on synthetic journals with known answers,
-// the gate, and a real comparison of a team with itself, which must come out exactly even.
-#include "arena/ab.h"
+// Tests for the A/B comparison (arena/batch/ab.cpp, issue 6 section 3) and the JUnit summaries
+// (arena/batch/junit.cpp): pairing by opponent, seed and colour on synthetic journals with known
+// answers, the gate, and a real comparison of a team with itself, which must come out exactly even.
+#include "arena/batch/ab.h"
 
 #include <gtest/gtest.h>
 
-#include "arena/junit.h"
+#include "arena/batch/junit.h"
 #include "run_arena.h"
 #include "temp_dir.h"
 

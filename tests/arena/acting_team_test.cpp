@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/scenario.h"
+#include "arena/run/scenario.h"
 
 namespace arena {
 namespace {

@@ -1,9 +1,9 @@
-// Tests for the synthetic-bandit experiment (arena/bandit.cpp): the schedule grammar and its
+// Tests for the synthetic-bandit experiment (arena/batch/bandit.cpp): the schedule grammar and its
 // rotating means, flag errors that name the flag, tuning of the learning rate, known regrets
 // (uniform play on two arms, equal arms, one arm, a switching adversary), Exp3 and RWM under
 // their bounds on a stochastic bandit, determinism and paired rewards across rules, and the
 // text and JSON renderings.
-#include "arena/bandit.h"
+#include "arena/batch/bandit.h"
 
 #include <gtest/gtest.h>
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "arena/json_reader.h"
-#include "arena/sha256.h"
+#include "arena/io/json_reader.h"
+#include "arena/io/sha256.h"
 #include "run_arena.h"
 #include "temp_dir.h"
 

@@ -1,7 +1,7 @@
 // The match config as JSON: every field of every struct is written (checked against the number
 // of fields of the aggregate, so a field added in sim/ without a key here fails this test), the
 // round trip is exact, an override changes only the keys it names, and validation names the key.
-#include "arena/config_json.h"
+#include "arena/io/config_json.h"
 
 #include <gtest/gtest.h>
 

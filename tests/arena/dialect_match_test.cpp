@@ -8,8 +8,8 @@
 #include <set>
 #include <string>
 
-#include "arena/match.h"
-#include "arena/scenario_run.h"
+#include "arena/run/match.h"
+#include "arena/run/scenario_run.h"
 
 namespace arena {
 namespace {

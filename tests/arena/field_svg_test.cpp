@@ -2,15 +2,15 @@
 // picture and drawn (field_svg.h) with one circle per robot at the hand-computed place, a
 // polyline for the acting robot's path, its aim and target, and its tactic and skill as a label;
 // a frame out of range, a bad line, a missing key and a missing file fail with their messages.
-#include "arena/field_svg.h"
+#include "arena/report/field_svg.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "arena/log.h"
-#include "arena/log_frame.h"
-#include "arena/perception_config.h"
+#include "arena/io/perception_config.h"
+#include "arena/log/match_log.h"
+#include "arena/report/log_frame.h"
 #include "temp_dir.h"
 
 namespace arena {

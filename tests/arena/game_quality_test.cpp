@@ -1,17 +1,17 @@
-// Tests for the game-quality figures (arena/game_quality.cpp, issue 12 item 4): each detector on
-// a constructed sequence of truths with a known answer (a shot on target the goalie saves, shots
+// Tests for the game-quality figures (arena/run/game_quality.cpp, issue 12 item 4): each detector
+// on a constructed sequence of truths with a known answer (a shot on target the goalie saves, shots
 // wide and off, a completed and an intercepted pass, a deflection goal, a restart goal, an own
 // goal, a possession split, restart readiness and the referee's causes), the receiver of a
 // `pass N` tactic from a team report, and one short real match whose summary carries figures
 // that agree with its score and are the same for the same seed.
-#include "arena/game_quality.h"
+#include "arena/run/game_quality.h"
 
 #include <gtest/gtest.h>
 
-#include "arena/game_quality_html.h"
-#include "arena/game_quality_totals.h"
-#include "arena/match.h"
-#include "arena/scenario_run.h"
+#include "arena/batch/game_quality_totals.h"
+#include "arena/report/game_quality_html.h"
+#include "arena/run/match.h"
+#include "arena/run/scenario_run.h"
 #include "stp/team.h"
 
 namespace arena {

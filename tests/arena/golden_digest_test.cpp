@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "arena/scenario.h"
+#include "arena/run/scenario.h"
 
 namespace arena {
 namespace {

@@ -1,12 +1,12 @@
-// Tests for the one XML/HTML escaping helper (arena/html_escape.cpp) and the two writers that
-// use it, JUnit XML (arena/junit.cpp) and the field picture (arena/field_svg.cpp): markup in a
-// name comes out as text, never as markup.
-#include "arena/html_escape.h"
+// Tests for the one XML/HTML escaping helper (arena/io/html_escape.cpp) and the two writers that
+// use it, JUnit XML (arena/batch/junit.cpp) and the field picture (arena/report/field_svg.cpp):
+// markup in a name comes out as text, never as markup.
+#include "arena/io/html_escape.h"
 
 #include <gtest/gtest.h>
 
-#include "arena/field_svg.h"
-#include "arena/junit.h"
+#include "arena/batch/junit.h"
+#include "arena/report/field_svg.h"
 
 namespace arena {
 namespace {

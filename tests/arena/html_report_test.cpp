@@ -1,22 +1,22 @@
-// Tests for the HTML reports (arena/tournament_html_report.cpp, ab_html_report.cpp,
+// Tests for the HTML reports (arena/report/tournament_html_report.cpp, ab_html_report.cpp,
 // regret_html_report.cpp, match_html_report.cpp, team_totals_report.cpp, html_report_tables.cpp)
-// and the journal data they need (arena/match_record.cpp: Table 11 per team and the weights after
-// each play record; arena/regret.cpp: the weights replayed and their trajectories), all on
-// synthetic journals and summaries: no match is played.
+// and the journal data they need (arena/batch/match_record.cpp: Table 11 per team and the weights
+// after each play record; arena/batch/regret.cpp: the weights replayed and their trajectories), all
+// on synthetic journals and summaries: no match is played.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "arena/ab_html_report.h"
-#include "arena/html_escape.h"
-#include "arena/match_html_report.h"
-#include "arena/match_record.h"
-#include "arena/match_report.h"
-#include "arena/regret.h"
-#include "arena/regret_html_report.h"
-#include "arena/team_totals_report.h"
-#include "arena/tournament.h"
-#include "arena/tournament_html_report.h"
+#include "arena/batch/match_record.h"
+#include "arena/batch/regret.h"
+#include "arena/batch/tournament.h"
+#include "arena/io/html_escape.h"
+#include "arena/report/ab_html_report.h"
+#include "arena/report/match_html_report.h"
+#include "arena/report/match_report.h"
+#include "arena/report/regret_html_report.h"
+#include "arena/report/team_totals_report.h"
+#include "arena/report/tournament_html_report.h"
 #include "temp_dir.h"
 
 namespace arena {

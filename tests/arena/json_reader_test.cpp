@@ -1,6 +1,6 @@
 // The strict JSON reader: syntax errors with line and column, key paths in every message,
 // unknown keys, wrong types, duplicate keys.
-#include "arena/json_reader.h"
+#include "arena/io/json_reader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// The streaming JSON writer of the match log (arena/json_writer.h) against nlohmann's dump(),
+// The streaming JSON writer of the match log (arena/io/json_writer.h) against nlohmann's dump(),
 // which wrote the log before it: the log's digest is over its bytes, so every number, string
 // and bracket must come out the same. Hand-written expectations pin the formats (Grisu2 digits,
 // "1.0", "1e-06", lower-case \u escapes); comparisons with dump() cover many more values.
-#include "arena/json_writer.h"
+#include "arena/io/json_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <limits>
 #include <string>
 
-#include "arena/json_reader.h"
-#include "arena/log.h"
+#include "arena/io/json_reader.h"
+#include "arena/io/number_format.h"
 #include "sim/wire/random_stream.h"
 
 namespace arena {

@@ -1,7 +1,9 @@
 // The match log: its header, rounding, an acting team's robot records, and the determinism
 // contract (DESIGN.md section 4): the same scenario and seed give the same bytes; with radio loss
 // a different seed gives different frames; without loss the seed changes nothing but the header.
-#include "arena/log.h"
+#include "arena/io/number_format.h"
+#include "arena/log/match_log.h"
+#include "arena/run/match_summary.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "arena/config_json.h"
-#include "arena/scenario.h"
-#include "arena/sha256.h"
+#include "arena/io/config_json.h"
+#include "arena/io/sha256.h"
+#include "arena/run/scenario.h"
 
 namespace arena {
 namespace {

@@ -1,8 +1,8 @@
-// Tests for whole matches (arena/match.cpp, issue 5 section 5): the opening formation is legal,
+// Tests for whole matches (arena/run/match.cpp, issue 5 section 5): the opening formation is legal,
 // a match between two shipped playbooks with adaptation runs through both halves to the end, every
 // play it selected is logged when it starts and when it ends with a result, the summary's
 // Tables 9 and 10 agree with the records, and the match is byte-for-byte deterministic.
-#include "arena/match.h"
+#include "arena/run/match.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "arena/formation.h"
+#include "arena/run/formation.h"
 #include "run_arena.h"
 #include "temp_dir.h"
 

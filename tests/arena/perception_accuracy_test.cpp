@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 
+#include "arena/io/number_format.h"
 #include "perception_fixture.h"
 
 namespace arena {

@@ -3,8 +3,8 @@
 // header, and bad values reported with the file and key.
 #include <gtest/gtest.h>
 
-#include "arena/perception_config.h"
-#include "arena/scenario.h"
+#include "arena/io/perception_config.h"
+#include "arena/run/scenario.h"
 #include "temp_dir.h"
 
 namespace arena {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/team_view.h"
+#include "arena/report/team_view.h"
 #include "perception_fixture.h"
 #include "run_arena.h"
 #include "temp_dir.h"

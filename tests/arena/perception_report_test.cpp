@@ -1,7 +1,7 @@
-// The perception error report on hand-made truths and beliefs (arena/perception_report.h): what
+// The perception error report on hand-made truths and beliefs (arena/run/perception_report.h): what
 // is scored and when (warm-up, seen and unseen ball, ids, wrapped headings, nearest opponents,
 // detection ids), and the RMS arithmetic.
-#include "arena/perception_report.h"
+#include "arena/run/perception_report.h"
 
 #include <gtest/gtest.h>
 

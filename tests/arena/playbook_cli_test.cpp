@@ -1,6 +1,6 @@
-// `arena playbook check` and `arena playbook show` (arena/playbook_cli.cpp): one line per valid
+// `arena playbook check` and `arena playbook show` (arena/cli/playbook_cli.cpp): one line per valid
 // play, errors with file, line and column and a failing result, canonical text that parses back.
-#include "arena/playbook_cli.h"
+#include "arena/cli/playbook_cli.h"
 
 #include <gtest/gtest.h>
 

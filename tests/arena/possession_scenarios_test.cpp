@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/scenario.h"
+#include "arena/run/scenario.h"
 #include "temp_dir.h"
 
 namespace arena {

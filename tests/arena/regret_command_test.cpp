@@ -1,5 +1,5 @@
-// `arena regret` end to end (arena/tournament_cli.cpp, issues 6 and 13): on very short halves on
-// the detections path, the command plays the adaptive teams (cmdragons and none) and one
+// `arena regret` end to end (arena/cli/tournament_cli.cpp, issues 6 and 13): on very short halves
+// on the detections path, the command plays the adaptive teams (cmdragons and none) and one
 // fixed-play baseline per offensive play against an opponent, and writes regret.json with the
 // contextual regret, the rates, the oracle and every verdict with its test, statistic, p and n,
 // report.html with its plots, and a JUnit summary with a case per opponent and rule besides the
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "arena/json_reader.h"
+#include "arena/io/json_reader.h"
 #include "run_arena.h"
 #include "temp_dir.h"
 

@@ -1,7 +1,7 @@
 // Scenarios: loading (the shipped files, overrides, defaults), validation errors that name the
 // file and key, and running: events at the right tick, scripted commands re-sent every control
 // period, the start rule, and the number of frame lines.
-#include "arena/scenario.h"
+#include "arena/run/scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/sha256.h"
+#include "arena/io/sha256.h"
 #include "temp_dir.h"
 
 namespace arena {

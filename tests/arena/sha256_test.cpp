@@ -1,5 +1,5 @@
 // SHA-256: the FIPS 180-4 test vectors, and streaming equals hashing in one piece.
-#include "arena/sha256.h"
+#include "arena/io/sha256.h"
 
 #include <gtest/gtest.h>
 

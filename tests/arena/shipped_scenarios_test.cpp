@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "arena/scenario.h"
+#include "arena/run/scenario.h"
 
 namespace arena {
 namespace {

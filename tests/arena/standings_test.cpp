@@ -1,8 +1,8 @@
-// Tests for tournament standings (arena/standings.cpp): the league counts of a hand-made round
-// robin of three teams, per team and per pairing; the tie-breaks (points, goal difference,
+// Tests for tournament standings (arena/batch/standings.cpp): the league counts of a hand-made
+// round robin of three teams, per team and per pairing; the tie-breaks (points, goal difference,
 // goals for, name); mirror matches left out; independence from the order of the outcomes and
 // from the other teams; and the JSON and text renderings.
-#include "arena/standings.h"
+#include "arena/batch/standings.h"
 
 #include <gtest/gtest.h>
 

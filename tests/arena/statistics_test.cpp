@@ -1,11 +1,11 @@
-// Tests for the statistics of tournaments and A/B comparisons (arena/statistics.cpp): normal
+// Tests for the statistics of tournaments and A/B comparisons (arena/batch/statistics.cpp): normal
 // quantiles against published values, mean and standard deviation, the Wilson interval of
 // 8/10 against R's prop.test, Wilcoxon p-values from Darwin's data (Fisher 1935, the example of
 // scipy.stats.wilcoxon), from the exact table for n = 10 and from the tie-corrected normal
 // approximation on Wikipedia's example, exact sign-test values, the percentile bootstrap
 // (constant samples, determinism, coverage near 95 %), the sample-size formula and the verdicts
 // of compare_paired on clear-cut data.
-#include "arena/statistics.h"
+#include "arena/batch/statistics.h"
 
 #include <gtest/gtest.h>
 

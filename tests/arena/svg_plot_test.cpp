@@ -1,8 +1,8 @@
-// Tests for the inline-SVG plots of the HTML reports (arena/svg_plot.cpp): round tick values,
-// data mapped to the right pixels (read back from the SVG's own coordinates), bands that
+// Tests for the inline-SVG plots of the HTML reports (arena/report/svg_plot.cpp): round tick
+// values, data mapped to the right pixels (read back from the SVG's own coordinates), bands that
 // enclose their lines, the forest plot's zero line and intervals, NaN and infinite points left
 // out, and a "no data" figure for nothing to draw.
-#include "arena/svg_plot.h"
+#include "arena/report/svg_plot.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// Team configs (arena/team_config_json.h): the goalie and pinned tactic lines are read into a
+// Team configs (arena/io/team_config_json.h): the goalie and pinned tactic lines are read into a
 // stp::TeamConfig that acts, in robot id order; every bad input is an InputError with the exact
 // message naming the file and key (and the column of a bad tactic line); the canonical JSON
 // reads back to the same config.
-#include "arena/team_config_json.h"
+#include "arena/io/team_config_json.h"
 
 #include <gtest/gtest.h>
 

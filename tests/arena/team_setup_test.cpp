@@ -1,17 +1,17 @@
-// A scenario's "teams" values (arena/team_setup.h): "none", "idle", a team config file relative to
-// the scenario's folder, or the same config inline, which set up the same team; errors name the
+// A scenario's "teams" values (arena/io/team_setup.h): "none", "idle", a team config file relative
+// to the scenario's folder, or the same config inline, which set up the same team; errors name the
 // scenario key and the path, or the team config file and its key; the log header writes the
 // canonical config; the team plays with the match config's marker patterns.
-#include "arena/team_setup.h"
+#include "arena/io/team_setup.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "arena/perceiving_team.h"
-#include "arena/scenario.h"
-#include "arena/team_config_json.h"
+#include "arena/io/team_config_json.h"
+#include "arena/run/perceiving_team.h"
+#include "arena/run/scenario.h"
 #include "temp_dir.h"
 
 namespace arena {

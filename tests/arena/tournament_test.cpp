@@ -1,9 +1,9 @@
-// Tests for tournaments (arena/tournament_spec.cpp, tournament.cpp, tournament_cli.cpp; issue 6
-// sections 1 and 2): the spec is read strictly, the match list and its shards are fixed by the
+// Tests for tournaments (arena/batch/tournament_spec.cpp, tournament.cpp, tournament_cli.cpp; issue
+// 6 sections 1 and 2): the spec is read strictly, the match list and its shards are fixed by the
 // spec alone, and the determinism contract: the same spec gives byte-identical journals (but for
 // the "wall" key) with one worker or two, sharded in three and merged, and after a SIGKILL and
 // --resume; `arena verify` re-plays lines and catches a wrong digest.
-#include "arena/tournament.h"
+#include "arena/batch/tournament.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "arena/journal.h"
-#include "arena/tournament_cli.h"
+#include "arena/batch/journal.h"
+#include "arena/cli/tournament_cli.h"
 #include "run_arena.h"
 #include "temp_dir.h"
 

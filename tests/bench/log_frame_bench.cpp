@@ -1,12 +1,13 @@
-// The cost of one match-log frame line (arena/log.h, docs/log-format.md): MatchLog::write_frame
-// into a NullLogSink, as a tournament writes it (the SHA-256 of the bytes is still computed).
-// Three lines: no perceiving team (a physics scenario), two idle teams (beliefs and vision
-// counts), and two acting teams with playbooks (five robot reports each with paths, targets and
-// packets, and the running play), the line of a full match at about 7 kB. Each iteration is one
-// line, so the reported time is that of a line; the counter bytes is the line's length.
+// The cost of one match-log frame line (arena/log/match_log.h, docs/log-format.md):
+// MatchLog::write_frame into a NullLogSink, as a tournament writes it (the SHA-256 of the bytes is
+// still computed). Three lines: no perceiving team (a physics scenario), two idle teams (beliefs
+// and vision counts), and two acting teams with playbooks (five robot reports each with paths,
+// targets and packets, and the running play), the line of a full match at about 7 kB. Each
+// iteration is one line, so the reported time is that of a line; the counter bytes is the line's
+// length.
 //
 // CPU time per line on the 2-core development machine (medians of 3 repetitions), with the
-// lines built as nlohmann objects and dumped, then streamed with arena/json_writer.h:
+// lines built as nlohmann objects and dumped, then streamed with arena/io/json_writer.h:
 //   no teams 10 -> 2.9 us, idle teams 34 -> 6.9 us, acting teams with plays 80 -> 14.9 us.
 // The SHA-256 of the line, the same in both, is about 3 us of a 7 kB line.
 #include <benchmark/benchmark.h>
@@ -14,7 +15,7 @@
 #include <cmath>
 #include <vector>
 
-#include "arena/log.h"
+#include "arena/log/match_log.h"
 #include "sim/world.h"
 
 namespace {

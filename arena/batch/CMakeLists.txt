@@ -1,0 +1,17 @@
+# arena/batch: many matches and their figures: tournament specs and runs, journals, standings,
+# statistics, A/B comparisons, regret, synthetic bandits and JUnit summaries.
+arena_room(batch
+  SOURCES
+    statistics.cpp
+    standings.cpp
+    journal.cpp
+    tournament_spec.cpp
+    match_record.cpp
+    tournament.cpp
+    game_quality_totals.cpp
+    ab.cpp
+    regret_verdicts.cpp
+    regret.cpp
+    bandit.cpp
+    junit.cpp
+  LINKS arena_run)

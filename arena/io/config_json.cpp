@@ -1,0 +1,526 @@
+// The field lists of the config structs, read and written by two visitors, and the validation
+// rules of a resolved config; see config_json.h.
+#include "arena/io/config_json.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace arena {
+
+namespace {
+
+using sim::wire::TeamColour;
+
+// One field list per struct, in the order of its header; a visitor is called as v(key, field),
+// or v(key, array, names) for a fixed array indexed by team or by paint.
+constexpr std::array<std::string_view, 2> kTeamKeys = {"yellow", "blue"};  // by wire::index()
+
+template <typename V>
+void fields(V& v, sim::wire::Vec2& c) {
+  v("x", c.x);
+  v("y", c.y);
+}
+
+template <typename V>
+void fields(V& v, sim::wire::Vec3& c) {
+  v("x", c.x);
+  v("y", c.y);
+  v("z", c.z);
+}
+
+template <typename V>
+void fields(V& v, sim::wire::FieldGeometry& c) {
+  v("length_m", c.length_m);
+  v("width_m", c.width_m);
+  v("goal_width_m", c.goal_width_m);
+  v("goal_depth_m", c.goal_depth_m);
+  v("goal_wall_thickness_m", c.goal_wall_thickness_m);
+  v("wall_thickness_m", c.wall_thickness_m);
+  v("wall_height_m", c.wall_height_m);
+  v("goal_height_m", c.goal_height_m);
+  v("line_width_m", c.line_width_m);
+  v("centre_circle_radius_m", c.centre_circle_radius_m);
+  v("defense_area_depth_m", c.defense_area_depth_m);
+  v("defense_area_width_m", c.defense_area_width_m);
+  v("penalty_mark_distance_m", c.penalty_mark_distance_m);
+}
+
+template <typename V>
+void fields(V& v, sim::PhysicsConfig& c) {
+  v("physics_hz", c.physics_hz);
+  v("velocity_iterations", c.velocity_iterations);
+  v("position_iterations", c.position_iterations);
+  v("wall_friction", c.wall_friction);
+}
+
+template <typename V>
+void fields(V& v, sim::wire::CameraModel& c) {
+  v("width_px", c.width_px);
+  v("height_px", c.height_px);
+  v("position_m", c.position_m);
+  v("rx_rad", c.rx_rad);
+  v("ry_rad", c.ry_rad);
+  v("rz_rad", c.rz_rad);
+  v("focal_px", c.focal_px);
+  v("cx_px", c.cx_px);
+  v("cy_px", c.cy_px);
+  v("k1", c.k1);
+}
+
+template <typename V>
+void fields(V& v, sim::Yuv& c) {
+  v("y", c.y);
+  v("u", c.u);
+  v("v", c.v);
+}
+
+template <typename V>
+void fields(V& v, sim::wire::MarkerSlot& c) {
+  v("offset_m", c.offset_m);
+  v("radius_m", c.radius_m);
+}
+
+template <typename V>
+void fields(V& v, sim::wire::PatternSet& c) {
+  v("centre_radius_m", c.centre_radius_m);
+  v("slots", c.slots);
+  v("robots", c.robots);
+}
+
+template <typename V>
+void fields(V& v, sim::CameraConfig& c) {
+  v("frame_hz", c.frame_hz);
+  v("latency_s", c.latency_s);
+  v("drop_rate", c.drop_rate);
+  v("models", c.models, kTeamKeys);
+  v("noise_y_sigma", c.noise_y_sigma);
+  v("noise_uv_sigma", c.noise_uv_sigma);
+  v("illumination_gradient", c.illumination_gradient);
+  v("brightness_jitter_sigma", c.brightness_jitter_sigma);
+  v("exposure_s", c.exposure_s);
+  v("paints", c.paints, sim::wire::kPaintNames);
+  v("patterns", c.patterns, kTeamKeys);
+}
+
+template <typename V>
+void fields(V& v, sim::RobotConfig& c) {
+  v("radius_m", c.radius_m);
+  v("height_m", c.height_m);
+  v("front_distance_m", c.front_distance_m);
+  v("mass_kg", c.mass_kg);
+  v("max_speed_mps", c.max_speed_mps);
+  v("max_accel_mps2", c.max_accel_mps2);
+  v("max_omega_radps", c.max_omega_radps);
+  v("max_alpha_radps2", c.max_alpha_radps2);
+  v("kick_speed_max_mps", c.kick_speed_max_mps);
+  v("kick_recharge_s", c.kick_recharge_s);
+  v("kick_reach_m", c.kick_reach_m);
+  v("dribbler_max_force_n", c.dribbler_max_force_n);
+  v("dribbler_reach_m", c.dribbler_reach_m);
+  v("dribbler_hold_time_s", c.dribbler_hold_time_s);
+  v("housing_length_m", c.housing_length_m);
+  v("housing_bottom_m", c.housing_bottom_m);
+  v("housing_top_m", c.housing_top_m);
+  v("watchdog_s", c.watchdog_s);
+  v("friction", c.friction);
+}
+
+template <typename V>
+void fields(V& v, sim::BallConfig& c) {
+  v("mass_kg", c.mass_kg);
+  v("radius_m", c.radius_m);
+  v("slide_decel_mps2", c.slide_decel_mps2);
+  v("roll_decel_mps2", c.roll_decel_mps2);
+  v("roll_ratio", c.roll_ratio);
+  v("restitution", c.restitution);
+  v("restitution_threshold_mps", c.restitution_threshold_mps);
+  v("friction", c.friction);
+}
+
+template <typename V>
+void fields(V& v, sim::RadioConfig& c) {
+  v("latency_s", c.latency_s);
+  v("loss_rate", c.loss_rate);
+}
+
+template <typename V>
+void fields(V& v, sim::RefereeConfig& c) {
+  v("half_duration_s", c.half_duration_s);
+  v("half_time_break_s", c.half_time_break_s);
+  v("latency_s", c.latency_s);
+  v("first_kickoff", c.first_kickoff);
+  v("goalie_id_yellow", c.goalie_id_yellow);
+  v("goalie_id_blue", c.goalie_id_blue);
+  v("restart_delay_s", c.restart_delay_s);
+  v("ready_timeout_s", c.ready_timeout_s);
+  v("restart_timeout_s", c.restart_timeout_s);
+  v("stuck_time_s", c.stuck_time_s);
+  v("stuck_distance_m", c.stuck_distance_m);
+  v("stuck_wall_margin_m", c.stuck_wall_margin_m);
+  v("stuck_robot_distance_m", c.stuck_robot_distance_m);
+  v("ball_in_play_distance_m", c.ball_in_play_distance_m);
+  v("placement_wall_margin_m", c.placement_wall_margin_m);
+  v("placement_defense_margin_m", c.placement_defense_margin_m);
+  v("stop_distance_m", c.stop_distance_m);
+  v("placed_speed_mps", c.placed_speed_mps);
+  v("penalty_clearance_m", c.penalty_clearance_m);
+}
+
+template <typename V>
+void fields(V& v, sim::WorldConfig& c) {
+  v("field", c.field);
+  v("physics", c.physics);
+  v("camera", c.camera);
+  v("robot", c.robot);
+  v("ball", c.ball);
+  v("radio", c.radio);
+  v("referee", c.referee);
+  v("robots_per_team", c.robots_per_team);
+}
+
+template <typename T>
+struct IsVector : std::false_type {};
+template <typename T>
+struct IsVector<std::vector<T>> : std::true_type {};
+
+// Writes each field into a JSON object: structs become objects, vectors arrays, enums names.
+struct WriteVisitor {
+  Json out = Json::object();
+
+  template <typename T>
+  static Json value_json(T& value) {
+    if constexpr (std::is_same_v<T, TeamColour>) {
+      return std::string(sim::wire::to_string(value));
+    } else if constexpr (std::is_same_v<T, sim::wire::Paint>) {
+      return std::string(sim::wire::to_string(value));
+    } else if constexpr (IsVector<T>::value) {
+      Json array = Json::array();
+      for (auto& element : value) array.push_back(value_json(element));
+      return array;
+    } else if constexpr (std::is_class_v<T>) {
+      WriteVisitor child;
+      fields(child, value);
+      return std::move(child.out);
+    } else {
+      return value;
+    }
+  }
+
+  template <typename T>
+  void operator()(const char* key, T& value) {
+    out[key] = value_json(value);
+  }
+  template <typename T, std::size_t N>
+  void operator()(const char* key, std::array<T, N>& values,
+                  const std::array<std::string_view, N>& names) {
+    Json object = Json::object();
+    for (std::size_t i = 0; i < N; ++i) object[std::string(names[i])] = value_json(values[i]);
+    out[key] = std::move(object);
+  }
+};
+
+// Reads the fields an object names, strictly. A nested struct is an override too (only the
+// keys given change); a vector is replaced as a whole by the array given, its structs starting
+// from their defaults.
+struct ReadVisitor {
+  JsonReader& reader;
+
+  template <typename T>
+  void operator()(const char* key, T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      reader.read(key, value);
+    } else if (reader.has(key)) {
+      read_value(reader.raw(key), key, value);
+    }
+  }
+  template <typename T, std::size_t N>
+  void operator()(const char* key, std::array<T, N>& values,
+                  const std::array<std::string_view, N>& names) {
+    JsonReader child = reader.object(key);
+    ReadVisitor visitor{child};
+    for (std::size_t i = 0; i < N; ++i) visitor(std::string(names[i]).c_str(), values[i]);
+    child.finish();
+  }
+
+  // `json` is the value at `key` (a key or an array index below the reader's object).
+  template <typename T>
+  void read_value(const Json& json, const std::string& key, T& value) {
+    if constexpr (std::is_same_v<T, TeamColour>) {
+      const auto colour =
+          json.is_string() ? team_colour_from_string(json.get<std::string>()) : std::nullopt;
+      if (!colour) reader.fail(key, "expected \"yellow\" or \"blue\", got " + describe_json(json));
+      value = *colour;
+    } else if constexpr (std::is_same_v<T, sim::wire::Paint>) {
+      const auto paint =
+          json.is_string() ? sim::wire::paint_from_string(json.get<std::string>()) : std::nullopt;
+      if (!paint) {
+        reader.fail(key,
+                    "expected a paint name (" + paint_list() + "), got " + describe_json(json));
+      }
+      value = *paint;
+    } else if constexpr (IsVector<T>::value) {
+      if (!json.is_array()) reader.fail(key, "expected an array, got " + describe_json(json));
+      T elements(json.size());
+      for (std::size_t i = 0; i < json.size(); ++i) {
+        read_value(json[i], key + "[" + std::to_string(i) + "]", elements[i]);
+      }
+      value = std::move(elements);
+    } else {
+      static_assert(std::is_class_v<T>, "numbers are read by JsonReader::read");
+      JsonReader child(json, reader.file(), reader.key_path(key));
+      ReadVisitor visitor{child};
+      fields(visitor, value);
+      child.finish();
+    }
+  }
+
+  static std::string paint_list() {
+    std::string list;
+    for (std::string_view name : sim::wire::kPaintNames) {
+      list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    return list;
+  }
+};
+
+template <typename T>
+Json write(T config) {
+  WriteVisitor visitor;
+  fields(visitor, config);
+  return std::move(visitor.out);
+}
+
+// Collects the first problem; later checks are skipped once one is found.
+class Checker {
+ public:
+  void above(const std::string& key, double v, double lo) {
+    check(std::isfinite(v) && v > lo, key,
+          "must be greater than " + format_number(lo) + ", got " + format_number(v));
+  }
+  void at_least(const std::string& key, double v, double lo) {
+    check(std::isfinite(v) && v >= lo, key,
+          "must be at least " + format_number(lo) + ", got " + format_number(v));
+  }
+  void within(const std::string& key, double v, double lo, double hi) {
+    check(std::isfinite(v) && v >= lo && v <= hi, key,
+          "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+              format_number(v));
+  }
+  void check(bool ok, const std::string& key, const std::string& message) {
+    if (!ok && !problem_) problem_ = ConfigProblem{key, message};
+  }
+  const std::optional<ConfigProblem>& problem() const { return problem_; }
+
+ private:
+  std::optional<ConfigProblem> problem_;
+};
+
+void check_field(Checker& c, const sim::wire::FieldGeometry& f) {
+  const Json lengths = to_json(f);  // every length of the field must be positive
+  for (const auto& item : lengths.items())
+    c.above("field." + item.key(), item.value().get<double>(), 0);
+  c.check(f.goal_width_m < f.width_m, "field.goal_width_m",
+          "must be less than field.width_m (" + format_number(f.width_m) + "), got " +
+              format_number(f.goal_width_m));
+  c.check(f.defense_area_width_m <= f.width_m, "field.defense_area_width_m",
+          "must not exceed field.width_m (" + format_number(f.width_m) + "), got " +
+              format_number(f.defense_area_width_m));
+  c.check(f.defense_area_depth_m < f.half_length(), "field.defense_area_depth_m",
+          "must be less than half of field.length_m, got " + format_number(f.defense_area_depth_m));
+  c.check(
+      f.penalty_mark_distance_m < f.half_length(), "field.penalty_mark_distance_m",
+      "must be less than half of field.length_m, got " + format_number(f.penalty_mark_distance_m));
+  c.check(f.centre_circle_radius_m < std::min(f.half_length(), f.half_width()),
+          "field.centre_circle_radius_m",
+          "must fit inside the field, got " + format_number(f.centre_circle_radius_m));
+}
+
+void check_physics(Checker& c, const sim::PhysicsConfig& p) {
+  c.within("physics.physics_hz", p.physics_hz, 1, 100000);
+  c.within("physics.velocity_iterations", p.velocity_iterations, 1, 1000);
+  c.within("physics.position_iterations", p.position_iterations, 1, 1000);
+  c.at_least("physics.wall_friction", p.wall_friction, 0);
+}
+
+void check_camera_model(Checker& c, const std::string& key, const sim::wire::CameraModel& m) {
+  c.within(key + ".width_px", m.width_px, 2, 10000);
+  c.within(key + ".height_px", m.height_px, 2, 10000);
+  c.above(key + ".position_m.z", m.position_m.z, 0);
+  c.above(key + ".focal_px", m.focal_px, 0);
+  for (const double v :
+       {m.position_m.x, m.position_m.y, m.rx_rad, m.ry_rad, m.rz_rad, m.cx_px, m.cy_px, m.k1}) {
+    c.check(std::isfinite(v), key, "values must be finite");
+  }
+}
+
+// Every robot of a team needs a pattern with one paint per slot, and no two alike.
+void check_patterns(Checker& c, const std::string& key, const sim::wire::PatternSet& p,
+                    int robots_per_team) {
+  c.above(key + ".centre_radius_m", p.centre_radius_m, 0);
+  for (std::size_t i = 0; i < p.slots.size(); ++i) {
+    c.above(key + ".slots[" + std::to_string(i) + "].radius_m", p.slots[i].radius_m, 0);
+  }
+  c.check(p.robots.size() >= static_cast<std::size_t>(robots_per_team), key + ".robots",
+          "needs a pattern for each of the robots_per_team = " + std::to_string(robots_per_team) +
+              " robots, got " + std::to_string(p.robots.size()));
+  for (std::size_t id = 0; id < p.robots.size(); ++id) {
+    const std::string robot = key + ".robots[" + std::to_string(id) + "]";
+    c.check(p.robots[id].size() == p.slots.size(), robot,
+            "needs one paint per slot (" + std::to_string(p.slots.size()) + "), got " +
+                std::to_string(p.robots[id].size()));
+    for (std::size_t other = 0; other < id; ++other) {
+      c.check(p.robots[id] != p.robots[other], robot,
+              "has the same paints as robots[" + std::to_string(other) + "]");
+    }
+  }
+}
+
+void check_camera(Checker& c, const sim::CameraConfig& cam, const sim::WorldConfig& w) {
+  const int physics_hz = w.physics.physics_hz;
+  c.within("camera.frame_hz", cam.frame_hz, 1, physics_hz);
+  c.check(cam.frame_hz > 0 && physics_hz % cam.frame_hz == 0, "camera.frame_hz",
+          "must divide physics.physics_hz (" + std::to_string(physics_hz) + "), got " +
+              std::to_string(cam.frame_hz));
+  c.at_least("camera.latency_s", cam.latency_s, 0);
+  c.within("camera.drop_rate", cam.drop_rate, 0, 1);
+  for (const TeamColour team : sim::wire::kBothTeams) {
+    const std::string name(kTeamKeys[sim::wire::index(team)]);
+    check_camera_model(c, "camera.models." + name, cam.models[sim::wire::index(team)]);
+    check_patterns(c, "camera.patterns." + name, cam.patterns[sim::wire::index(team)],
+                   w.robots_per_team);
+  }
+  c.at_least("camera.noise_y_sigma", cam.noise_y_sigma, 0);
+  c.at_least("camera.noise_uv_sigma", cam.noise_uv_sigma, 0);
+  c.within("camera.illumination_gradient", cam.illumination_gradient, 0, 1);
+  c.at_least("camera.brightness_jitter_sigma", cam.brightness_jitter_sigma, 0);
+  c.at_least("camera.exposure_s", cam.exposure_s, 0);
+  for (std::size_t i = 0; i < cam.paints.size(); ++i) {
+    const std::string key = "camera.paints." + std::string(sim::wire::kPaintNames[i]);
+    c.within(key + ".y", cam.paints[i].y, 0, 255);
+    c.within(key + ".u", cam.paints[i].u, 0, 255);
+    c.within(key + ".v", cam.paints[i].v, 0, 255);
+  }
+}
+
+void check_robot(Checker& c, const sim::RobotConfig& r) {
+  c.above("robot.radius_m", r.radius_m, 0);
+  c.above("robot.height_m", r.height_m, 0);
+  c.within("robot.front_distance_m", r.front_distance_m, 0, r.radius_m);
+  c.above("robot.front_distance_m", r.front_distance_m, 0);
+  c.above("robot.mass_kg", r.mass_kg, 0);
+  c.above("robot.max_speed_mps", r.max_speed_mps, 0);
+  c.above("robot.max_accel_mps2", r.max_accel_mps2, 0);
+  c.above("robot.max_omega_radps", r.max_omega_radps, 0);
+  c.above("robot.max_alpha_radps2", r.max_alpha_radps2, 0);
+  c.at_least("robot.kick_speed_max_mps", r.kick_speed_max_mps, 0);
+  c.at_least("robot.kick_recharge_s", r.kick_recharge_s, 0);
+  c.at_least("robot.kick_reach_m", r.kick_reach_m, 0);
+  c.at_least("robot.dribbler_max_force_n", r.dribbler_max_force_n, 0);
+  c.at_least("robot.dribbler_reach_m", r.dribbler_reach_m, 0);
+  c.above("robot.dribbler_hold_time_s", r.dribbler_hold_time_s, 0);
+  c.at_least("robot.housing_length_m", r.housing_length_m, 0);
+  c.at_least("robot.housing_bottom_m", r.housing_bottom_m, 0);
+  c.within("robot.housing_top_m", r.housing_top_m, r.housing_bottom_m, r.height_m);
+  c.above("robot.watchdog_s", r.watchdog_s, 0);
+  c.at_least("robot.friction", r.friction, 0);
+}
+
+void check_ball(Checker& c, const sim::BallConfig& b) {
+  c.above("ball.mass_kg", b.mass_kg, 0);
+  c.above("ball.radius_m", b.radius_m, 0);
+  c.at_least("ball.slide_decel_mps2", b.slide_decel_mps2, 0);
+  c.at_least("ball.roll_decel_mps2", b.roll_decel_mps2, 0);
+  c.within("ball.roll_ratio", b.roll_ratio, 0, 1);
+  c.above("ball.roll_ratio", b.roll_ratio, 0);
+  c.within("ball.restitution", b.restitution, 0, 1);
+  c.at_least("ball.restitution_threshold_mps", b.restitution_threshold_mps, 0);
+  c.at_least("ball.friction", b.friction, 0);
+}
+
+void check_radio(Checker& c, const sim::RadioConfig& r) {
+  c.at_least("radio.latency_s", r.latency_s, 0);
+  c.within("radio.loss_rate", r.loss_rate, 0, 1);
+}
+
+void check_referee(Checker& c, const sim::RefereeConfig& r, const sim::WorldConfig& w) {
+  c.above("referee.half_duration_s", r.half_duration_s, 0);
+  c.at_least("referee.half_time_break_s", r.half_time_break_s, 0);
+  c.at_least("referee.latency_s", r.latency_s, 0);
+  c.within("referee.goalie_id_yellow", r.goalie_id_yellow, 0, w.robots_per_team - 1);
+  c.within("referee.goalie_id_blue", r.goalie_id_blue, 0, w.robots_per_team - 1);
+  c.at_least("referee.restart_delay_s", r.restart_delay_s, 0);
+  c.at_least("referee.ready_timeout_s", r.ready_timeout_s, 0);
+  c.above("referee.restart_timeout_s", r.restart_timeout_s, 0);
+  c.above("referee.stuck_time_s", r.stuck_time_s, 0);
+  c.at_least("referee.stuck_distance_m", r.stuck_distance_m, 0);
+  c.at_least("referee.stuck_wall_margin_m", r.stuck_wall_margin_m, 0);
+  c.at_least("referee.stuck_robot_distance_m", r.stuck_robot_distance_m, 0);
+  c.above("referee.ball_in_play_distance_m", r.ball_in_play_distance_m, 0);
+  c.within("referee.placement_wall_margin_m", r.placement_wall_margin_m, 0,
+           std::min(w.field.half_length(), w.field.half_width()));
+  c.within("referee.placement_defense_margin_m", r.placement_defense_margin_m, 0,
+           w.field.half_length() - w.field.defense_area_depth_m);
+  c.at_least("referee.stop_distance_m", r.stop_distance_m, 0);
+  c.at_least("referee.placed_speed_mps", r.placed_speed_mps, 0);
+  c.at_least("referee.penalty_clearance_m", r.penalty_clearance_m, 0);
+}
+
+}  // namespace
+
+std::optional<TeamColour> team_colour_from_string(std::string_view name) {
+  if (name == "yellow") return TeamColour::kYellow;
+  if (name == "blue") return TeamColour::kBlue;
+  return std::nullopt;
+}
+
+Json to_json(const sim::wire::FieldGeometry& field) {
+  return write(field);
+}
+Json to_json(const sim::PhysicsConfig& physics) {
+  return write(physics);
+}
+Json to_json(const sim::CameraConfig& camera) {
+  return write(camera);
+}
+Json to_json(const sim::RobotConfig& robot) {
+  return write(robot);
+}
+Json to_json(const sim::BallConfig& ball) {
+  return write(ball);
+}
+Json to_json(const sim::RadioConfig& radio) {
+  return write(radio);
+}
+Json to_json(const sim::RefereeConfig& referee) {
+  return write(referee);
+}
+Json to_json(const sim::WorldConfig& config) {
+  return write(config);
+}
+
+void from_json(JsonReader& reader, sim::WorldConfig& config) {
+  ReadVisitor visitor{reader};
+  fields(visitor, config);
+  reader.finish();
+  if (const auto problem = validate(config)) reader.fail(problem->key, problem->message);
+}
+
+std::optional<ConfigProblem> validate(const sim::WorldConfig& config) {
+  Checker c;
+  // robots_per_team first: the goalie ids are checked against it.
+  c.within("robots_per_team", config.robots_per_team, 1, 16);
+  check_field(c, config.field);
+  check_physics(c, config.physics);
+  check_camera(c, config.camera, config);
+  check_robot(c, config.robot);
+  check_ball(c, config.ball);
+  check_radio(c, config.radio);
+  check_referee(c, config.referee, config);
+  return c.problem();
+}
+
+}  // namespace arena

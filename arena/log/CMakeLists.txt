@@ -1,0 +1,7 @@
+# arena/log: the match log (docs/log-format.md), its sinks and the play part of a frame line.
+arena_room(log
+  SOURCES
+    log_sink.cpp
+    play_log.cpp
+    match_log.cpp
+  LINKS arena_io)
