@@ -18,7 +18,7 @@ endfunction()
 
 stp_arena_test_suite(sim sim)
 stp_arena_test_suite(stp stp sim)  # sim renders frames and ground truth for the tests
-stp_arena_test_suite(arena arena)
+stp_arena_test_suite(arena arena ZLIB::ZLIB)  # zlib inflates the PNGs arena writes
 
 if(STP_ARENA_BENCHMARKS)
   find_package(benchmark REQUIRED)

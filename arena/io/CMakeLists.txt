@@ -14,4 +14,4 @@ arena_room(io
     sha256.cpp
     png_writer.cpp
   LINKS sim stp nlohmann_json::nlohmann_json)
-target_link_libraries(arena_io PRIVATE OpenSSL::Crypto)
+target_link_libraries(arena_io PRIVATE OpenSSL::Crypto ZLIB::ZLIB)

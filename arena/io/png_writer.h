@@ -1,6 +1,6 @@
-// Writes 8-bit RGB images as PNG files, for `arena frame` (what a team's camera saw). The
-// image data goes into stored (uncompressed) deflate blocks, so no compression library is
-// needed; the format is the PNG specification's (ISO/IEC 15948), CRC-32 and Adler-32 included.
+// Writes 8-bit RGB images as PNG files, for `arena frame` (what a team's camera saw): the
+// PNG specification's chunks (ISO/IEC 15948), with the image rows filtered (Sub) and deflated
+// and the chunks' CRC-32 computed by zlib.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,8 @@
-// `arena frame` (issue 3, section 4) and the perception inputs of the CLI: a PNG of what a
+// `arena frame` and the perception inputs of the CLI: a PNG of what a
 // team's camera sees at t, with and without the vision overlay (signature, IHDR 640 x 480, the
-// pixels decoded from the stored deflate blocks), and exit code 2 with a message naming the
-// flag, file or key for bad input. Runs the real binary (STP_ARENA_BINARY), like cli_test.
+// pixels inflated with zlib and unfiltered, every chunk's CRC), and exit code 2 with a message
+// naming the flag, file or key for bad input. Runs the real binary (STP_ARENA_BINARY), like
+// cli_test.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -10,6 +11,8 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include <zlib.h>
 
 #include "arena/report/team_view.h"
 #include "perception_fixture.h"
@@ -35,9 +38,11 @@ std::uint32_t be32(const std::string& s, std::size_t at) {
 struct Png {
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  // filter bytes removed
+  std::size_t file_bytes = 0;
 };
 
-// Reads the PNG that arena writes: IHDR, one IDAT of stored deflate blocks, IEND.
+// Reads the PNG that arena writes: IHDR, the IDAT chunks (their data one zlib stream, inflated
+// by zlib), IEND; every chunk's CRC-32 checked.
 Png decode(const std::string& file) {
   Png png;
   EXPECT_EQ(file.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << "PNG signature";
@@ -46,30 +51,37 @@ Png decode(const std::string& file) {
   png.height = be32(file, 20);
   EXPECT_EQ(file[24], 8) << "bit depth";
   EXPECT_EQ(file[25], 2) << "RGB";
-  const std::size_t idat = file.find("IDAT");
-  if (idat == std::string::npos) {
-    ADD_FAILURE() << "no IDAT";
-    return png;
+  std::string z;
+  bool ended = false;
+  for (std::size_t at = 8; at + 12 <= file.size() && !ended;) {
+    const std::size_t length = be32(file, at);
+    const std::string type = file.substr(at + 4, 4);
+    if (at + 12 + length > file.size()) break;
+    const auto* body = reinterpret_cast<const Bytef*>(file.data() + at + 4);
+    EXPECT_EQ(crc32(0, body, static_cast<uInt>(length + 4)), be32(file, at + 8 + length))
+        << type << " CRC";
+    if (type == "IDAT") z += file.substr(at + 8, length);
+    ended = type == "IEND";
+    at += 12 + length;
   }
-  const std::size_t length = be32(file, idat - 4);
-  std::string z = file.substr(idat + 4, length);
-  std::vector<std::uint8_t> raw;
-  std::size_t pos = 2;  // zlib header
-  while (pos + 5 <= z.size()) {
-    const bool last = (z[pos] & 1) != 0;
-    const std::size_t len = static_cast<unsigned char>(z[pos + 1]) |
-                            static_cast<std::size_t>(static_cast<unsigned char>(z[pos + 2])) << 8;
-    raw.insert(raw.end(), z.begin() + static_cast<long>(pos + 5),
-               z.begin() + static_cast<long>(pos + 5 + len));
-    pos += 5 + len;
-    if (last) break;
-  }
+  EXPECT_TRUE(ended) << "IEND";
   const std::size_t row = png.width * 3;
-  EXPECT_EQ(raw.size(), png.height * (row + 1));
-  for (std::size_t y = 0; y < png.height && (y + 1) * (row + 1) <= raw.size(); ++y) {
-    png.rgb.insert(png.rgb.end(), raw.begin() + static_cast<long>(y * (row + 1) + 1),
-                   raw.begin() + static_cast<long>((y + 1) * (row + 1)));
+  std::vector<std::uint8_t> raw(png.height * (row + 1));
+  uLongf size = static_cast<uLongf>(raw.size());
+  EXPECT_EQ(uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(z.data()),
+                       static_cast<uLong>(z.size())),
+            Z_OK)
+      << "one zlib stream of exactly height * (1 + width * 3) bytes";
+  EXPECT_EQ(size, raw.size());
+  for (std::size_t y = 0; y < png.height; ++y) {
+    EXPECT_EQ(raw[y * (row + 1)], 1) << "filter type Sub in row " << y;
+    const std::uint8_t* line = &raw[y * (row + 1) + 1];
+    for (std::size_t i = 0; i < row; ++i) {
+      const std::uint8_t left = i >= 3 ? png.rgb[png.rgb.size() - 3] : 0;
+      png.rgb.push_back(static_cast<std::uint8_t>(line[i] + left));
+    }
   }
+  png.file_bytes = file.size();
   return png;
 }
 
@@ -97,6 +109,8 @@ TEST(PerceptionFrameTest, WritesTheCameraImageWithAndWithoutOverlay) {
   EXPECT_EQ(b.height, 480u);
   ASSERT_EQ(a.rgb.size(), 640u * 480u * 3u);
   ASSERT_EQ(b.rgb.size(), a.rgb.size());
+  // Filtered and deflated: the raw rows are 922 kB, this camera image about 540 kB.
+  EXPECT_LT(a.file_bytes, 640u * 480u * 3u * 2u / 3u);
   // The idle team's camera is in the same state in both runs: only the overlay differs.
   std::size_t changed = 0, magenta = 0;
   for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
