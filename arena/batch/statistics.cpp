@@ -1,4 +1,4 @@
-// The statistics of tournaments and A/B comparisons (issue 6); conventions and sources are in
+// The statistics of tournaments and A/B comparisons; conventions and sources are in
 // statistics.h.
 #include "arena/batch/statistics.h"
 
@@ -6,10 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numbers>
 #include <numeric>
 #include <vector>
 
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
 namespace arena {
@@ -17,32 +18,6 @@ namespace {
 
 bool valid_level(double level) {
   return level > 0.0 && level < 1.0;
-}
-
-// Acklam's approximation for 0 < p <= 0.5 (the lower half; the upper half is its mirror,
-// which keeps the Halley step below free of the cancellation in normal_cdf(x) - p near 1).
-double acklam_lower(double p) {
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
-                                 -2.759285104469687e+02, 1.383577518672690e+02,
-                                 -3.066479806614716e+01, 2.506628277459239e+00};
-  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
-                                 -1.556989798598866e+02, 6.680131188771972e+01,
-                                 -1.328068155288572e+01};
-  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
-                                 -2.400758277161838e+00, -2.549732539343734e+00,
-                                 4.374664141464968e+00,  2.938163982698783e+00};
-  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
-                                 2.445134137142996e+00, 3.754408661907416e+00};
-  static constexpr double p_low = 0.02425;  // Acklam's break point between the regions
-  if (p < p_low) {
-    const double q = std::sqrt(-2.0 * std::log(p));
-    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-  }
-  const double q = p - 0.5;
-  const double r = q * q;
-  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
 }
 
 // Quantile h = (m - 1) p of sorted values, interpolated (type 7).
@@ -66,20 +41,15 @@ std::string count_of_seeds(std::int64_t n) {
 }  // namespace
 
 double normal_cdf(double x) {
-  return 0.5 * std::erfc(-x / std::numbers::sqrt2);
+  if (std::isnan(x)) return x;
+  return boost::math::cdf(boost::math::normal(), x);
 }
 
 double normal_quantile(double p) {
   if (std::isnan(p)) return p;
   if (p <= 0.0) return -std::numeric_limits<double>::infinity();
   if (p >= 1.0) return std::numeric_limits<double>::infinity();
-  if (p > 0.5) return -normal_quantile(1.0 - p);  // 1 - p is exact here (Sterbenz)
-  double x = acklam_lower(p);
-  // One Halley step on F(x) - p = 0, as Acklam recommends.
-  const double e = normal_cdf(x) - p;
-  const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
-  x -= u / (1.0 + 0.5 * x * u);
-  return x;
+  return boost::math::quantile(boost::math::normal(), p);
 }
 
 std::optional<double> mean(std::span<const double> sample) {
@@ -205,27 +175,8 @@ double sign_test_p_value(std::int64_t positives, std::int64_t negatives) {
   const std::int64_t n = positives + negatives;
   if (n == 0) return 1.0;
   const std::int64_t k = std::min(positives, negatives);
-  // P(X <= k) for X ~ Binomial(n, 1/2) = sum_{i <= k} C(n, i) / 2^n. Up to n = 1000 the sum
-  // of coefficients fits a double (C(1000, 500) is 2.7e299), is exact while they stay below
-  // 2^53 (n up to about 50), and the division by 2^n is exact; beyond, the terms are summed in
-  // logs so that 2^-n does not underflow.
-  if (n <= 1000) {
-    double coefficient = 1.0;  // C(n, i)
-    double sum = 1.0;
-    for (std::int64_t i = 0; i < k; ++i) {
-      coefficient = coefficient * static_cast<double>(n - i) / static_cast<double>(i + 1);
-      sum += coefficient;
-    }
-    return std::min(1.0, std::ldexp(sum, 1 - static_cast<int>(n)));  // 2 sum / 2^n
-  }
-  const double nd = static_cast<double>(n);
-  const double log_all = std::lgamma(nd + 1.0) - nd * std::numbers::ln2;
-  double tail = 0.0;
-  for (std::int64_t i = 0; i <= k; ++i) {
-    const double id = static_cast<double>(i);
-    tail += std::exp(log_all - std::lgamma(id + 1.0) - std::lgamma(nd - id + 1.0));
-  }
-  return std::min(1.0, 2.0 * tail);
+  const boost::math::binomial split(static_cast<double>(n), 0.5);
+  return std::min(1.0, 2.0 * boost::math::cdf(split, static_cast<double>(k)));
 }
 
 std::optional<std::int64_t> paired_sample_size(double effect, double sd, double alpha,

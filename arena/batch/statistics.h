@@ -1,5 +1,5 @@
-// The statistics behind tournament standings and `arena ab` (issue 6, section 3): how sure we
-// are that one playbook or team config beats another, from goal differences measured on seeds.
+// The statistics behind tournament standings and `arena ab`: how sure we are that one playbook
+// or team config beats another, from goal differences measured on seeds.
 // The paper judges STP by competition results (Sect. 6.1); a simulator can replay the same
 // seeds for both sides, so comparisons here are paired: A and B play the same seed, colour and
 // opponent, and only their difference matters.
@@ -7,6 +7,10 @@
 // Every function is pure; the bootstrap draws only from the sim::wire::RandomStream passed in
 // (DESIGN.md section 4), so a result is a function of its inputs and the stream's state. Where
 // there is no answer (an empty sample, a level outside (0, 1)) a function returns nothing.
+//
+// The distributions (normal, binomial, Student's t) are Boost.Math's. Written here is only what
+// no library offers in this form: the exact null distribution of Wilcoxon's W+ with its
+// conventions, the seeded bootstrap, Wilson's interval, Holm's adjustment and the sample size.
 //
 // Conventions, chosen once here:
 //  - Wilcoxon signed-rank: zero differences are dropped before ranking (Wilcoxon's original
@@ -39,12 +43,9 @@ struct Interval {
   bool operator==(const Interval&) const = default;
 };
 
-// Standard normal distribution function, 0.5 erfc(-x / sqrt 2).
+// Standard normal distribution function (Boost.Math); NaN for NaN.
 double normal_cdf(double x);
-// Its inverse: Acklam's rational approximation (P. J. Acklam, "An algorithm for computing the
-// inverse normal cumulative distribution function", 2003; relative error below 1.15e-9)
-// refined by one step of Halley's method on normal_cdf, which brings it to about machine
-// precision. -inf at p <= 0, +inf at p >= 1, NaN for NaN.
+// Its inverse (Boost.Math). -inf at p <= 0, +inf at p >= 1, NaN for NaN.
 double normal_quantile(double p);
 
 // The arithmetic mean; nothing for an empty sample.
@@ -87,7 +88,8 @@ struct WilcoxonResult {
 WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences);
 
 // Exact two-sided sign test: the probability under Binomial(n, 1/2), n = positives + negatives,
-// of a split at least as uneven as the one seen. 1 when n = 0.
+// of a split at least as uneven as the one seen (Boost.Math's binomial distribution). 1 when
+// n = 0.
 double sign_test_p_value(std::int64_t positives, std::int64_t negatives);
 
 // Pairs needed for a paired comparison to detect a mean difference `effect` with standard

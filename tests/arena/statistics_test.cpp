@@ -22,12 +22,12 @@ namespace {
 using sim::wire::RandomStream;
 
 // Reference quantiles: Python's statistics.NormalDist().inv_cdf (Wichura's AS241, accurate to
-// about 1e-16), an algorithm independent of Acklam's.
+// about 1e-16), an algorithm independent of Boost.Math's.
 TEST(NormalQuantileTest, MatchesPublishedQuantiles) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959964, 1e-6);  // the familiar 1.96
   EXPECT_NEAR(normal_quantile(0.975), 1.9599639845400536, 1e-13);
   EXPECT_NEAR(normal_quantile(0.8), 0.8416212335729144, 1e-13);
-  EXPECT_NEAR(normal_quantile(0.02), -2.0537489106318225, 1e-13);  // lower region of Acklam
+  EXPECT_NEAR(normal_quantile(0.02), -2.0537489106318225, 1e-13);  // far in the lower tail
   EXPECT_NEAR(normal_quantile(1e-10), -6.361340902404056, 1e-11);
   EXPECT_NEAR(normal_quantile(0.999999), 4.753424308817089, 1e-10);
   EXPECT_EQ(normal_quantile(0.5), 0.0);
