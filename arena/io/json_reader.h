@@ -10,6 +10,13 @@
 // the first key that nobody read as unknown. Every error is an InputError whose message names
 // the file and the key path: "FILE: key 'config.radio.loss_rate': expected a number, got string".
 //
+// There is one JSON parser, nlohmann's: parse_json_text() runs it with a parser callback that
+// follows its events (object and array starts and ends, keys, values) to find a duplicate key and
+// its path, which nlohmann's objects would silently overwrite, and position_of_offset() turns its
+// error offset into a line and column. JsonReader is not a parser but a typed walk over the
+// parsed value, which nlohmann's get<T>() does not give: defaults kept, the key path in every
+// message, and unknown keys reported.
+//
 // Errors are thrown as InputError while reading, and turned into a Result at the boundary
 // (load_scenario and the like), so that no exception reaches a caller that did not ask for one.
 #pragma once
