@@ -1,4 +1,4 @@
-// The playbook A/B comparison (issue 6, section 3): team A (the baseline) and team B (the
+// The playbook A/B comparison: team A (the baseline) and team B (the
 // candidate) each play every opponent on the same seeds with both colour assignments, a paired
 // design: match i of A and match i of B differ only in the team, so the paired difference of their
 // goal differences measures the change and nothing else. It runs as a tournament (the journal,

@@ -1,4 +1,4 @@
-// The synthetic-bandit experiment behind `arena bandit` (issue 5, section 3): the play-weight
+// The synthetic-bandit experiment behind `arena bandit`: the play-weight
 // adaptation rules of stp/plays/adaptation_rule.h run on bandits whose arms are synthetic
 // plays, so that a user can compare rules in seconds before spending hours of matches.
 //

@@ -47,7 +47,7 @@ double goals(const SideView& s) {
          at(s.team, {"goals", "deflection"}) + at(s.team, {"goals", "own_goal"});
 }
 
-// The figures, the four targets first.
+// The figures, the four game-quality targets first.
 const Spec kSpecs[] = {
     {"stuck-ball free kicks per 20 min", QualityFigureKind::kPer20Min, true,
      [](const SideView& s) {

@@ -29,7 +29,7 @@ enum class QualityFigureKind { kPer20Min, kShare, kProportion };
 struct QualityFigure {
   std::string figure;  // what it is, e.g. "shots per 20 min"
   QualityFigureKind kind = QualityFigureKind::kPer20Min;
-  bool target = false;          // one of the issue's targets (issue 12, "Targets")
+  bool target = false;          // one of the four game-quality targets (marked *)
   int n = 0;                    // matches, or trials for a proportion
   std::optional<double> value;  // the mean or the pooled proportion (a fraction)
   std::optional<Interval> ci;   // 95 %

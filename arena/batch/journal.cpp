@@ -1,5 +1,5 @@
 // The tournament journal: reading with torn-tail detection, crash-safe appends, resume, merge
-// of shards and in-order appending of out-of-order results; see journal.h (issue 6 section 1).
+// of shards and in-order appending of out-of-order results; see journal.h.
 #include "arena/batch/journal.h"
 
 #include <fcntl.h>

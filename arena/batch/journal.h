@@ -1,4 +1,4 @@
-// The tournament journal (DESIGN.md section 6, issue 6 section 1): DIR/results.jsonl, an
+// The tournament journal (DESIGN.md section 6): DIR/results.jsonl, an
 // append-only JSON Lines file that a killed tournament resumes from and that shards merge into.
 //
 //   line 1   {"format":"stp-arena-journal","version":1,"spec_digest":"<hex>", caller's fields}

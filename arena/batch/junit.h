@@ -1,4 +1,4 @@
-// A JUnit XML summary of a batch command (issue 6, section 3: `--junit FILE`), the format CI
+// A JUnit XML summary of a batch command (`--junit FILE`), the format CI
 // systems (GitLab, Jenkins, GitHub test reporters) read: one <testsuite> whose <testcase>s are
 // the matches of a tournament, or the verdicts of an A/B comparison; a failed case carries a
 // <failure> with its message. Written through a temporary file and a rename.

@@ -1,4 +1,4 @@
-// One finished tournament match as its journal line (issue 6, section 1): who played with which
+// One finished tournament match as its journal line: who played with which
 // colour and seed, the score and outcome, each team's plays (results, selections, final weights;
 // with spec.journal_records every play record with the weights after it), its skill transitions
 // (Table 11 summed over its robots, "transitions": [[skill, cause, transition, count], ...]),

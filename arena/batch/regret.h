@@ -1,4 +1,4 @@
-// The adaptation regret report (issues 6 and 13; paper section 5.4 and Tables 9 and 10): how well
+// The adaptation regret report (paper section 5.4 and Tables 9 and 10): how well
 // play-weight adaptation did against an opponent, compared with the best fixed offensive play
 // among those that could have been chosen. docs/regret.md has the definitions and formulas.
 //

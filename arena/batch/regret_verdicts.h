@@ -1,4 +1,4 @@
-// The tested verdicts of the regret report (issue 13, item 2; paper section 5.4 and Tables 9 and
+// The tested verdicts of the regret report (paper section 5.4 and Tables 9 and
 // 10; docs/regret.md has the formulas): every sentence the report says about plays, opponents and
 // rules comes from one of the tests below, with its statistic, p-value and sample size, and is
 // decided at alpha after the correction it names.

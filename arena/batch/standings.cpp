@@ -1,4 +1,4 @@
-// Tournament standings from match outcomes (issue 6); the rules are in standings.h.
+// Tournament standings from match outcomes; the rules are in standings.h.
 #include "arena/batch/standings.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The standings of a tournament from its match results (issue 6): per team and per pairing,
+// The standings of a tournament from its match results: per team and per pairing,
 // the league counts (played, won, drawn, lost, goals for and against, 3/1/0 points), the mean
 // goal difference per match with a 95 % percentile-bootstrap interval and the win rate with a
 // 95 % Wilson interval (arena/batch/statistics.h). The paper reports STP by its competition results

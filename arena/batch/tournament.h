@@ -1,4 +1,4 @@
-// Batch tournaments (issue 6, section 1): every match of a spec (tournament_spec.h) played in
+// Batch tournaments: every match of a spec (tournament_spec.h) played in
 // parallel worker threads, each match independent and deterministic, its journal line appended
 // in index order (journal.h, OrderedAppender) so that the journal's bytes do not depend on
 // --jobs or on scheduling; resumable after a kill; one deterministic slice per --shard.

@@ -1,4 +1,4 @@
-// A tournament spec (issue 6, section 1): which teams meet, on which seeds, with which match
+// A tournament spec: which teams meet, on which seeds, with which match
 // config, read from JSON as strictly as every other input, and the deterministic list of
 // matches it stands for.
 //

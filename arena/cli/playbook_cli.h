@@ -1,4 +1,4 @@
-// `arena playbook check FILE...` and `arena playbook show FILE` (issue 5, section 1): parse play
+// `arena playbook check FILE...` and `arena playbook show FILE`: parse play
 // files (`.play`) and playbooks (`.playbook`), type-check every tactic and predicate, and report
 // one line per play, or the errors with file, line and column. Text in, text out, so the CLI
 // and the tests share it.

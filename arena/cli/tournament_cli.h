@@ -1,4 +1,4 @@
-// The batch commands of the `arena` program (issue 6, sections 1 and 2):
+// The batch commands of the `arena` program:
 //
 //   arena tournament [SPEC.json] [--out DIR] [--jobs N] [--shard K/N] [--resume]
 //                    [--logs none|all|failures]

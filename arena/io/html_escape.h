@@ -1,4 +1,4 @@
-// Escaping of text for XML and HTML (issue 6, section 5): the one helper every page, SVG picture
+// Escaping of text for XML and HTML: the one helper every page, SVG picture
 // and JUnit file of the arena writes names through, so a team or play named `<b>&` shows as
 // those characters and never as markup.
 //

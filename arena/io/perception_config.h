@@ -1,4 +1,4 @@
-// How the teams perceive (issue 3, section 5), the "perception" key of the match config:
+// How the teams perceive, the "perception" key of the match config:
 //
 //   "perception": "pixels"                        the default: rendered camera frames, the
 //                                                 team's own vision (CMVision) and tracking

@@ -1,4 +1,4 @@
-// The team config as JSON (DESIGN.md section 6; issue 4): what a team plays with, read as
+// The team config as JSON (DESIGN.md section 6): what a team plays with, read as
 // strictly as the match config (config_json.h). For now it pins tactics to robots, so that the
 // tactics of Table 2 run without plays (paper, section 4.1):
 //

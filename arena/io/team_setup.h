@@ -1,4 +1,4 @@
-// Who drives a team in a scenario or match (issue 3 section 4, issue 4): the scenario's "teams"
+// Who drives a team in a scenario or match: the scenario's "teams"
 // value per colour.
 //
 //   "none"   no team program: nothing is rendered for the team, its robots move only by the

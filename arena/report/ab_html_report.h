@@ -1,4 +1,4 @@
-// The HTML report of `arena ab` (issue 6, section 3 and 5): DIR/report.html. The comparison
+// The HTML report of `arena ab`: DIR/report.html. The comparison
 // first: a forest plot of the paired mean difference B - A in goal difference with its bootstrap
 // interval, per opponent and overall (ab.h, AbReport), and the verdict table with the Wilcoxon
 // and sign test p-values, the win/draw/loss rates and the seeds that would detect the observed

@@ -1,5 +1,5 @@
-// A top-down picture of the field at one instant as a self-contained SVG (`arena render`,
-// issue 4), in the spirit of the paper's Fig. 5: the carpet, its lines, centre circle, defense
+// A top-down picture of the field at one instant as a self-contained SVG (`arena render`),
+// in the spirit of the paper's Fig. 5: the carpet, its lines, centre circle, defense
 // areas, penalty marks and goals; every robot in its team's colour with its heading and id; the
 // ball; and over them each acting robot's debug output in dark lines: its planned path as a
 // polyline, its aim point as a dashed line from the ball, its target position as a cross, and a

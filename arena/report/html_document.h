@@ -1,4 +1,4 @@
-// The skeleton of the arena's self-contained HTML reports (issue 6, section 5; DESIGN.md
+// The skeleton of the arena's self-contained HTML reports (DESIGN.md
 // section 6, "reports (JSON + a self-contained HTML page with SVG plots)"): one page with inline
 // CSS (readable on screen and in print; no script, no external font, style sheet or URL), a
 // title, the command line that made it, a few facts about the run, and sections of tables and

@@ -1,4 +1,4 @@
-// The tables the HTML reports share (issue 6, section 5), laid out as the paper prints them:
+// The tables the HTML reports share, laid out as the paper prints them:
 // Tables 9 and 10 (section 5.4: Play, weight, Sel, Sel %), Table 11 (section 6.2: Skill, Cause,
 // Transition, Count, Percent, the skill's name in bold on its first row only), and the league
 // standings of standings.h with their intervals.

@@ -1,5 +1,5 @@
-// One frame line of a match log read back into a field picture (`arena render LOG --frame K`,
-// issue 4): the header line gives the field, robot and ball sizes (its resolved config) and the
+// One frame line of a match log read back into a field picture (`arena render LOG --frame K`):
+// the header line gives the field, robot and ball sizes (its resolved config) and the
 // scenario's name and seed; frame line K (0-based, counting the lines after the header) gives
 // the true ball and robots and, for each acting team, each robot's tactic, skill, path, aim and
 // target (docs/log-format.md, versions 2 and 3; a version 2 log has no robot reports).

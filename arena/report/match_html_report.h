@@ -1,10 +1,9 @@
-// The HTML report of `arena match` (issue 5, section 5 and issue 6, section 5): DIR/report.html
-// beside summary.json, from the same summary: the score and the goal times, each team's plays
-// with their results (play records, paper section 5.3), its Tables 9 and 10 at half time and at
-// the end (section 5.4), its skill transitions as Table 11 (section 6.2, summed over the
-// robots), each team's perception errors and game-quality figures (game_quality_html.h), the
-// referee's decisions, and the command line that
-// replays the match with the same log.
+// The HTML report of `arena match`: DIR/report.html beside summary.json, from the same summary: the
+// score and the goal times, each team's plays with their results (play records, paper section 5.3),
+// its Tables 9 and 10 at half time and at the end (section 5.4), its skill transitions as Table 11
+// (section 6.2, summed over the robots), each team's perception errors and game-quality figures
+// (game_quality_html.h), the referee's decisions, and the command line that replays the match with
+// the same log.
 #pragma once
 
 #include <string>

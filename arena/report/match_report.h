@@ -1,4 +1,4 @@
-// The one-screen result of a match on the terminal (issue 5, section 5): teams, score and goals,
+// The one-screen result of a match on the terminal: teams, score and goals,
 // for each team with a playbook its plays (how many, their results, the most selected), each
 // team's game-quality figures (game_quality.h) and the match's stuck balls and restarts, each
 // team's perception error, the time taken with the real-time factor, the digest and where the

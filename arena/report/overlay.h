@@ -1,5 +1,5 @@
 // What a team's vision made of a frame, drawn on the camera image for a person to check
-// (`arena frame --overlay`, issue 3 section 4): the bounding box of every colour region in its
+// (`arena frame --overlay`): the bounding box of every colour region in its
 // paint's colour, a circle around each ball detection, and for each own robot a cross at its
 // centre, a line along its heading and its id in a tiny 3 x 5 pixel digit font; opponents get
 // a plain cross. Detections are field positions; they are put back into the image through the

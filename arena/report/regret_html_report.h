@@ -1,4 +1,4 @@
-// The HTML report of `arena regret` (issues 6 and 13; paper section 5.4, Tables 9 and 10):
+// The HTML report of `arena regret` (paper section 5.4, Tables 9 and 10):
 // DIR/report.html. Per opponent: the fixed-play baselines (mean reward per selection with its
 // bootstrap interval) and the tested verdict on whether a play beats the median play; the rules
 // and the oracle compared by rates (selections, reward per selection and per minute, goal

@@ -1,4 +1,4 @@
-// Small inline-SVG plots for the HTML reports (issue 6, section 5): a line plot (the regret
+// Small inline-SVG plots for the HTML reports: a line plot (the regret
 // curves of section 5.4 with their bands, play-weight trajectories) and a forest plot (the A/B
 // differences B - A with their intervals). Plain structs in, one SVG element out, to be pasted
 // into a page: no script, no external font or URL.

@@ -1,4 +1,4 @@
-// Per-team totals over a tournament journal's matches (issue 6, section 5), for the HTML
+// Per-team totals over a tournament journal's matches, for the HTML
 // reports: each team's skill transitions summed over its matches as the paper's Table 11
 // (section 6.2), its perception errors averaged over its matches, its play usage in the form of
 // Tables 9 and 10 (section 5.4: each play's selections summed, its share of the team's

@@ -1,4 +1,4 @@
-// What a team's camera saw at an instant of a scenario (`arena frame`, issue 3 section 4): the
+// What a team's camera saw at an instant of a scenario (`arena frame`): the
 // scenario is run with its teams as specified up to t (the tick nearest t; that tick's events,
 // captures and deliveries included), then the team's camera renders the truth at t
 // (sim::Camera::render: noise, but no drop decision) and the frame is turned into RGB.

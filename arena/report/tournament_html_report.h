@@ -1,4 +1,4 @@
-// The HTML report of a tournament folder (issue 6, section 5): DIR/report.html, written by
+// The HTML report of a tournament folder: DIR/report.html, written by
 // `arena tournament` and `arena merge` (tournament_cli.h), and the tournament part of the A/B
 // and regret pages. From the journal lines and the standings alone:
 //   - the standings table with its intervals and the pairings table (standings.h);

@@ -1,4 +1,4 @@
-// Game-quality figures of a match (issue 12, item 4): possession, shots and saves, goals by kind,
+// Game-quality figures of a match: possession, shots and saves, goals by kind,
 // passes of the pass tactic (paper, Table 2), stuck-ball restarts, restarts ready in time and
 // defense-area fouls, per team, judged by the arena from ground truth (DESIGN.md section 1: the
 // arena sees both, to judge) once per physics tick. The only thing taken from a team is its

@@ -1,4 +1,4 @@
-// A whole match (issue 5, section 5): two team configs, a match config and a seed, played from
+// A whole match: two team configs, a match config and a seed, played from
 // the first kickoff through both halves (the referee switches sides at half time) to the end
 // ('H'). It is a scenario that starts as a match (scenario.h, ScenarioStart::kMatch) with the
 // robots in the opening formation (formation.h) and the ball on the centre spot, so the log,

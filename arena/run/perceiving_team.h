@@ -1,4 +1,4 @@
-// One perceiving team in a run (issue 3, sections 4 and 5; issue 4 for teams that act): a
+// One perceiving team in a run: a
 // stp::Team with its own camera,
 // the frames in flight between capture and delivery, and the scorer that judges its belief.
 // The scenario run (scenario_run.h) calls it in a fixed order, on one thread:

@@ -1,4 +1,4 @@
-// The perception error report of one team (issue 3, section 4): the team's belief judged
+// The perception error report of one team: the team's belief judged
 // against ground truth, for summary.json and the CLI.
 //
 // What is scored, and when:
@@ -13,7 +13,7 @@
 //   robot on the field that the belief has; a robot the belief lacks is counted as missing. A
 //   line has its ids right when every own robot on the field is in the belief under its id,
 //   within one robot radius of the truth, and the belief names no other id. The position error
-//   is also split by situation (issue 16): a robot in contact, its true centre within 1 cm of
+//   is also split by situation: a robot in contact, its true centre within 1 cm of
 //   touching a wall line of the field or another robot (of either team), and a free one.
 // - Opponents: each true opponent is matched to the nearest believed opponent (several may pick
 //   the same one, as in a crowd the nearest is what a team acts on); none within one robot

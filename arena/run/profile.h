@@ -1,6 +1,6 @@
 // Wall-clock profile of a run (DESIGN.md section 3: what a team's thinking costs in wall time
-// is measured and reported, never fed back into the match; issue 3, section 7: where the time
-// of a full-pixel match goes). Only the arena reads the clock; the
+// is measured and reported, never fed back into the match): where the time of a
+// full-pixel match goes. Only the arena reads the clock; the
 // figures go to summary.json and the CLI, never into the log, so they cannot break the
 // determinism contract.
 #pragma once

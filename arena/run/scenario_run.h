@@ -1,6 +1,6 @@
 // One run of a scenario, tick by tick, with the perception loop of its teams (DESIGN.md
 // section 3: the arena owns the clock and the order of events, everything runs on one thread in
-// a fixed order; issue 3, section 4). run_scenario() drives it to the end; `arena frame` stops
+// a fixed order). run_scenario() drives it to the end; `arena frame` stops
 // it at a given instant to look through a team's camera.
 //
 // Before tick 0: robots and ball are placed; each perceiving team's camera is built and renders

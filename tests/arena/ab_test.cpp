@@ -1,4 +1,4 @@
-// Tests for the A/B comparison (arena/batch/ab.cpp, issue 6 section 3) and the JUnit summaries
+// Tests for the A/B comparison (arena/batch/ab.cpp) and the JUnit summaries
 // (arena/batch/junit.cpp): pairing by opponent, seed and colour on synthetic journals with known
 // answers, the gate, and a real comparison of a team with itself, which must come out exactly even.
 #include "arena/batch/ab.h"

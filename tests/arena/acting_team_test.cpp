@@ -1,4 +1,4 @@
-// A scenario team with a team config acts (issue 4): it is given the scenario's force start, its
+// A scenario team with a team config acts: it is given the scenario's force start, its
 // packets go out through its own radio, its pinned tactic drives its robot, every frame line
 // records each robot's tactic and packet, and a scripted command for one of its robots wins over
 // the team for that robot.

@@ -1,4 +1,4 @@
-// The skills for the hard cases of issue 12 in closed loop (paper, section 4.2 and Table 11):
+// The skills for the hard ball situations in closed loop (paper, section 4.2 and Table 11):
 // a ball at a wall and in a corner contested by an acting opponent (the same stack), a ball held
 // on an opponent's dribbler (scripted radio commands)
 // taken by `steal` and contested by `charge_ball`, and a scrum (the ball between our front and

@@ -1,4 +1,4 @@
-// Tests for the game-quality figures (arena/run/game_quality.cpp, issue 12 item 4): each detector
+// Tests for the game-quality figures (arena/run/game_quality.cpp): each detector
 // on a constructed sequence of truths with a known answer (a shot on target the goalie saves, shots
 // wide and off, a completed and an intercepted pass, a deflection goal, a restart goal, an own
 // goal, a possession split, restart readiness and the referee's causes), the receiver of a

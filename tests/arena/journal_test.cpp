@@ -1,4 +1,4 @@
-// The tournament journal (arena/batch/journal.h, issue 6 section 1): canonical lines, torn tails
+// The tournament journal (arena/batch/journal.h): canonical lines, torn tails
 // ignored and cut off on resume, malformed and duplicate lines named, spec checks, merge of
 // shards byte for byte, in-order appending of out-of-order results, and a real SIGKILL test.
 #include "arena/batch/journal.h"

@@ -1,4 +1,4 @@
-// Tests for whole matches (arena/run/match.cpp, issue 5 section 5): the opening formation is legal,
+// Tests for whole matches (arena/run/match.cpp): the opening formation is legal,
 // a match between two shipped playbooks with adaptation runs through both halves to the end, every
 // play it selected is logged when it starts and when it ends with a result, the summary's
 // Tables 9 and 10 agree with the records, and the match is byte-for-byte deterministic.

@@ -1,4 +1,4 @@
-// The shipped opponent styles (playbooks/opponents/, issue 13 item 3) do what their plays claim,
+// The shipped opponent styles (playbooks/opponents/) do what their plays claim,
 // judged from the ground truth of short scenarios on the detections path: the style's team (blue,
 // defending the +x goal, the full stack) against an idle yellow team whose robots stand scattered
 // as in open play and hold the ball (a robot just behind it, or yellow's goalie with the ball in
@@ -6,8 +6,9 @@
 // around a ball it cannot win). Each style runs on ten seeds (the seed moves the robots, puts
 // the ball on one wing or the other, and drives the noise); a seed counts when the claim holds
 // on most frames in which the style's defensive play has run for a while. An idle opponent is
-// no test of how well a style defends (the measurement of issue 13 plays whole matches); these
-// tests pin what each style is. The thresholds are a seed below the rates measured now.
+// no test of how well a style defends (the style measurement plays whole matches,
+// scripts/style-verdicts); these tests pin what each style is. The thresholds are a seed below the
+// rates measured now.
 #include <gtest/gtest.h>
 
 #include <algorithm>

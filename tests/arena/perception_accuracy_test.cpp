@@ -1,4 +1,4 @@
-// Perception accuracy at default noise (issue 3, section 6): the shipped scenario
+// Perception accuracy at default noise: the shipped scenario
 // perception_moving (both teams idle, four robots of each colour driving curves, a spin, crossing
 // paths and a square, a rolling ball that passes a robot and is caught on a dribbler) is run once
 // in full pixel mode, and each team's perception report must show: calibration under a pixel,

@@ -1,5 +1,5 @@
-// The "perception" key of the match config and the scenario's team setups (issue 3, sections 4
-// and 5): the string shorthand and the object form, defaults, the resolved object in the log
+// The "perception" key of the match config and the scenario's team setups: the
+// string shorthand and the object form, defaults, the resolved object in the log
 // header, and bad values reported with the file and key.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Own-robot tracking through contact (issue 16, item 1): the shipped scenario perception_contact
+// Own-robot tracking through contact: the shipped scenario perception_contact
 // drives all ten robots in overlapping circles, so that most of them run into the walls and into
 // each other while both teams only perceive. Each team's belief of its own robots is judged
 // against the truth at every frame line after the first second, split by situation: a robot in

@@ -1,4 +1,4 @@
-// The reduced perception mode (issue 3, section 5): "perception": "detections" skips rendering,
+// The reduced perception mode: "perception": "detections" skips rendering,
 // vision and calibration; each team's tracking gets sim::DetectionCamera's noisy detections
 // with the same latency and drops. The report's detection errors (before tracking) are the
 // configured noise: an RMS distance of sqrt(2) sigma (sigma per axis) and an RMS heading error

@@ -1,4 +1,4 @@
-// Determinism with perception on (DESIGN.md section 4; issue 3, section 6): with both teams idle
+// Determinism with perception on (DESIGN.md section 4): with both teams idle
 // (rendered frames, vision, tracking, beliefs in the log), the same scenario and seed give the
 // same log bytes; another seed gives another log, because each team's camera noise and drops come
 // from its "<colour>/camera" stream of the match seed, even where the physics is the same.

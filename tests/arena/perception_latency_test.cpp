@@ -1,4 +1,4 @@
-// Latency (issue 3, section 6): with 100 ms from capture to delivery, the newest frame a team
+// Latency: with 100 ms from capture to delivery, the newest frame a team
 // has at a frame line's time t was taken at t - 0.1 s; the team's tracking predicts the ball
 // forward to t. For a ball rolling at about 1 m/s the prediction must be within 20 mm of the
 // truth at t, where the last detection alone would be about 100 mm behind.

@@ -1,4 +1,4 @@
-// Occlusion (issue 3, section 6; paper section 6.3): yellow/0 drives onto a resting ball with its
+// Occlusion (paper section 6.3): yellow/0 drives onto a resting ball with its
 // dribbler on and carries it. From above, the dribbler housing hides the held ball: neither
 // team's vision finds it (pixel mode) and the detections mode hides it too. Both teams' trackers
 // keep it on the holder's dribbler: yellow believes it on its own robot 0, within 3 cm of the

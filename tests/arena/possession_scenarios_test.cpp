@@ -1,4 +1,4 @@
-// Possession in closed loop (issue 12): an opponent that takes the ball ends our play through
+// Possession in closed loop: an opponent that takes the ball ends our play through
 // its active tactic's failure (stp/tactics/possession_loss.h, section 5.3), and a pass of the
 // pass tactic reaches its receiver past a defender. Each across ten seeds on the detections
 // path, with the success rate asserted.

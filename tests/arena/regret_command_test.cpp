@@ -1,4 +1,4 @@
-// `arena regret` end to end (arena/cli/tournament_cli.cpp, issues 6 and 13): on very short halves
+// `arena regret` end to end (arena/cli/tournament_cli.cpp): on very short halves
 // on the detections path, the command plays the adaptive teams (cmdragons and none) and one
 // fixed-play baseline per offensive play against an opponent, and writes regret.json with the
 // contextual regret, the rates, the oracle and every verdict with its test, statistic, p and n,

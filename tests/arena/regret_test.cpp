@@ -1,4 +1,4 @@
-// Tests for the adaptation regret report (arena/batch/regret.cpp, issues 6 and 13): the contextual
+// Tests for the adaptation regret report (arena/batch/regret.cpp): the contextual
 // regret curve of synthetic selection streams, the contextual comparator, the oracle, the rates
 // and the pairing of a rule against none on constructed journals with known answers, and which
 // plays count as offensive.

@@ -1,4 +1,4 @@
-// Tests for the regret report's verdicts (arena/batch/regret_verdicts.cpp, issue 13 item 2): each
+// Tests for the regret report's verdicts (arena/batch/regret_verdicts.cpp): each
 // test on synthetic data with a known effect finds it, and on data without one its false-positive
 // rate at alpha 0.05 over many repetitions stays within the binomial bound (the 99.9 % quantile of
 // Binomial(repetitions, 0.05), so that a correct test fails this check once in a thousand

@@ -1,4 +1,4 @@
-// Restart and rule discipline in closed loop (issue 12, item 3): cmdragons (yellow) against the
+// Restart and rule discipline in closed loop: cmdragons (yellow) against the
 // wall opponent (blue), both the full stack on the detections path, from robots scattered as in
 // open play. Each restart runs across ten seeds (the seed moves the robots and the ball, and
 // drives the noise); the test asserts the share in which every robot is legally placed before the
@@ -169,7 +169,7 @@ TEST(RestartScenariosTest, OurPenaltyIsPlacedAndTaken) {
                   8.0};
   // Measured 9 of 10 since the sim puts a ball squeezed into a robot back out (10 of 10
   // before): at seed 2's ready timeout yellow 4 is still 0.34 m from its place, arriving at
-  // 0.9 m/s, the late arrival the kickoffs show too (issue 12).
+  // 0.9 m/s, the late arrival the kickoffs show too.
   EXPECT_GE(successes(r), 9);
 }
 

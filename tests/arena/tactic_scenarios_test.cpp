@@ -1,4 +1,4 @@
-// Every tactic in closed loop (issue 4, section 7): the shipped tactic scenarios run a team
+// Every tactic in closed loop: the shipped tactic scenarios run a team
 // through its full perception (camera pixels, vision, tracking), the world model, its pinned
 // tactic, the skill state machine, ERRT and motion control, and the simulated robot; the truth
 // in the log shows the tactic doing what Table 2 says.
