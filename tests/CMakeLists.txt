@@ -18,7 +18,7 @@ endfunction()
 
 stp_arena_test_suite(sim sim)
 stp_arena_test_suite(stp stp sim)  # sim renders frames and ground truth for the tests
-stp_arena_test_suite(arena arena)
+stp_arena_test_suite(arena arena ZLIB::ZLIB)  # zlib inflates the PNGs arena writes
 
 if(STP_ARENA_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -45,3 +45,9 @@ foreach(test ${script_tests})
   get_filename_component(name ${test} NAME_WE)
   add_test(NAME Scripts.${name} COMMAND ${Python3_EXECUTABLE} ${test} $<TARGET_FILE:arena_cli>)
 endforeach()
+
+# The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
+# the same check before compiling them; the test says so in the suite's results too.
+add_test(NAME ArenaRooms.NoFileIncludesARoomAboveIts
+  COMMAND ${CMAKE_COMMAND} -DARENA_DIR=${PROJECT_SOURCE_DIR}/arena
+          -P ${PROJECT_SOURCE_DIR}/arena/check_rooms.cmake)
