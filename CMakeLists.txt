@@ -23,6 +23,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # scripts/check-layers, scripts/house-digests
+
+# Include roots that expose one folder each (sim/wire alone, one per stp layer): symbolic links
+# into the source tree, made by sim/ and stp/ at configure time.
+set(STP_INCLUDE_ROOTS ${PROJECT_BINARY_DIR}/include_roots)
 
 add_subdirectory(sim)
 add_subdirectory(stp)

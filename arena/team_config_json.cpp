@@ -7,8 +7,8 @@
 #include <variant>
 
 #include "stp/plays/adaptation_rule.h"
+#include "stp/plays/language/tactic_line.h"
 #include "stp/plays/playbook.h"
-#include "stp/tactics/tactic_spec.h"
 
 namespace arena {
 
@@ -91,10 +91,10 @@ std::vector<stp::PinnedTactic> read_tactics(JsonReader& reader, const sim::World
       tactics.fail(key, "expected a tactic line (a string), got " + describe_json(line));
     }
     const std::string text = line.get<std::string>();
-    const stp::tactics::TacticParse parse = stp::tactics::parse_tactic_line(text);
+    const stp::plays::TacticParse parse = stp::plays::parse_tactic_line(text);
     if (!parse.spec) {
-      const stp::tactics::TacticParseError error =
-          parse.error.value_or(stp::tactics::TacticParseError{1, "not a tactic line"});
+      const stp::plays::TacticParseError error =
+          parse.error.value_or(stp::plays::TacticParseError{1, "not a tactic line"});
       tactics.fail(key, "column " + std::to_string(error.column) + ": " + error.message);
     }
     if (goalie == *id && parse.spec->name != "goalie") {
@@ -196,7 +196,7 @@ Json to_json(const stp::TeamConfig& config) {
   j["goalie"] = config.goalie_id ? Json(*config.goalie_id) : Json(nullptr);
   Json tactics = Json::object();
   for (const stp::PinnedTactic& p : config.tactics) {
-    tactics[std::to_string(p.robot_id)] = stp::tactics::to_string(p.spec);
+    tactics[std::to_string(p.robot_id)] = stp::plays::to_string(p.spec);
   }
   j["tactics"] = std::move(tactics);
   if (!config.playbook) return j;  // adaptation only matters to a team with plays

@@ -10,7 +10,7 @@
 //            match's referee is known (a scenario's team), it must be the referee's goalie id
 //            for that colour, or the rules would punish the team's goalie in its defense area
 //   tactics  robot id ("0" .. robots_per_team - 1) -> one tactic line of the play language
-//            (stp::tactics::parse_tactic_line: millimetres and degrees in the team's own frame,
+//            (stp::plays::parse_tactic_line: millimetres and degrees in the team's own frame,
 //            attacking +x; a role number such as `pass 2` names the robot with that id). A
 //            robot neither pinned nor the goalie runs `stop`. The goalie's id may only be
 //            pinned to "goalie".
@@ -43,7 +43,7 @@ Result<stp::TeamConfig> load_team_config(
     std::optional<sim::wire::TeamColour> colour = std::nullopt);
 
 // The canonical form: {"goalie": id or null, "tactics": {id: line}} with the robots in id order
-// and each line as stp::tactics::to_string prints it; it reads back to the same config.
+// and each line as stp::plays::to_string prints it; it reads back to the same config.
 Json to_json(const stp::TeamConfig& config);
 
 // The fields a team config file sets are equal (goalie, pinned tactics, acts); the other

@@ -9,7 +9,7 @@
 #include "arena/perception_config.h"
 #include "arena/sha256.h"
 #include "arena/team_config_json.h"
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 
 namespace arena {
 

@@ -1,6 +1,9 @@
 // One team's execution per frame; see team.h.
 #include "stp/team.h"
 
+#include "stp/plays/language/tactic_line.h"
+#include "stp/tactics/tactic_registry.h"
+
 #include <algorithm>
 
 namespace stp {
@@ -39,7 +42,7 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
       colour_(colour),
       field_(field),
       decisions_(decisions),
-      frame_(TeamFrame::first_half(colour)),
+      frame_(world::TeamFrame::first_half(colour)),
       vision_(config.vision, colour, setup_guess(config.camera_guess)),
       tracker_(config.tracking, rate),
       rate_(rate),
@@ -50,12 +53,15 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
     // Each robot's planner draws from its own stream, so one robot's replanning never shifts
     // another's (DESIGN.md section 4).
     const sim::wire::RandomStream nav_stream = decisions_.child("errt/" + std::to_string(id));
-    controls_.push_back(RobotControl{id, spec ? tactics::to_string(*spec) : "",
+    controls_.push_back(RobotControl{id, spec ? plays::to_string(*spec) : "",
                                      spec ? tactics::make_tactic(*spec) : nullptr,
                                      skills::SkillMachine(config_.skills),
                                      nav::Navigator(id, config_.navigation, nav_stream), "", -1});
   }
-  if (config_.playbook) engine_.emplace(*config_.playbook, config_.plays);
+  if (config_.playbook) {
+    engine_.emplace(*config_.playbook, config_.plays);
+    plays::watch_predicates(*config_.playbook, predicates_);
+  }
   roles_.role_robot.resize(static_cast<std::size_t>(config_.robots));
   for (int id = 0; id < config_.robots; ++id) roles_.role_robot[static_cast<std::size_t>(id)] = id;
 }
@@ -178,7 +184,7 @@ sim::wire::RadioPacket Team::control(RobotControl& robot, const world::Belief& b
   robot.last_role = role;
   // Halt: every robot stands still (SSL rules), whatever its tactic wants.
   if (belief.game.run == world::RunState::kHalted) out.request = skills::SkillRequest{};
-  const skills::RobotCommand command = robot.machine.execute(out.request, belief, robot.id);
+  const nav::RobotCommand command = robot.machine.execute(out.request, belief, robot.id);
   const nav::NavigationResult nav = robot.navigator.drive(command, belief);
   report.id = robot.id;
   report.tactic = line;

@@ -27,13 +27,13 @@
 #include "stp/skills/skill_machine.h"
 #include "stp/skills/transition_stats.h"
 #include "stp/tactics/tactic_spec.h"
-#include "stp/team_frame.h"
 #include "stp/tracking/tracked_world.h"
 #include "stp/tracking/tracker.h"
 #include "stp/tracking/tracking_config.h"
 #include "stp/vision/calibration.h"
 #include "stp/vision/vision.h"
 #include "stp/world/predicates.h"
+#include "stp/world/team_frame.h"
 #include "stp/world/world_model.h"
 
 namespace stp {
@@ -45,7 +45,7 @@ struct CameraGuess {
   bool operator==(const CameraGuess&) const = default;
 };
 
-// A tactic pinned to one robot by the team config (issue 4: tactics run without plays).
+// A tactic pinned to one robot by the team config: it runs without a play.
 struct PinnedTactic {
   int robot_id = 0;
   tactics::TacticSpec spec;
@@ -155,7 +155,7 @@ class Team {
   // The team's belief about the world at `now`, in the world frame.
   tracking::TrackedWorld belief(sim::wire::Time now) const { return tracker_.belief(now); }
   const TeamReport& report() const { return report_; }
-  const TeamFrame& frame() const { return frame_; }
+  const world::TeamFrame& frame() const { return frame_; }
   const vision::Vision& vision() const { return vision_; }
   // Each robot's skill transition statistics and loops so far (empty for a team that does not
   // act), for the match summary.
@@ -192,7 +192,7 @@ class Team {
   sim::wire::TeamColour colour_;
   sim::wire::FieldGeometry field_;
   sim::wire::RandomStream decisions_;
-  TeamFrame frame_;
+  world::TeamFrame frame_;
   vision::Vision vision_;
   tracking::Tracker tracker_;
   sim::wire::TickRate rate_;

@@ -38,3 +38,31 @@ add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/house-digests
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
 set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
+
+# stp's layers (stp/CMakeLists.txt, scripts/check-layers): the tree keeps the layer table, the
+# check catches what it must, and the include roots make a reach-up and a breach of the wall
+# compile errors (two probes that must fail to build, and a control that must build).
+add_test(NAME StpLayers.TreeKeepsTheLayerTable
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers
+          --root ${PROJECT_SOURCE_DIR})
+add_test(NAME StpLayers.CheckFindsEveryBreak
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layers_test.py)
+function(stp_layer_probe name source layer)
+  add_library(${name} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/stp/layers/${source})
+  target_link_libraries(${name} PRIVATE ${layer})
+endfunction()
+stp_layer_probe(stp_probe_reach_up reach_up_probe.cpp stp_nav)
+stp_layer_probe(stp_probe_truth truth_probe.cpp stp)
+stp_layer_probe(stp_probe_wire wire_probe.cpp stp)
+add_test(NAME StpLayers.NavCannotIncludeSkills
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_reach_up)
+set_tests_properties(StpLayers.NavCannotIncludeSkills PROPERTIES
+  PASS_REGULAR_EXPRESSION "stp/skills/skill\\.h: No such file or directory")
+add_test(NAME StpLayers.BrainCannotIncludeGroundTruth
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_truth)
+set_tests_properties(StpLayers.BrainCannotIncludeGroundTruth PROPERTIES
+  PASS_REGULAR_EXPRESSION "sim/truth\\.h: No such file or directory")
+add_test(NAME StpLayers.BrainSeesTheWireAndItsLayers
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_wire)
+set_tests_properties(StpLayers.NavCannotIncludeSkills StpLayers.BrainCannotIncludeGroundTruth
+  StpLayers.BrainSeesTheWireAndItsLayers PROPERTIES RESOURCE_LOCK stp_build_tree)

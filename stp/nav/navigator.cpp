@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "stp/skills/skill_geometry.h"
+#include "stp/world/defense_area.h"
 
 namespace stp::nav {
 
@@ -91,14 +91,14 @@ Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_
   return v_mps - n * (toward - allowed);
 }
 
-bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
+bool keep_off_goalies_ball(const world::Belief& belief, const RobotCommand& command,
                            const NavigatorConfig& config) {
   return belief.ball.valid && command.avoid_our_defense_area &&
-         skills::in_defense_area(belief.field, belief.ball.pos_m, -1, config.goalie_ball_margin_m);
+         world::in_defense_area(belief.field, belief.ball.pos_m, -1, config.goalie_ball_margin_m);
 }
 
-ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
-                          const skills::RobotCommand& command, const NavigatorConfig& config) {
+ObstacleSet obstacles_for(const world::Belief& belief, int robot_id, const RobotCommand& command,
+                          const NavigatorConfig& config) {
   const double r = belief.robot_radius_m;
   ObstacleSet set;
   set.bounds = field_bounds(belief.field, r, config.wall_margin_m);
@@ -135,15 +135,14 @@ ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
 Navigator::Navigator(int robot_id, const NavigatorConfig& config, sim::wire::RandomStream stream)
     : robot_id_(robot_id), config_(config), planner_(config.errt, stream) {}
 
-NavigationResult Navigator::drive(const skills::RobotCommand& command,
-                                  const world::Belief& belief) {
+NavigationResult Navigator::drive(const RobotCommand& command, const world::Belief& belief) {
   NavigationResult out;
   out.packet.robot_id = robot_id_;
   const world::OwnRobot* self = belief.robot(robot_id_);
-  if (self == nullptr || command.mode == skills::CommandMode::kStop) return out;
+  if (self == nullptr || command.mode == CommandMode::kStop) return out;
   out.packet.kick_speed_mps = command.kick_speed_mps;
   out.packet.dribble = command.dribble;
-  if (command.mode == skills::CommandMode::kVelocity) {
+  if (command.mode == CommandMode::kVelocity) {
     out.packet.vx_mps = command.vx_mps;
     out.packet.vy_mps = command.vy_mps;
     out.packet.omega_radps = command.omega_radps;
@@ -154,9 +153,9 @@ NavigationResult Navigator::drive(const skills::RobotCommand& command,
   Vec2 target = goal;
   // A direct move (a skill's last approach) is planned too when it could touch the goalie's
   // ball: the plan keeps off it.
-  const bool planned = command.mode == skills::CommandMode::kNavigate ||
-                       (command.mode == skills::CommandMode::kMove &&
-                        keep_off_goalies_ball(belief, command, config_));
+  const bool planned =
+      command.mode == CommandMode::kNavigate ||
+      (command.mode == CommandMode::kMove && keep_off_goalies_ball(belief, command, config_));
   ObstacleSet obstacles;
   if (planned) {
     obstacles = obstacles_for(belief, robot_id_, command, config_);
@@ -196,7 +195,7 @@ void Navigator::slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& mo
   motion.vy_mps = slid.y;
 }
 
-Vec2 Navigator::held_target(const skills::RobotCommand& command) {
+Vec2 Navigator::held_target(const RobotCommand& command) {
   if (command.hold_target_m <= 0.0) {
     held_.reset();
     return command.target_m;
@@ -208,8 +207,8 @@ Vec2 Navigator::held_target(const skills::RobotCommand& command) {
 
 // The packet's robot-frame velocity in the world frame with the heading expected half-way
 // through the period (as motion control turns it, motion_control.h), guarded, and back.
-void Navigator::guard_our_defense_area(const skills::RobotCommand& command,
-                                       const world::Belief& belief, const world::OwnRobot& self,
+void Navigator::guard_our_defense_area(const RobotCommand& command, const world::Belief& belief,
+                                       const world::OwnRobot& self,
                                        sim::wire::RadioPacket& packet) const {
   if (!command.avoid_our_defense_area) return;
   const double reach =

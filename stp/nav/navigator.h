@@ -23,7 +23,7 @@
 #include "stp/nav/errt.h"
 #include "stp/nav/motion_control.h"
 #include "stp/nav/obstacles.h"
-#include "stp/skills/robot_command.h"
+#include "stp/nav/robot_command.h"
 #include "stp/world/belief.h"
 
 namespace stp::nav {
@@ -76,7 +76,7 @@ struct NavigationResult {
 
 // Whether the ball is the goalie's and this command's robot must keep off it (NavigatorConfig::
 // goalie_ball_margin_m).
-bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotCommand& command,
+bool keep_off_goalies_ball(const world::Belief& belief, const RobotCommand& command,
                            const NavigatorConfig& config);
 // The world velocity `v_mps` of a robot at `p` with its component toward `box` limited so that,
 // braking at `accel_mps2`, it stops at the box's boundary (the command holds for `dt_s`); inside
@@ -86,23 +86,23 @@ bool keep_off_goalies_ball(const world::Belief& belief, const skills::RobotComma
 Vec2 guard_box(Vec2 p, Vec2 v_mps, const Box& box, double accel_mps2, double dt_s,
                double escape_gain_per_s, double escape_max_mps);
 // The obstacle set for robot `robot_id` executing `command` (exposed for tests and the overlay).
-ObstacleSet obstacles_for(const world::Belief& belief, int robot_id,
-                          const skills::RobotCommand& command, const NavigatorConfig& config);
+ObstacleSet obstacles_for(const world::Belief& belief, int robot_id, const RobotCommand& command,
+                          const NavigatorConfig& config);
 
 class Navigator {
  public:
   Navigator(int robot_id, const NavigatorConfig& config, sim::wire::RandomStream stream);
 
-  NavigationResult drive(const skills::RobotCommand& command, const world::Belief& belief);
+  NavigationResult drive(const RobotCommand& command, const world::Belief& belief);
   int robot_id() const { return robot_id_; }
 
  private:
-  void guard_our_defense_area(const skills::RobotCommand& command, const world::Belief& belief,
+  void guard_our_defense_area(const RobotCommand& command, const world::Belief& belief,
                               const world::OwnRobot& self, sim::wire::RadioPacket& packet) const;
 
   static void slide(const ObstacleSet& obstacles, Vec2 at_m, MotionCommand& motion);
   // The target driven to when the command holds its target (RobotCommand::hold_target_m).
-  Vec2 held_target(const skills::RobotCommand& command);
+  Vec2 held_target(const RobotCommand& command);
 
   int robot_id_;
   NavigatorConfig config_;

@@ -125,7 +125,7 @@ void PlayEngine::credit_late(PlayResult result, PlayEndCause cause, double now_s
   update_rule(p, result);
 }
 
-bool PlayEngine::start(const world::Belief& belief, world::Predicates& predicates,
+bool PlayEngine::start(const world::Belief& belief, const world::Predicates& predicates,
                        sim::wire::RandomStream& decisions) {
   std::vector<bool> ok;
   for (const PlaybookEntry& e : playbook_.entries) ok.push_back(applicable(e.play, predicates));
@@ -149,7 +149,7 @@ bool PlayEngine::start(const world::Belief& belief, world::Predicates& predicate
   return true;
 }
 
-EngineFrame PlayEngine::step(const world::Belief& belief, world::Predicates& predicates,
+EngineFrame PlayEngine::step(const world::Belief& belief, const world::Predicates& predicates,
                              std::span<const int> robots, sim::wire::RandomStream& decisions) {
   EngineFrame out;
   const double now = belief.time_s();

@@ -108,7 +108,7 @@ class PlayEngine {
  public:
   PlayEngine(const Playbook& playbook, const PlayEngineConfig& config);
 
-  EngineFrame step(const world::Belief& belief, world::Predicates& predicates,
+  EngineFrame step(const world::Belief& belief, const world::Predicates& predicates,
                    std::span<const int> robots, sim::wire::RandomStream& decisions);
 
   const Playbook& playbook() const { return playbook_; }
@@ -123,7 +123,7 @@ class PlayEngine {
   void finish(PlayResult result, PlayEndCause cause, double now_s);
   void credit_late(PlayResult result, PlayEndCause cause, double now_s);
   void update_rule(PlayRecord& record, PlayResult result);
-  bool start(const world::Belief& belief, world::Predicates& predicates,
+  bool start(const world::Belief& belief, const world::Predicates& predicates,
              sim::wire::RandomStream& decisions);
 
   Playbook playbook_;

@@ -5,7 +5,8 @@
 
 #include "stp/eval/aim.h"
 #include "stp/eval/shapes.h"
-#include "stp/tactics/tactic_spec.h"
+#include "stp/plays/language/tactic_line.h"
+#include "stp/tactics/tactic_registry.h"
 
 namespace stp::plays {
 
@@ -23,13 +24,13 @@ const char* to_string(EndCause c) {
   return "done";
 }
 
-bool holds(const Conjunction& c, world::Predicates& predicates) {
+bool holds(const Conjunction& c, const world::Predicates& predicates) {
   for (const Literal& l : c)
     if (predicates.value(l.call) == l.negated) return false;
   return true;
 }
 
-bool applicable(const Play& play, world::Predicates& predicates) {
+bool applicable(const Play& play, const world::Predicates& predicates) {
   for (const Conjunction& c : play.applicable)
     if (holds(c, predicates)) return true;
   return false;
@@ -38,7 +39,7 @@ bool applicable(const Play& play, world::Predicates& predicates) {
 namespace {
 
 tactics::TacticSpec parse_fixed(const char* line) {
-  return *tactics::parse_tactic_line(line).spec;
+  return *parse_tactic_line(line).spec;
 }
 
 // The robot's role tactic already takes the action the chance calls for (a `shoot` role with a
@@ -139,11 +140,11 @@ void PlayExecutor::start_step(const world::Belief& belief) {
     // A role whose sequence has ended keeps its last tactic running, with its state.
     if (roles_[r].tactic && step_ > 0 && index == std::min(step_ - 1, seq.size() - 1)) continue;
     const tactics::TacticSpec spec = tactics::bind_sides(seq[index], belief);
-    roles_[r] = {tactics::make_tactic(spec), tactics::to_string(seq[index])};
+    roles_[r] = {tactics::make_tactic(spec), to_string(seq[index])};
   }
 }
 
-std::optional<PlayEnd> PlayExecutor::check_done(world::Predicates& predicates,
+std::optional<PlayEnd> PlayExecutor::check_done(const world::Predicates& predicates,
                                                 const world::Belief& belief) {
   for (const DoneCondition& d : play_.done)
     if (holds(d.when, predicates)) return PlayEnd{d.result, EndCause::kDone};
@@ -199,7 +200,7 @@ std::optional<std::size_t> PlayExecutor::active_role() const {
   return std::nullopt;
 }
 
-ExecutionFrame PlayExecutor::step(const world::Belief& belief, world::Predicates& predicates,
+ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Predicates& predicates,
                                   std::span<const int> robots, sim::wire::RandomStream& decisions) {
   ExecutionFrame out;
   if (!ended_) ended_ = check_done(predicates, belief);

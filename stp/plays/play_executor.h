@@ -68,7 +68,7 @@ class PlayExecutor {
   PlayExecutor(const Play& play, const world::Belief& start, const PlayExecutorConfig& config);
 
   // `robots`: the field robots available (the goalie excluded), by id.
-  ExecutionFrame step(const world::Belief& belief, world::Predicates& predicates,
+  ExecutionFrame step(const world::Belief& belief, const world::Predicates& predicates,
                       std::span<const int> robots, sim::wire::RandomStream& decisions);
 
   const Play& play() const { return play_; }
@@ -83,7 +83,8 @@ class PlayExecutor {
     std::string line;
   };
   void start_step(const world::Belief& belief);
-  std::optional<PlayEnd> check_done(world::Predicates& predicates, const world::Belief& belief);
+  std::optional<PlayEnd> check_done(const world::Predicates& predicates,
+                                    const world::Belief& belief);
   void bind_opponents(const world::Belief& belief);
   std::optional<std::size_t> active_role() const;
 
@@ -91,18 +92,18 @@ class PlayExecutor {
   PlayExecutorConfig config_;
   double started_s_ = 0.0;
   std::size_t step_ = 0;
-  std::vector<RoleRun> roles_;                     // by role index
-  std::vector<std::optional<int>> assignment_;     // robot per role index
+  std::vector<RoleRun> roles_;                  // by role index
+  std::vector<std::optional<int>> assignment_;  // robot per role index
   tactics::RoleBindings bindings_;
   OpportunityMonitor opportunity_;
-  std::unique_ptr<tactics::Tactic> opportunist_;   // the tactic of the chance being taken
+  std::unique_ptr<tactics::Tactic> opportunist_;  // the tactic of the chance being taken
   std::optional<OpportunityChance> chance_;
   std::optional<PlayEnd> ended_;
 };
 
 // A conjunction's value (all literals, negations applied).
-bool holds(const Conjunction& c, world::Predicates& predicates);
+bool holds(const Conjunction& c, const world::Predicates& predicates);
 // The play's applicability: any of its APPLICABLE conjunctions holds.
-bool applicable(const Play& play, world::Predicates& predicates);
+bool applicable(const Play& play, const world::Predicates& predicates);
 
 }  // namespace stp::plays

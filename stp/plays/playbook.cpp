@@ -165,4 +165,13 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
   return out;
 }
 
+void watch_predicates(const Playbook& playbook, world::Predicates& predicates) {
+  for (const PlaybookEntry& entry : playbook.entries) {
+    for (const Conjunction& c : entry.play.applicable)
+      for (const Literal& l : c) predicates.watch(l.call);
+    for (const DoneCondition& d : entry.play.done)
+      for (const Literal& l : d.when) predicates.watch(l.call);
+  }
+}
+
 }  // namespace stp::plays

@@ -18,8 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "stp/plays/language/play_parser.h"
 #include "stp/plays/play.h"
-#include "stp/plays/play_parser.h"
+#include "stp/world/predicates.h"
 
 namespace stp::plays {
 
@@ -42,5 +43,9 @@ struct PlaybookParse {
 };
 
 PlaybookParse load_playbook(const std::filesystem::path& path);
+// Registers every predicate call of the playbook's plays (their APPLICABLE and DONE lines) with
+// the team's predicates, so that each call's hysteresis runs from the first frame and reading a
+// predicate while choosing or running a play changes nothing (predicates.h).
+void watch_predicates(const Playbook& playbook, world::Predicates& predicates);
 
 }  // namespace stp::plays

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "stp/skills/skill_geometry.h"
+#include "stp/world/defense_area.h"
 
 namespace stp::skills {
 
@@ -39,7 +40,8 @@ bool in_area_keep_out(const SkillContext& ctx, Vec2 p) {
   if (ctx.machine == Machine::kGoalie) return false;
   const world::Belief& b = ctx.belief;
   const double keep_out = b.robot_radius_m + ctx.config.approach_area_margin_m;
-  return in_defense_area(b.field, p, -1, keep_out) || in_defense_area(b.field, p, 1, keep_out);
+  return world::in_defense_area(b.field, p, -1, keep_out) ||
+         world::in_defense_area(b.field, p, 1, keep_out);
 }
 
 // A robot standing at `p` (its centre) is clear of every other robot's body by

@@ -14,6 +14,6 @@
 namespace stp::skills {
 
 std::optional<Transition> block_transition(const SkillContext& ctx);
-RobotCommand block_command(const SkillContext& ctx);
+nav::RobotCommand block_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -22,12 +22,12 @@ std::optional<Transition> bump_to_goal_transition(const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand bump_to_goal_command(const SkillContext& ctx) {
+nav::RobotCommand bump_to_goal_command(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   if (!ctx.sensors.ball_valid) return c;
   const BallApproach a = ball_approach(ctx);
-  c.mode = CommandMode::kMove;
+  c.mode = nav::CommandMode::kMove;
   c.theta_rad = heading_of(a.dir);
   c.target_m = a.ball_m + a.dir * cfg.bump_through_m;
   c.avoid_ball = false;

@@ -16,6 +16,6 @@
 namespace stp::skills {
 
 std::optional<Transition> bump_to_goal_transition(const SkillContext& ctx);
-RobotCommand bump_to_goal_command(const SkillContext& ctx);
+nav::RobotCommand bump_to_goal_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

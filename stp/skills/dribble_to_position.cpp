@@ -21,7 +21,7 @@ std::optional<Transition> dribble_to_position_transition(const SkillContext& ctx
   return std::nullopt;
 }
 
-RobotCommand dribble_to_position_command(const SkillContext& ctx) {
+nav::RobotCommand dribble_to_position_command(const SkillContext& ctx) {
   if (!ctx.sensors.ball_valid) return base_command(ctx);
   const Vec2 goal = ctx.params.target_m;
   const Vec2 to_goal = goal - ctx.sensors.ball_m;

@@ -18,6 +18,6 @@
 namespace stp::skills {
 
 std::optional<Transition> dribble_to_position_transition(const SkillContext& ctx);
-RobotCommand dribble_to_position_command(const SkillContext& ctx);
+nav::RobotCommand dribble_to_position_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -34,10 +34,10 @@ std::optional<Transition> drive_to_goal_transition(const SkillContext& ctx) {
   return spin_if_pinned(ctx);
 }
 
-RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m,
-                                double want_heading_rad) {
+nav::RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m,
+                                     double want_heading_rad) {
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   c.dribble = true;
   c.avoid_ball = false;
   c.ball_margin_m = 0.0;
@@ -52,19 +52,20 @@ RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m,
   const Vec2 ball = ctx.sensors.ball_m;
   const double touch = touch_distance(ctx);
   if (std::abs(err) > cfg.pivot_rad) {
-    c.mode = CommandMode::kMove;  // pivot: keep the ball where it is, swing round it
+    c.mode = nav::CommandMode::kMove;  // pivot: keep the ball where it is, swing round it
     c.target_m = ball - unit_vector(h) * touch;
     return c;
   }
   const Vec2 to_goal = ball_goal_m - ball;
   const double reach = std::min(cfg.drive_carrot_m, to_goal.norm());
   const Vec2 ball_next = ball + normalized_or(to_goal, Vec2{}) * reach;
-  c.mode = to_goal.norm() > cfg.drive_carrot_m ? CommandMode::kNavigate : CommandMode::kMove;
+  c.mode =
+      to_goal.norm() > cfg.drive_carrot_m ? nav::CommandMode::kNavigate : nav::CommandMode::kMove;
   c.target_m = ball_next - unit_vector(h) * touch;
   return c;
 }
 
-RobotCommand drive_to_goal_command(const SkillContext& ctx) {
+nav::RobotCommand drive_to_goal_command(const SkillContext& ctx) {
   if (!ctx.sensors.ball_valid) return base_command(ctx);
   const double want = aim_heading(ctx, ctx.robot.theta_rad);
   const Vec2 goal = ctx.sensors.aim_target_m.value_or(ctx.sensors.ball_m);

@@ -25,11 +25,12 @@
 namespace stp::skills {
 
 std::optional<Transition> drive_to_goal_transition(const SkillContext& ctx);
-RobotCommand drive_to_goal_command(const SkillContext& ctx);
+nav::RobotCommand drive_to_goal_command(const SkillContext& ctx);
 
 // The shared carrying motion of DriveToGoal and DribbleToPosition: the ball toward `ball_goal_m`
 // with the robot turning toward `want_heading_rad`.
-RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m, double want_heading_rad);
+nav::RobotCommand carry_ball_command(const SkillContext& ctx, Vec2 ball_goal_m,
+                                     double want_heading_rad);
 // Whether the ball has slipped off a carrying robot's front (rule 2 above), and why.
 std::optional<Cause> ball_slipped(const SkillContext& ctx);
 

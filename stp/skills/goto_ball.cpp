@@ -6,6 +6,7 @@
 #include "sim/wire/angle.h"
 #include "stp/skills/ball_approach.h"
 #include "stp/skills/skill_geometry.h"
+#include "stp/world/defense_area.h"
 
 namespace stp::skills {
 
@@ -53,11 +54,11 @@ bool backing_off(const SkillContext& ctx) {
          ctx.time_in_skill_s < ctx.config.spin_backoff_s;
 }
 
-RobotCommand back_off_command(const SkillContext& ctx) {
-  RobotCommand c = base_command(ctx);
+nav::RobotCommand back_off_command(const SkillContext& ctx) {
+  nav::RobotCommand c = base_command(ctx);
   const Vec2 ball = ctx.sensors.ball_m;
   const Vec2 away = normalized_or(ctx.robot.pos_m - ball, -unit_vector(ctx.robot.theta_rad));
-  c.mode = CommandMode::kMove;
+  c.mode = nav::CommandMode::kMove;
   c.target_m = ball + away * (touch_distance(ctx) + ctx.config.spin_backoff_m);
   c.theta_rad = heading_of(-away);
   c.avoid_ball = false;
@@ -72,9 +73,9 @@ double coming_speed(const SkillContext& ctx) {
 
 }  // namespace
 
-RobotCommand hold_ball_command(const SkillContext& ctx) {
-  RobotCommand c = base_command(ctx);
-  c.mode = CommandMode::kMove;
+nav::RobotCommand hold_ball_command(const SkillContext& ctx) {
+  nav::RobotCommand c = base_command(ctx);
+  c.mode = nav::CommandMode::kMove;
   c.theta_rad = ctx.robot.theta_rad;
   c.target_m = ctx.sensors.ball_m - unit_vector(ctx.robot.theta_rad) * touch_distance(ctx);
   c.avoid_ball = false;
@@ -126,7 +127,7 @@ std::optional<Transition> goto_ball_transition(const SkillContext& ctx) {
     case Machine::kGoalie:
       if (s.can_kick && s.shot_is_good) return Transition{Skill::kKick, Cause::kGotAShot};
       if (ctx.belief.game.run != world::RunState::kRunning ||
-          !in_defense_area(ctx.belief.field, s.ball_m, -1, cfg.goalie_area_margin_m))
+          !world::in_defense_area(ctx.belief.field, s.ball_m, -1, cfg.goalie_area_margin_m))
         return Transition{Skill::kBlock, Cause::kBallLeftDefenseArea};
       if (!s.ball_on_front && s.ball_speed_mps > cfg.goalie_clear_exit_mps)
         return Transition{Skill::kBlock, Cause::kBallMoving};
@@ -142,9 +143,9 @@ std::optional<Transition> goto_ball_transition(const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand goto_ball_command(const SkillContext& ctx) {
+nav::RobotCommand goto_ball_command(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   if (!ctx.sensors.ball_valid) return c;  // nothing to go to: stand still
   // Receiving, GotoBall is where the ball ends: hold it on the bar, do not push it on.
   if (ctx.machine == Machine::kReceive && ctx.sensors.ball_on_dribbler)
@@ -161,14 +162,14 @@ RobotCommand goto_ball_command(const SkillContext& ctx) {
     // The funnel: a point on the line, further back the further the robot is off it.
     const double back =
         touch_distance(ctx) - cfg.touch_push_m + cfg.approach_funnel_gain * std::abs(a.side_m);
-    c.mode = CommandMode::kMove;
+    c.mode = nav::CommandMode::kMove;
     c.target_m = a.ball_m - a.dir * back;
     c.avoid_ball = false;
     c.ball_margin_m = 0.0;
     c.dribble = ctx.sensors.ball_dist_m <= cfg.dribble_on_m;
     cap_speed(c, cfg.approach_speed_mps);
   } else {
-    c.mode = CommandMode::kNavigate;
+    c.mode = nav::CommandMode::kNavigate;
     c.target_m = a.behind_m;
     c.avoid_ball = true;
     c.ball_margin_m = cfg.ball_avoid_margin_m;

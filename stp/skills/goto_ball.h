@@ -30,9 +30,9 @@
 namespace stp::skills {
 
 std::optional<Transition> goto_ball_transition(const SkillContext& ctx);
-RobotCommand goto_ball_command(const SkillContext& ctx);
+nav::RobotCommand goto_ball_command(const SkillContext& ctx);
 
 // Keep a ball that is on the dribbler where it is: stand, dribbler on (the end of receiving).
-RobotCommand hold_ball_command(const SkillContext& ctx);
+nav::RobotCommand hold_ball_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

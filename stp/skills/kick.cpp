@@ -23,12 +23,12 @@ std::optional<Transition> kick_transition(const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand kick_command(const SkillContext& ctx) {
+nav::RobotCommand kick_command(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   if (!ctx.sensors.ball_valid) return c;
   c.theta_rad = aim_heading(ctx, ctx.robot.theta_rad);
-  c.mode = CommandMode::kMove;
+  c.mode = nav::CommandMode::kMove;
   c.target_m =
       ctx.sensors.ball_m - unit_vector(c.theta_rad) * (touch_distance(ctx) - cfg.kick_push_m);
   c.avoid_ball = false;

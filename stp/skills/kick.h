@@ -16,6 +16,6 @@
 namespace stp::skills {
 
 std::optional<Transition> kick_transition(const SkillContext& ctx);
-RobotCommand kick_command(const SkillContext& ctx);
+nav::RobotCommand kick_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -15,9 +15,9 @@ std::optional<Transition> position_transition(const SkillContext&) {
   return std::nullopt;
 }
 
-RobotCommand position_command(const SkillContext& ctx) {
-  RobotCommand c = base_command(ctx);
-  c.mode = CommandMode::kNavigate;
+nav::RobotCommand position_command(const SkillContext& ctx) {
+  nav::RobotCommand c = base_command(ctx);
+  c.mode = nav::CommandMode::kNavigate;
   c.target_m = ctx.params.target_m;
   c.theta_rad = holding_heading(ctx);
   c.hold_target_m = placement_hold_m(ctx);

@@ -11,7 +11,7 @@
 namespace stp::skills {
 
 std::optional<Transition> position_transition(const SkillContext& ctx);
-RobotCommand position_command(const SkillContext& ctx);
+nav::RobotCommand position_command(const SkillContext& ctx);
 
 // The heading a holding skill keeps: toward the ball when asked and known, else theta_rad.
 double holding_heading(const SkillContext& ctx);

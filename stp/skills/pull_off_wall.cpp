@@ -22,10 +22,10 @@ std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand pull_off_wall_command(const SkillContext& ctx) {
+nav::RobotCommand pull_off_wall_command(const SkillContext& ctx) {
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
-  c.mode = CommandMode::kMove;
+  nav::RobotCommand c = base_command(ctx);
+  c.mode = nav::CommandMode::kMove;
   c.theta_rad = ctx.entry.robot_theta_rad;
   // The bar grips the ball only within dribbler_reach_m of the front (sim/robot.h): a ball on
   // the front but short of the bar is closed in on first, or the robot backs away without it.

@@ -21,6 +21,6 @@
 namespace stp::skills {
 
 std::optional<Transition> pull_off_wall_transition(const SkillContext& ctx);
-RobotCommand pull_off_wall_command(const SkillContext& ctx);
+nav::RobotCommand pull_off_wall_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

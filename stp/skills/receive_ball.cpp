@@ -35,12 +35,12 @@ Vec2 one_touch_face(Vec2 incoming, Vec2 from, std::optional<Vec2> deflect_to,
 
 }  // namespace
 
-RobotCommand receive_ball_command(const SkillContext& ctx) {
+nav::RobotCommand receive_ball_command(const SkillContext& ctx) {
   const BallSensors& s = ctx.sensors;
   const SkillConfig& cfg = ctx.config;
   const std::optional<Vec2>& deflect = ctx.params.deflect_to_m;
   if (s.ball_on_dribbler && !deflect) return hold_ball_command(ctx);  // settled
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   c.avoid_ball = false;
   c.ball_margin_m = 0.0;
   const Vec2 to_robot = normalized_or(ctx.robot.pos_m - s.ball_m, Vec2{});
@@ -72,15 +72,16 @@ RobotCommand receive_ball_command(const SkillContext& ctx) {
     // Give way along the path just before the ball arrives (settling only).
     const double arrival_s = (meet - s.ball_m).norm() / s.ball_speed_mps;
     if (!deflect && arrival_s <= cfg.receive_cushion_s) c.target_m += v * cfg.receive_cushion_m;
-    c.mode = (c.target_m - ctx.robot.pos_m).norm() <= cfg.receive_move_m ? CommandMode::kMove
-                                                                         : CommandMode::kNavigate;
+    c.mode = (c.target_m - ctx.robot.pos_m).norm() <= cfg.receive_move_m
+                 ? nav::CommandMode::kMove
+                 : nav::CommandMode::kNavigate;
   } else {
     const Vec2 wait = ctx.params.target_m;
     const Vec2 to_ball = normalized_or(s.ball_m - wait, unit_vector(ctx.params.theta_rad));
     c.theta_rad = s.ball_valid ? heading_of(one_touch_face(to_ball, wait, deflect, cfg))
                                : ctx.params.theta_rad;
     c.target_m = wait;
-    c.mode = CommandMode::kNavigate;
+    c.mode = nav::CommandMode::kNavigate;
   }
   if (deflect) {
     c.kick_speed_mps = std::clamp(ctx.params.kick_speed_mps, 0.0, cfg.kick_speed_max_mps);

@@ -22,6 +22,6 @@
 namespace stp::skills {
 
 std::optional<Transition> receive_ball_transition(const SkillContext& ctx);
-RobotCommand receive_ball_command(const SkillContext& ctx);
+nav::RobotCommand receive_ball_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -13,7 +13,7 @@ struct SkillConfig {
   // --- Hardware (sim/robot.h RobotConfig; the paper, sections 2.1 and 2.2.4) ---
   // The kicker fires when the ball is within 6 mm of the plate: Kick closes that gap itself
   // (kick_push_m). Speed and acceleration limits (2 m/s, 3 m/s^2) are the navigator's
-  // (nav::MotionLimits); skills only lower them (RobotCommand caps).
+  // (nav::MotionLimits); skills only lower them (nav::RobotCommand caps).
   double front_distance_m = 0.075;     // centre to the flat front (kicker plate, dribbler bar)
   double front_half_width_m = 0.0497;  // half the chord of the front: sqrt(0.09^2 - 0.075^2)
   double dribbler_reach_m = 0.012;     // the bar grips a ball this close

@@ -9,9 +9,9 @@
 
 namespace stp::skills {
 
-RobotCommand base_command(const SkillContext& ctx) {
-  RobotCommand c;
-  c.mode = CommandMode::kStop;
+nav::RobotCommand base_command(const SkillContext& ctx) {
+  nav::RobotCommand c;
+  c.mode = nav::CommandMode::kStop;
   c.target_m = ctx.robot.pos_m;
   c.theta_rad = ctx.robot.theta_rad;
   c.max_speed_mps = ctx.params.max_speed_mps;
@@ -29,13 +29,13 @@ double placement_hold_m(const SkillContext& ctx) {
   return placing ? ctx.config.placement_hold_m : 0.0;
 }
 
-void cap_speed(RobotCommand& command, double cap_mps) {
+void cap_speed(nav::RobotCommand& command, double cap_mps) {
   if (cap_mps <= 0.0) return;
   command.max_speed_mps =
       command.max_speed_mps > 0.0 ? std::min(command.max_speed_mps, cap_mps) : cap_mps;
 }
 
-void cap_omega(RobotCommand& command, double cap_radps) {
+void cap_omega(nav::RobotCommand& command, double cap_radps) {
   if (cap_radps <= 0.0) return;
   command.max_omega_radps =
       command.max_omega_radps > 0.0 ? std::min(command.max_omega_radps, cap_radps) : cap_radps;

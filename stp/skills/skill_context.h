@@ -11,9 +11,9 @@
 
 #include "sim/wire/time.h"
 #include "sim/wire/vec2.h"
+#include "stp/nav/robot_command.h"
 #include "stp/skills/ball_sensors.h"
 #include "stp/skills/cause.h"
-#include "stp/skills/robot_command.h"
 #include "stp/skills/skill.h"
 #include "stp/skills/skill_config.h"
 #include "stp/skills/skill_request.h"
@@ -52,12 +52,12 @@ struct SkillContext {
 };
 
 // A command with the tactic's navigation settings (SkillParams) copied in; skills start from it.
-RobotCommand base_command(const SkillContext& ctx);
+nav::RobotCommand base_command(const SkillContext& ctx);
 // Lowers the command's speed cap to `cap_mps` (a zero cap means "the robot's limit").
-void cap_speed(RobotCommand& command, double cap_mps);
+void cap_speed(nav::RobotCommand& command, double cap_mps);
 // The same for the turn rate.
-void cap_omega(RobotCommand& command, double cap_radps);
-// The target hold of a placing skill's command (RobotCommand::hold_target_m): the configured
+void cap_omega(nav::RobotCommand& command, double cap_radps);
+// The target hold of a placing skill's command (nav::RobotCommand::hold_target_m): the configured
 // hold while the game is stopped or a restart is being set up, 0 while the ball is in play or
 // may be kicked.
 double placement_hold_m(const SkillContext& ctx);

@@ -79,10 +79,4 @@ bool segment_clear_of_robots(const world::Belief& belief, int own_id, Vec2 from,
   return true;
 }
 
-bool in_defense_area(const sim::wire::FieldGeometry& field, Vec2 p, int sign, double margin_m) {
-  const double depth = field.half_length() - sign * p.x;  // in front of the goal line
-  return depth >= -field.goal_depth_m && depth <= field.defense_area_depth_m + margin_m &&
-         std::abs(p.y) <= field.defense_area_width_m / 2 + margin_m;
-}
-
 }  // namespace stp::skills

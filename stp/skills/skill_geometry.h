@@ -30,8 +30,5 @@ Vec2 keep_off_walls(const sim::wire::FieldGeometry& field, Vec2 p, double cleara
 // a straight move there touches nobody.
 bool segment_clear_of_robots(const world::Belief& belief, int own_id, Vec2 from, Vec2 to,
                              double clearance_m);
-// Inside the defense area in front of the goal at x = sign * length/2, grown by `margin_m` on its
-// field sides (and including the goal behind it).
-bool in_defense_area(const sim::wire::FieldGeometry& field, Vec2 p, int sign, double margin_m);
 
 }  // namespace stp::skills

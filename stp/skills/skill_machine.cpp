@@ -96,7 +96,7 @@ std::optional<Transition> skill_transition(Skill s, const SkillContext& ctx) {
   return std::nullopt;
 }
 
-RobotCommand skill_command(Skill s, const SkillContext& ctx) {
+nav::RobotCommand skill_command(Skill s, const SkillContext& ctx) {
   switch (s) {
     case Skill::kGotoBall:
       return goto_ball_command(ctx);
@@ -153,13 +153,13 @@ bool SkillMachine::saw_kick(const world::OwnRobot& robot, const BallSensors& now
   return now.ball_vel_mps.dot(unit_vector(robot.theta_rad)) >= config_.kick_seen_speed_mps;
 }
 
-RobotCommand SkillMachine::execute(const SkillRequest& request, const world::Belief& belief,
-                                   int robot_id) {
+nav::RobotCommand SkillMachine::execute(const SkillRequest& request, const world::Belief& belief,
+                                        int robot_id) {
   frame_transitions_.clear();
   const world::OwnRobot* robot = belief.robot(robot_id);
   if (robot == nullptr) {
     ++diagnostics_.robot_missing;
-    last_command_ = RobotCommand{};
+    last_command_ = nav::RobotCommand{};
     return last_command_;
   }
   ++diagnostics_.frames;

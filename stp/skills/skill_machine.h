@@ -27,9 +27,9 @@
 #include <vector>
 
 #include "sim/wire/time.h"
+#include "stp/nav/robot_command.h"
 #include "stp/skills/ball_sensors.h"
 #include "stp/skills/loop_detector.h"
-#include "stp/skills/robot_command.h"
 #include "stp/skills/skill.h"
 #include "stp/skills/skill_config.h"
 #include "stp/skills/skill_context.h"
@@ -52,7 +52,7 @@ bool machine_has(Machine m, Skill s);
 
 // One skill's transitions and command generation, by skill (the switch of STYLE.md item 5).
 std::optional<Transition> skill_transition(Skill s, const SkillContext& ctx);
-RobotCommand skill_command(Skill s, const SkillContext& ctx);
+nav::RobotCommand skill_command(Skill s, const SkillContext& ctx);
 
 struct TransitionRecord {
   Skill from = Skill::kStop;
@@ -76,7 +76,7 @@ class SkillMachine {
   explicit SkillMachine(const SkillConfig& config = {}, const LoopDetectorConfig& loops = {});
 
   // One frame of Table 1, lines 8-10, for robot `robot_id`.
-  RobotCommand execute(const SkillRequest& request, const world::Belief& belief, int robot_id);
+  nav::RobotCommand execute(const SkillRequest& request, const world::Belief& belief, int robot_id);
   // Table 1's NewTactic: the next execute() starts its machine at the first skill even if the
   // machine is the same (the team calls this when a role gets a new tactic).
   void restart() { restart_pending_ = true; }
@@ -109,7 +109,7 @@ class SkillMachine {
   bool restart_pending_ = false;
   std::optional<BallSensors> sensors_;
   std::optional<sim::wire::Time> last_kick_;
-  RobotCommand last_command_;
+  nav::RobotCommand last_command_;
   std::int64_t frame_ = 0;
   std::vector<TransitionRecord> frame_transitions_;
   TransitionStats stats_;

@@ -10,9 +10,11 @@
 #include <optional>
 
 #include "sim/wire/vec2.h"
-#include "stp/skills/robot_command.h"
+#include "stp/nav/robot_command.h"
 
 namespace stp::skills {
+
+using sim::wire::Vec2;
 
 // The skill state machines. The first skill of each is in skill_machine.cpp.
 enum class Machine {
@@ -66,7 +68,7 @@ struct SkillParams {
   double vx_mps = 0.0;
   double vy_mps = 0.0;
   double omega_radps = 0.0;
-  // Navigation (copied into the RobotCommand the skills produce).
+  // Navigation (copied into the nav::RobotCommand the skills produce).
   bool avoid_ball = false;
   double ball_keep_out_m = 0.0;
   bool avoid_our_defense_area = true;

@@ -24,9 +24,9 @@ double spin_direction(const SkillContext& ctx) {
   return r.cross(n) >= 0.0 ? 1.0 : -1.0;
 }
 
-RobotCommand spin_at_ball_command(const SkillContext& ctx) {
-  RobotCommand c = base_command(ctx);
-  c.mode = CommandMode::kVelocity;
+nav::RobotCommand spin_at_ball_command(const SkillContext& ctx) {
+  nav::RobotCommand c = base_command(ctx);
+  c.mode = nav::CommandMode::kVelocity;
   c.omega_radps = spin_direction(ctx) * ctx.config.spin_omega_radps;
   // Press toward the ball, in the robot's frame as it will be halfway through the control
   // period (it turns by omega * dt meanwhile).

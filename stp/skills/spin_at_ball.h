@@ -21,7 +21,7 @@
 namespace stp::skills {
 
 std::optional<Transition> spin_at_ball_transition(const SkillContext& ctx);
-RobotCommand spin_at_ball_command(const SkillContext& ctx);
+nav::RobotCommand spin_at_ball_command(const SkillContext& ctx);
 // +1 counter-clockwise, -1 clockwise (fixed by the skill's entry).
 double spin_direction(const SkillContext& ctx);
 

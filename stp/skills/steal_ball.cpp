@@ -36,10 +36,10 @@ Vec2 steal_side(const SkillContext& ctx, Vec2 opp_line, double stage_m) {
 
 }  // namespace
 
-RobotCommand steal_ball_command(const SkillContext& ctx) {
+nav::RobotCommand steal_ball_command(const SkillContext& ctx) {
   const BallSensors& s = ctx.sensors;
   const SkillConfig& cfg = ctx.config;
-  RobotCommand c = base_command(ctx);
+  nav::RobotCommand c = base_command(ctx);
   if (!s.ball_valid) return c;
   const world::Opponent* opp =
       s.opponent_on_ball ? ctx.belief.opponent(*s.opponent_on_ball) : nullptr;
@@ -66,14 +66,14 @@ RobotCommand steal_ball_command(const SkillContext& ctx) {
   // being frictionless) pushes the ball along the wall, away from the opponent.
   const sim::wire::FieldGeometry& field = ctx.belief.field;
   if (on_our_side) {
-    c.mode = CommandMode::kMove;
+    c.mode = nav::CommandMode::kMove;
     c.target_m = keep_off_walls(field, ball + n * cfg.steal_through_m, cfg.wall_clearance_m);
     c.avoid_ball = false;
     c.ball_margin_m = 0.0;
     c.dribble = true;
     cap_speed(c, cfg.steal_speed_mps);
   } else {
-    c.mode = CommandMode::kNavigate;
+    c.mode = nav::CommandMode::kNavigate;
     c.target_m =
         keep_off_walls(field, ball - n * (touch + cfg.approach_gap_m), cfg.wall_clearance_m);
     c.avoid_ball = true;

@@ -25,6 +25,6 @@
 namespace stp::skills {
 
 std::optional<Transition> steal_ball_transition(const SkillContext& ctx);
-RobotCommand steal_ball_command(const SkillContext& ctx);
+nav::RobotCommand steal_ball_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -7,9 +7,9 @@ std::optional<Transition> stop_transition(const SkillContext&) {
   return std::nullopt;
 }
 
-RobotCommand stop_command(const SkillContext& ctx) {
-  RobotCommand c = base_command(ctx);
-  c.mode = CommandMode::kStop;
+nav::RobotCommand stop_command(const SkillContext& ctx) {
+  nav::RobotCommand c = base_command(ctx);
+  c.mode = nav::CommandMode::kStop;
   return c;
 }
 

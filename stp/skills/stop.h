@@ -9,6 +9,6 @@
 namespace stp::skills {
 
 std::optional<Transition> stop_transition(const SkillContext& ctx);
-RobotCommand stop_command(const SkillContext& ctx);
+nav::RobotCommand stop_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

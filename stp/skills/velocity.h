@@ -10,6 +10,6 @@
 namespace stp::skills {
 
 std::optional<Transition> velocity_transition(const SkillContext& ctx);
-RobotCommand velocity_command(const SkillContext& ctx);
+nav::RobotCommand velocity_command(const SkillContext& ctx);
 
 }  // namespace stp::skills

@@ -190,4 +190,15 @@ double ActiveDef::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(b, ctx.robot_id, aim, config_.clear.handling);
 }
 
+TacticDeclaration ActiveDef::declaration() {
+  return {.name = "active_def",
+          .kinds = {ParamKind::kCoordinate},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            return std::make_unique<ActiveDef>(a.get<Coordinate>(0));
+          }};
+}
+
 }  // namespace stp::tactics

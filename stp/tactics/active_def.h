@@ -34,6 +34,7 @@
 #include "stp/tactics/clear.h"
 #include "stp/tactics/pass.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -93,6 +94,8 @@ Vec2 guard_point(const world::Belief& belief, const ActiveDefConfig& config);
 
 class ActiveDef : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit ActiveDef(std::optional<Coordinate> target, ActiveDefConfig config = {});
   std::string_view name() const override { return "active_def"; }
   bool active() const override { return true; }

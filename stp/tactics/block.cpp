@@ -66,4 +66,19 @@ double Block::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief).target_m);
 }
 
+TacticDeclaration Block::declaration() {
+  return {.name = "block",
+          .kinds = {ParamKind::kDistance, ParamKind::kDistance, ParamKind::kSide},
+          .required = 3,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto d_min = a.get<double>(0);
+            const auto d_max = a.get<double>(1);
+            const auto side = a.get<double>(2);
+            if (!d_min || !d_max || !side) return nullptr;
+            return std::make_unique<Block>(*d_min, *d_max, static_cast<int>(*side));
+          }};
+}
+
 }  // namespace stp::tactics

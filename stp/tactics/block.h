@@ -18,6 +18,7 @@
 #include "stp/eval/defend_line.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -30,6 +31,8 @@ struct BlockConfig {
 
 class Block : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   Block(double min_m, double max_m, int side_pref, BlockConfig config = {});
   std::string_view name() const override { return "block"; }
   bool active() const override { return false; }

@@ -53,4 +53,13 @@ double ChargeBall::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, ctx.belief.their_goal(), config_.handling);
 }
 
+TacticDeclaration ChargeBall::declaration() {
+  return {.name = "charge_ball",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<ChargeBall>};
+}
+
 }  // namespace stp::tactics

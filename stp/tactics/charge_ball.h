@@ -11,6 +11,7 @@
 
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -22,6 +23,8 @@ struct ChargeBallConfig {
 
 class ChargeBall : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit ChargeBall(ChargeBallConfig config = {});
   std::string_view name() const override { return "charge_ball"; }
   bool active() const override { return true; }

@@ -61,4 +61,13 @@ double Clear::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, aim, config_.handling);
 }
 
+TacticDeclaration Clear::declaration() {
+  return {.name = "clear",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<Clear>};
+}
+
 }  // namespace stp::tactics

@@ -14,6 +14,7 @@
 #include "stp/eval/shapes.h"
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -37,6 +38,8 @@ std::optional<eval::AimResult> clear_aim(const world::Belief& belief, int robot_
 
 class Clear : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit Clear(ClearConfig config = {});
   std::string_view name() const override { return "clear"; }
   bool active() const override { return true; }

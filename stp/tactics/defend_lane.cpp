@@ -34,4 +34,18 @@ double DefendLane::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief, ctx.robot_id));
 }
 
+TacticDeclaration DefendLane::declaration() {
+  return {.name = "defend_lane",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kCoordinate},
+          .required = 2,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto p1 = a.get<Coordinate>(0);
+            const auto p2 = a.get<Coordinate>(1);
+            if (!p1 || !p2) return nullptr;
+            return std::make_unique<DefendLane>(*p1, *p2);
+          }};
+}
+
 }  // namespace stp::tactics

@@ -11,6 +11,7 @@
 #include "stp/eval/defend_lane.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -22,6 +23,8 @@ struct DefendLaneConfig {
 
 class DefendLane : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   DefendLane(Coordinate c1, Coordinate c2, DefendLaneConfig config = {});
   std::string_view name() const override { return "defend_lane"; }
   bool active() const override { return false; }

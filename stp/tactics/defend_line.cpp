@@ -53,4 +53,21 @@ double DefendLine::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief, ctx.robot_id).target_m);
 }
 
+TacticDeclaration DefendLine::declaration() {
+  return {.name = "defend_line",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kCoordinate, ParamKind::kDistance,
+                    ParamKind::kDistance},
+          .required = 4,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto p1 = a.get<Coordinate>(0);
+            const auto p2 = a.get<Coordinate>(1);
+            const auto d_min = a.get<double>(2);
+            const auto d_max = a.get<double>(3);
+            if (!p1 || !p2 || !d_min || !d_max) return nullptr;
+            return std::make_unique<DefendLine>(*p1, *p2, *d_min, *d_max);
+          }};
+}
+
 }  // namespace stp::tactics

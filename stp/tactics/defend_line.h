@@ -22,6 +22,7 @@
 #include "stp/eval/defend_line.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -34,6 +35,8 @@ struct DefendLineConfig {
 
 class DefendLine : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   DefendLine(Coordinate c1, Coordinate c2, double min_m, double max_m,
              DefendLineConfig config = {});
   std::string_view name() const override { return "defend_line"; }

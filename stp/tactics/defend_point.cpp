@@ -51,4 +51,19 @@ double DefendPoint::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief).target_m);
 }
 
+TacticDeclaration DefendPoint::declaration() {
+  return {.name = "defend_point",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kDistance, ParamKind::kDistance},
+          .required = 3,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto point = a.get<Coordinate>(0);
+            const auto d_min = a.get<double>(1);
+            const auto d_max = a.get<double>(2);
+            if (!point || !d_min || !d_max) return nullptr;
+            return std::make_unique<DefendPoint>(*point, *d_min, *d_max);
+          }};
+}
+
 }  // namespace stp::tactics

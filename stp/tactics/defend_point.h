@@ -15,6 +15,7 @@
 
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -27,6 +28,8 @@ struct DefendPointConfig {
 
 class DefendPoint : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   DefendPoint(Coordinate c, double min_m, double max_m, DefendPointConfig config = {});
   std::string_view name() const override { return "defend_point"; }
   bool active() const override { return false; }

@@ -104,4 +104,13 @@ double DefendZone::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief));
 }
 
+TacticDeclaration DefendZone::declaration() {
+  return {.name = "defend_zone",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<DefendZone>};
+}
+
 }  // namespace stp::tactics

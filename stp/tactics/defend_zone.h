@@ -24,6 +24,7 @@
 
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -44,6 +45,8 @@ Vec2 zone_defense_point(const eval::Region& zone, Vec2 ball_m, Vec2 goal_m, doub
 
 class DefendZone : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit DefendZone(Region zone, DefendZoneConfig config = {});
   std::string_view name() const override { return "defend_zone"; }
   bool active() const override { return false; }

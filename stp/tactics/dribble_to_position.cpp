@@ -44,4 +44,13 @@ double DribbleToPosition::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, target(ctx.belief), config_.handling);
 }
 
+TacticDeclaration DribbleToPosition::declaration() {
+  return {.name = "dribble_to_position",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kAngle},
+          .required = 1,
+          .defaults = {0.0},
+          .aliases = {},
+          .make = make_from_coordinate_and_angle<DribbleToPosition>};
+}
+
 }  // namespace stp::tactics

@@ -13,6 +13,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -27,6 +28,8 @@ struct DribbleToPositionConfig {
 
 class DribbleToPosition : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   DribbleToPosition(Coordinate c, double theta_rad, DribbleToPositionConfig config = {});
   std::string_view name() const override { return "dribble_to_position"; }
   bool active() const override { return true; }

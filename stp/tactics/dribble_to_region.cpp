@@ -83,4 +83,13 @@ double DribbleToRegion::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(b, ctx.robot_id, to, config_.handling);
 }
 
+TacticDeclaration DribbleToRegion::declaration() {
+  return {.name = "dribble_to_region",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<DribbleToRegion>};
+}
+
 }  // namespace stp::tactics

@@ -26,6 +26,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -61,6 +62,8 @@ Vec2 dribble_region_target(const world::Belief& belief, int robot_id, const eval
 
 class DribbleToRegion : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit DribbleToRegion(Region region, DribbleToRegionConfig config = {});
   std::string_view name() const override { return "dribble_to_region"; }
   bool active() const override { return true; }

@@ -69,4 +69,13 @@ double DribbleToShoot::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, to, config_.handling);
 }
 
+TacticDeclaration DribbleToShoot::declaration() {
+  return {.name = "dribble_to_shoot",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<DribbleToShoot>};
+}
+
 }  // namespace stp::tactics

@@ -18,6 +18,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -32,6 +33,8 @@ struct DribbleToShootConfig {
 
 class DribbleToShoot : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit DribbleToShoot(Region region, DribbleToShootConfig config = {});
   std::string_view name() const override { return "dribble_to_shoot"; }
   bool active() const override { return true; }

@@ -7,6 +7,7 @@
 
 #include "stp/skills/skill_geometry.h"
 #include "stp/tactics/tactic_geometry.h"
+#include "stp/world/defense_area.h"
 
 namespace stp::tactics {
 
@@ -18,7 +19,7 @@ bool Goalie::wants_clear(const world::Belief& b) const {
   // Enter with the ball in the area grown by the enter margin; leave when it is out of the area
   // grown by the (larger) leave margin, or moving fast again.
   const auto near_area = [&](double m) {
-    return skills::in_defense_area(b.field, b.ball.pos_m, -1, m);
+    return world::in_defense_area(b.field, b.ball.pos_m, -1, m);
   };
   if (clearing_) return near_area(config_.clear_area_margin_m) && speed <= config_.clear_leave_mps;
   return near_area(config_.clear_enter_margin_m) && speed < config_.clear_enter_mps;
@@ -85,6 +86,15 @@ TacticOutput Goalie::run(const TacticContext& ctx) {
 double Goalie::estimated_time_s(const TacticContext& ctx) const {
   const Vec2 t = wants_clear(ctx.belief) ? ctx.belief.ball.pos_m : block_target(ctx.belief);
   return time_to_reach(ctx.belief, ctx.robot_id, t);
+}
+
+TacticDeclaration Goalie::declaration() {
+  return {.name = "goalie",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<Goalie>};
 }
 
 }  // namespace stp::tactics

@@ -28,6 +28,7 @@
 #include "stp/eval/defend_line.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -51,6 +52,8 @@ struct GoalieConfig {
 
 class Goalie : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit Goalie(GoalieConfig config = {});
   std::string_view name() const override { return "goalie"; }
   bool active() const override { return false; }

@@ -94,4 +94,23 @@ double Mark::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, c->target_m);
 }
 
+TacticDeclaration Mark::declaration() {
+  return {.name = "mark",
+          .kinds = {ParamKind::kOpponentRole, ParamKind::kMarkMode},
+          .required = 1,
+          .defaults = {Keyword{"ball"}},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto orole = a.get<OpponentRoleRef>(0);
+            const auto mode = a.get<Keyword>(1);
+            if (!orole || !mode) return nullptr;
+            const std::string& w = mode->word;
+            const MarkMode m = w == "ball"         ? MarkMode::kBall
+                               : w == "our_goal"   ? MarkMode::kOurGoal
+                               : w == "their_goal" ? MarkMode::kTheirGoal
+                                                   : MarkMode::kShot;
+            return std::make_unique<Mark>(*orole, m);
+          }};
+}
+
 }  // namespace stp::tactics

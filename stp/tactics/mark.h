@@ -22,6 +22,7 @@
 #include "stp/eval/aim.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -40,6 +41,8 @@ struct MarkConfig {
 
 class Mark : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   Mark(OpponentRoleRef orole, MarkMode mode, MarkConfig config = {});
   std::string_view name() const override { return "mark"; }
   bool active() const override { return false; }

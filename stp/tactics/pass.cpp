@@ -277,4 +277,17 @@ double Pass::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(b, ctx.robot_id, aim, config_.handling);
 }
 
+TacticDeclaration Pass::declaration() {
+  return {.name = "pass",
+          .kinds = {ParamKind::kRole},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto role = a.get<RoleRef>(0);
+            if (!role) return nullptr;
+            return std::make_unique<Pass>(*role);
+          }};
+}
+
 }  // namespace stp::tactics

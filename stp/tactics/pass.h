@@ -39,6 +39,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -86,6 +87,8 @@ struct PassConfig {
 
 class Pass : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit Pass(RoleRef receiver, PassConfig config = {});
   std::string_view name() const override { return "pass"; }
   bool active() const override { return true; }

@@ -212,4 +212,13 @@ double Position::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, target(ctx.belief));
 }
 
+TacticDeclaration Position::declaration() {
+  return {.name = "position",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kAngle},
+          .required = 1,
+          .defaults = {0.0},
+          .aliases = {},
+          .make = make_from_coordinate_and_angle<Position>};
+}
+
 }  // namespace stp::tactics

@@ -25,6 +25,7 @@
 #include "stp/eval/shapes.h"
 #include "stp/skills/skill_request.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 #include "stp/world/belief.h"
 
@@ -104,6 +105,8 @@ class RegionSampler {
 
 class Position : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   Position(Coordinate c, double theta_rad, PlacementRules rules = {});
   std::string_view name() const override { return "position"; }
   bool active() const override { return false; }

@@ -75,4 +75,13 @@ double PositionForDeflection::estimated_time_s(const TacticContext& ctx) const {
                        sampler_.estimate_target(ctx.belief, region_, config_.rules));
 }
 
+TacticDeclaration PositionForDeflection::declaration() {
+  return {.name = "position_for_deflection",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<PositionForDeflection>};
+}
+
 }  // namespace stp::tactics

@@ -72,4 +72,13 @@ double PositionForKick::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(b, ctx.robot_id, pose.pos_m);
 }
 
+TacticDeclaration PositionForKick::declaration() {
+  return {.name = "position_for_kick",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<PositionForKick>};
+}
+
 }  // namespace stp::tactics

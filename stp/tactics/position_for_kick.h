@@ -20,6 +20,7 @@
 #include "stp/eval/aim.h"
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -48,6 +49,8 @@ class SetupAim {
 
 class PositionForKick : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit PositionForKick(KickSetupConfig config = {});
   std::string_view name() const override { return "position_for_kick"; }
   bool active() const override { return true; }

@@ -45,4 +45,13 @@ double PositionForLooseBall::estimated_time_s(const TacticContext& ctx) const {
                        sampler_.estimate_target(ctx.belief, region_, config_.rules));
 }
 
+TacticDeclaration PositionForLooseBall::declaration() {
+  return {.name = "position_for_loose_ball",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<PositionForLooseBall>};
+}
+
 }  // namespace stp::tactics

@@ -16,6 +16,7 @@
 #include "stp/eval/sample_target.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -31,6 +32,8 @@ struct PositionForLooseBallConfig {
 
 class PositionForLooseBall : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit PositionForLooseBall(Region region, PositionForLooseBallConfig config = {});
   std::string_view name() const override { return "position_for_loose_ball"; }
   bool active() const override { return false; }

@@ -38,4 +38,13 @@ double PositionForPass::estimated_time_s(const TacticContext& ctx) const {
                        sampler_.estimate_target(ctx.belief, region_, config_.rules));
 }
 
+TacticDeclaration PositionForPass::declaration() {
+  return {.name = "position_for_pass",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<PositionForPass>};
+}
+
 }  // namespace stp::tactics

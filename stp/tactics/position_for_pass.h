@@ -15,6 +15,7 @@
 #include "stp/eval/sample_target.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -31,6 +32,8 @@ struct PositionForPassConfig {
 
 class PositionForPass : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit PositionForPass(Region region, PositionForPassConfig config = {});
   std::string_view name() const override { return "position_for_pass"; }
   bool active() const override { return false; }

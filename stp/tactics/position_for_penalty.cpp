@@ -28,4 +28,13 @@ double PositionForPenalty::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(b, ctx.robot_id, pose.pos_m);
 }
 
+TacticDeclaration PositionForPenalty::declaration() {
+  return {.name = "position_for_penalty",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<PositionForPenalty>};
+}
+
 }  // namespace stp::tactics

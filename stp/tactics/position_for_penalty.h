@@ -27,11 +27,14 @@
 
 #include "stp/tactics/position_for_kick.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
 class PositionForPenalty : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit PositionForPenalty(KickSetupConfig config = {});
   std::string_view name() const override { return "position_for_penalty"; }
   bool active() const override { return true; }

@@ -51,4 +51,13 @@ double PositionForRebound::estimated_time_s(const TacticContext& ctx) const {
                        sampler_.estimate_target(ctx.belief, region_, config_.rules));
 }
 
+TacticDeclaration PositionForRebound::declaration() {
+  return {.name = "position_for_rebound",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<PositionForRebound>};
+}
+
 }  // namespace stp::tactics

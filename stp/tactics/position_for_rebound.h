@@ -21,6 +21,7 @@
 #include "stp/eval/sample_target.h"
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -34,6 +35,8 @@ struct PositionForReboundConfig {
 
 class PositionForRebound : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit PositionForRebound(Region region, PositionForReboundConfig config = {});
   std::string_view name() const override { return "position_for_rebound"; }
   bool active() const override { return false; }

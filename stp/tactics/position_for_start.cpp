@@ -32,4 +32,13 @@ double PositionForStart::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(ctx.belief, ctx.robot_id, pose(ctx.belief).pos_m);
 }
 
+TacticDeclaration PositionForStart::declaration() {
+  return {.name = "position_for_start",
+          .kinds = {ParamKind::kCoordinate, ParamKind::kAngle},
+          .required = 1,
+          .defaults = {0.0},
+          .aliases = {},
+          .make = make_from_coordinate_and_angle<PositionForStart>};
+}
+
 }  // namespace stp::tactics

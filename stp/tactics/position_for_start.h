@@ -11,6 +11,7 @@
 
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -24,6 +25,8 @@ struct PositionForStartConfig {
 
 class PositionForStart : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   PositionForStart(Coordinate c, double theta_rad, PositionForStartConfig config = {});
   std::string_view name() const override { return "position_for_start"; }
   bool active() const override { return true; }

@@ -59,4 +59,13 @@ double ReceiveDeflection::estimated_time_s(const TacticContext& ctx) const {
   return receive_.estimated_time_s(ctx);
 }
 
+TacticDeclaration ReceiveDeflection::declaration() {
+  return {.name = "receive_deflection",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<ReceiveDeflection>};
+}
+
 }  // namespace stp::tactics

@@ -19,6 +19,7 @@
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/receive_pass.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -31,6 +32,8 @@ struct ReceiveDeflectionConfig {
 
 class ReceiveDeflection : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit ReceiveDeflection(ReceiveDeflectionConfig config = {});
   std::string_view name() const override { return "receive_deflection"; }
   bool active() const override { return true; }

@@ -133,4 +133,13 @@ double ReceivePass::estimated_time_s(const TacticContext& ctx) const {
   return time_to_reach(b, ctx.robot_id, hold_m_ ? *hold_m_ : r->pos_m);
 }
 
+TacticDeclaration ReceivePass::declaration() {
+  return {.name = "receive_pass",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = make_plain<ReceivePass>};
+}
+
 }  // namespace stp::tactics

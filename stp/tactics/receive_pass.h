@@ -22,6 +22,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
@@ -36,6 +37,8 @@ struct ReceiveConfig {
 
 class ReceivePass : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit ReceivePass(ReceiveConfig config = {});
   std::string_view name() const override { return "receive_pass"; }
   bool active() const override { return true; }

@@ -134,4 +134,19 @@ double Shoot::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, aim, config_.handling);
 }
 
+TacticDeclaration Shoot::declaration() {
+  return {.name = "shoot",
+          .kinds = {ParamKind::kShootMode},
+          .required = 0,
+          .defaults = {Keyword{"aim"}},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const std::string mode = a.get<Keyword>(0).value_or(Keyword{"aim"}).word;
+            if (mode == "noaim") return std::make_unique<Shoot>(ShootMode::kNoAim, std::nullopt);
+            if (mode == "deflect")
+              return std::make_unique<Shoot>(ShootMode::kDeflect, a.get<RoleRef>(1));
+            return std::make_unique<Shoot>(ShootMode::kAim, std::nullopt);
+          }};
+}
+
 }  // namespace stp::tactics

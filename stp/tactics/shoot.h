@@ -35,6 +35,7 @@
 #include "stp/tactics/pass.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -62,6 +63,8 @@ struct ShootConfig {
 
 class Shoot : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   Shoot(ShootMode mode, std::optional<RoleRef> deflect_to, ShootConfig config = {});
   std::string_view name() const override { return "shoot"; }
   bool active() const override { return true; }

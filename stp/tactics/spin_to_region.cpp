@@ -100,4 +100,13 @@ double SpinToRegion::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, target(ctx.belief), config_.handling);
 }
 
+TacticDeclaration SpinToRegion::declaration() {
+  return {.name = "spin_to_region",
+          .kinds = {ParamKind::kRegion},
+          .required = 1,
+          .defaults = {},
+          .aliases = {},
+          .make = make_from_region<SpinToRegion>};
+}
+
 }  // namespace stp::tactics

@@ -27,6 +27,7 @@
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/possession_loss.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -54,6 +55,8 @@ double spin_region_value(Vec2 p, const world::Belief& belief, int robot_id,
 
 class SpinToRegion : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit SpinToRegion(Region region, SpinToRegionConfig config = {});
   std::string_view name() const override { return "spin_to_region"; }
   bool active() const override { return true; }

@@ -36,4 +36,15 @@ double Steal::estimated_time_s(const TacticContext& ctx) const {
   return time_to_approach(ctx.belief, ctx.robot_id, target(ctx.belief), config_.handling);
 }
 
+TacticDeclaration Steal::declaration() {
+  return {.name = "steal",
+          .kinds = {ParamKind::kCoordinate},
+          .required = 0,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            return std::make_unique<Steal>(a.get<Coordinate>(0));
+          }};
+}
+
 }  // namespace stp::tactics

@@ -12,6 +12,7 @@
 
 #include "stp/tactics/ball_handling.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_params.h"
 
 namespace stp::tactics {
@@ -26,6 +27,8 @@ struct StealConfig {
 
 class Steal : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit Steal(std::optional<Coordinate> target, StealConfig config = {});
   std::string_view name() const override { return "steal"; }
   bool active() const override { return true; }

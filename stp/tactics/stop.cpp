@@ -50,4 +50,13 @@ double Stop::estimated_time_s(const TacticContext& ctx) const {
                        legal_position(ctx.belief, me->pos_m, Placement::kFieldPlayer, rules_));
 }
 
+TacticDeclaration Stop::declaration() {
+  return {.name = "stop",
+          .kinds = {},
+          .required = 0,
+          .defaults = {},
+          .aliases = {"success", "complete"},
+          .make = make_plain<Stop>};
+}
+
 }  // namespace stp::tactics

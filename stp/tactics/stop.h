@@ -8,11 +8,14 @@
 
 #include "stp/tactics/position.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
 class Stop : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   explicit Stop(PlacementRules rules = {});
   std::string_view name() const override { return "stop"; }
   bool active() const override { return false; }

@@ -18,6 +18,7 @@
 #include "sim/wire/random_stream.h"
 #include "sim/wire/vec2.h"
 #include "stp/skills/skill_request.h"
+#include "stp/skills/time_to_reach.h"
 #include "stp/world/belief.h"
 
 namespace stp::tactics {
@@ -83,9 +84,8 @@ class Tactic {
   virtual double estimated_time_s(const TacticContext& ctx) const = 0;
 };
 
-// Straight-line time for robot `robot_id` to reach `target_m` with the default motion limits
-// (trapezoid.h), used by most estimates; kUnreachable_s when the robot is not in the belief.
-inline constexpr double kUnreachable_s = 1e6;
-double time_to_reach(const world::Belief& belief, int robot_id, Vec2 target_m);
+// The skill layer's drive-time estimate (skills/time_to_reach.h), used by most estimates.
+using skills::kUnreachable_s;
+using skills::time_to_reach;
 
 }  // namespace stp::tactics

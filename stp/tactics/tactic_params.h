@@ -78,8 +78,8 @@ struct Region {
   Vec2 centre(const world::Belief& belief) const;
 };
 
-// A teammate by role number. Without a play (this pinned tactics) role n is the robot
-// with id n; the play executor will bind roles to robots.
+// A teammate by role number. Without a play (a tactic pinned by the team config) role n is the
+// robot with id n; a play's executor binds roles to robots.
 struct RoleRef {
   int role = 0;
   bool operator==(const RoleRef&) const = default;

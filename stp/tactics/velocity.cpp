@@ -21,4 +21,19 @@ double Velocity::estimated_time_s(const TacticContext& ctx) const {
   return ctx.belief.robot(ctx.robot_id) ? 0.0 : kUnreachable_s;
 }
 
+TacticDeclaration Velocity::declaration() {
+  return {.name = "velocity",
+          .kinds = {ParamKind::kSpeed, ParamKind::kSpeed, ParamKind::kAngularSpeed},
+          .required = 3,
+          .defaults = {},
+          .aliases = {},
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            const auto vx = a.get<double>(0);
+            const auto vy = a.get<double>(1);
+            const auto omega = a.get<double>(2);
+            if (!vx || !vy || !omega) return nullptr;
+            return std::make_unique<Velocity>(*vx, *vy, *omega);
+          }};
+}
+
 }  // namespace stp::tactics

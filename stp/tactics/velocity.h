@@ -9,11 +9,14 @@
 #include <string_view>
 
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_declaration.h"
 
 namespace stp::tactics {
 
 class Velocity : public Tactic {
  public:
+  // The play language's signature and the factory (tactic_declaration.h).
+  static TacticDeclaration declaration();
   Velocity(double vx_mps, double vy_mps, double omega_radps);
   std::string_view name() const override { return "velocity"; }
   bool active() const override { return false; }

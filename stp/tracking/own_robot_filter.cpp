@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "stp/team_frame.h"
+#include "sim/wire/angle.h"
 
 namespace stp::tracking {
 
@@ -59,7 +59,7 @@ bool OwnRobotFilter::record_command(const sim::wire::RadioPacket& packet, Time s
 }
 
 void OwnRobotFilter::initialise(Time t, const PoseMeasurement& z) {
-  state_.x << z.pos_m.x, z.pos_m.y, wrap_angle(z.theta_rad), 0.0, 0.0, 0.0;
+  state_.x << z.pos_m.x, z.pos_m.y, sim::wire::wrap_angle(z.theta_rad), 0.0, 0.0, 0.0;
   const double p = config_.position_std_m * config_.position_std_m;
   const double v = config_.initial_velocity_std_mps * config_.initial_velocity_std_mps;
   const double w = config_.initial_omega_std_radps * config_.initial_omega_std_radps;
@@ -110,7 +110,7 @@ void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
   Vec<6> commanded = from->x, free = from->x;
   const double span_s = rate_.seconds(from->time - before->time);
   free.segment<2>(3) = (from->x.head<2>() - before->x.head<2>()) / span_s;
-  free(5) = wrap_angle(from->x(2) - before->x(2)) / span_s;
+  free(5) = sim::wire::wrap_angle(from->x(2) - before->x(2)) / span_s;
   advance_mean(commanded, from->time, t, {});
   coast(free, from->time, t);
   // Translation and rotation are judged apart: a robot held in place still turns as told, and
@@ -119,7 +119,7 @@ void OwnRobotFilter::judge_models(Time t, const PoseMeasurement& z) {
     return (Vec2{x(0), x(1)} - z.pos_m).squared_norm();
   };
   const auto heading_error2 = [&](const Vec<6>& x) {
-    const double e = wrap_angle(z.theta_rad - x(2));
+    const double e = sim::wire::wrap_angle(z.theta_rad - x(2));
     return e * e;
   };
   static constexpr std::array<int, 2> kVelocity{3, 4};
@@ -164,7 +164,7 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
     return;
   }
   const Vec<3> y(z->pos_m.x - state_.x(0), z->pos_m.y - state_.x(1),
-                 wrap_angle(z->theta_rad - state_.x(2)));
+                 sim::wire::wrap_angle(z->theta_rad - state_.x(2)));
   const Vec<3> r(config_.position_std_m, config_.position_std_m, config_.theta_std_rad);
   const Innovation<3> inn = innovation<6, 3>(state_.P, y, Mat<3>(r.cwiseAbs2().asDiagonal()));
   const bool push = y.head<2>().norm() <= config_.push_max_m;
@@ -178,7 +178,7 @@ void OwnRobotFilter::update(Time t, const std::optional<PoseMeasurement>& z,
     return;
   }
   correct<6, 3>(state_.x, state_.P, inn);
-  state_.x(2) = wrap_angle(state_.x(2));
+  state_.x(2) = sim::wire::wrap_angle(state_.x(2));
   seen_ = true;
   last_seen_ = t;
   outliers_ = 0;
@@ -206,7 +206,7 @@ OwnRobotFilter::State OwnRobotFilter::propagate(State s, Time to) const {
   add_white_accel_noise<6>(s.P, 0, 3, q_lin, dt);
   add_white_accel_noise<6>(s.P, 1, 4, q_lin, dt);
   add_white_accel_noise<6>(s.P, 2, 5, q_ang, dt);
-  s.x(2) = wrap_angle(s.x(2));
+  s.x(2) = sim::wire::wrap_angle(s.x(2));
   s.time = to;
   return s;
 }

@@ -205,13 +205,21 @@ bool Predicates::param_value(PredicateId id, double arg, std::optional<bool>& st
   }
 }
 
-bool Predicates::value(const PredicateCall& call) {
+void Predicates::watch(const PredicateCall& call) {
+  if (predicate_spec(call.id).arity == 0) return;
+  if (!std::isfinite(call.arg)) return;  // never a key: NaN would break the map's order
+  const auto [it, inserted] = calls_.try_emplace(Key{call.id, call.arg});
+  if (inserted) param_value(call.id, call.arg, it->second);
+}
+
+bool Predicates::value(const PredicateCall& call) const {
   const PredicateSpec& spec = predicate_spec(call.id);
   if (spec.arity == 0) return fixed_value(call.id);
-  if (!std::isfinite(call.arg)) return false;  // never a key: NaN would break the map's order
-  const auto [it, inserted] = calls_.try_emplace(Key{call.id, call.arg});
-  if (inserted) return param_value(call.id, call.arg, it->second);
-  return it->second.value_or(false);
+  if (!std::isfinite(call.arg)) return false;
+  if (const auto it = calls_.find(Key{call.id, call.arg}); it != calls_.end())
+    return it->second.value_or(false);
+  std::optional<bool> unregistered;
+  return param_value(call.id, call.arg, unregistered);
 }
 
 std::vector<PredicateValue> Predicates::values() const {

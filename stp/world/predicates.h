@@ -82,17 +82,19 @@ class Predicates {
 
   // Once per frame, with the frame's belief (its proximity filled in by the WorldModel).
   void update(const Belief& belief);
-  // The value for the last update. A parameterised call seen for the first time starts its own
-  // hysteresis state, keyed by (id, arg), which every later update() keeps current.
-  bool value(const PredicateCall& call);
-  bool value(PredicateId id) { return value(PredicateCall{id, 0}); }
-  // Starts a parameterised call's state without asking for it (e.g. for every call of a
-  // playbook when it is loaded), so its hysteresis runs from the first frame.
-  void watch(const PredicateCall& call) { value(call); }
+  // Registers a parameterised call: starts its own hysteresis state, keyed by (id, arg), from
+  // the last update, and every later update() keeps it current. The team registers every call
+  // of its playbook when it loads it, so that reading a predicate never changes the world model.
+  // A parameterless predicate needs no registration; registering one twice changes nothing.
+  void watch(const PredicateCall& call);
+  // The value for the last update. A parameterised call that was never registered has no
+  // hysteresis: it answers the plain comparison.
+  bool value(const PredicateCall& call) const;
+  bool value(PredicateId id) const { return value(PredicateCall{id, 0}); }
 
   const PossessionState& possession() const { return possession_.state(); }
-  // For the log: every parameterless predicate in Table 6 order, then every parameterised call
-  // seen so far in (id, arg) order.
+  // For the log: every parameterless predicate in Table 6 order, then every registered
+  // parameterised call in (id, arg) order.
   std::vector<PredicateValue> values() const;
 
  private:

@@ -5,8 +5,8 @@
 // already in the new frame.
 //
 // Frame change: the team frame is the world frame or the world frame turned by half a turn
-// (stp/team_frame.h). Positions and velocities are negated by the half turn, headings gain pi,
-// angular velocities and every covariance are unchanged (R C R^T = C for R = -I).
+// (stp/world/team_frame.h). Positions and velocities are negated by the half turn, headings gain
+// pi, angular velocities and every covariance are unchanged (R C R^T = C for R = -I).
 #pragma once
 
 #include <optional>
@@ -15,10 +15,10 @@
 #include "sim/wire/referee_command.h"
 #include "sim/wire/team_colour.h"
 #include "sim/wire/time.h"
-#include "stp/team_frame.h"
 #include "stp/tracking/tracked_world.h"
 #include "stp/world/belief.h"
 #include "stp/world/game_state.h"
+#include "stp/world/team_frame.h"
 
 namespace stp::world {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "run_arena.h"
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 #include "temp_dir.h"
 
 namespace arena {

@@ -10,7 +10,7 @@
 #include <variant>
 
 #include "stp/plays/adaptation_rule.h"
-#include "stp/tactics/tactic_spec.h"
+#include "stp/plays/language/tactic_line.h"
 
 namespace arena {
 namespace {
@@ -136,7 +136,7 @@ TEST(TeamConfigJsonTest, WrongTypesNameTheKey) {
 TEST(TeamConfigJsonTest, BadTacticLineGivesTheParsersColumnAndMessage) {
   // "defend_line {-1400 1150} {-1400 x} 1100 1400": the 'x' is the 33rd character.
   const std::string line = "defend_line {-1400 1150} {-1400 x} 1100 1400";
-  const stp::tactics::TacticParse parse = stp::tactics::parse_tactic_line(line);
+  const stp::plays::TacticParse parse = stp::plays::parse_tactic_line(line);
   ASSERT_TRUE(parse.error.has_value());
   EXPECT_EQ(parse.error->column, 33);
   EXPECT_EQ(error_of(R"({"tactics": {"2": ")" + line + R"("}})"),

@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "stp/plays/language/tactic_line.h"
 #include "stp/team.h"
 #include "tests/stp/tracking/synthetic_stream.h"
 
@@ -74,7 +75,7 @@ stp::TeamConfig acting_config() {
                          "defend_point {-1400 250} 0 700",
                          "position_for_pass {R {1000 0} {700 0} 500}"};
   for (int id = 1; id <= 4; ++id)
-    c.tactics.push_back({id, *stp::tactics::parse_tactic_line(lines[id - 1]).spec});
+    c.tactics.push_back({id, *stp::plays::parse_tactic_line(lines[id - 1]).spec});
   return c;
 }
 

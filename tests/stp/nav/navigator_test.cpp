@@ -12,9 +12,6 @@
 namespace stp::nav {
 namespace {
 
-using skills::CommandMode;
-using skills::RobotCommand;
-
 using sim::wire::Vec2;
 
 world::OwnRobot own_robot(int id, Vec2 pos, double theta = 0.0) {

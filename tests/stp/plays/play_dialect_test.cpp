@@ -1,4 +1,4 @@
-// The CMDragons'02 play dialect (issue 15; docs/play-language.md): the project's own corpus of
+// The CMDragons'02 play dialect (docs/play-language.md): the project's own corpus of
 // plays written in it (tests/stp/plays/dialect/*.ply, dialect.plb) parses to the values the
 // release's forms mean, the release's forms and the paper's give the same spec where they mean
 // the same, every play round-trips through the canonical text, and each malformed variant is
@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
+#include "stp/plays/language/tactic_line.h"
 #include "stp/plays/playbook.h"
-#include "stp/tactics/tactic_spec.h"
 
 namespace stp::plays {
 namespace {
@@ -34,7 +34,7 @@ Play load_ok(const fs::path& path) {
 }
 
 TacticSpec tactic(std::string_view line) {
-  const tactics::TacticParse p = tactics::parse_tactic_line(line);
+  const TacticParse p = parse_tactic_line(line);
   EXPECT_TRUE(p.spec.has_value()) << line << ": " << (p.error ? p.error->message : "");
   return p.spec.value_or(TacticSpec{});
 }
@@ -129,9 +129,9 @@ TEST(PlayDialectTest, ReleaseAndPaperFormsOfOneMeaningGiveOneSpec) {
   EXPECT_EQ(std::get<Coordinate>(tactic("position {B 1 2} 0").params[0]).origin,
             Coordinate::Origin::kBall);
   // The canonical text keeps the release's word where the paper has none.
-  EXPECT_EQ(tactics::to_string(tactic("position {BB 100 -50}")), "position {BB 100 -50} 0");
-  EXPECT_EQ(tactics::to_string(tactic("position {OAd 1 2}")), "position {OAd 1 2} 0");
-  EXPECT_EQ(tactics::to_string(tactic("position {SB 1 2}")), "position {SB 1 2} 0");
+  EXPECT_EQ(to_string(tactic("position {BB 100 -50}")), "position {BB 100 -50} 0");
+  EXPECT_EQ(to_string(tactic("position {OAd 1 2}")), "position {OAd 1 2} 0");
+  EXPECT_EQ(to_string(tactic("position {SB 1 2}")), "position {SB 1 2} 0");
 }
 
 TEST(PlayDialectTest, BallWordsWithoutDFixTheOriginWhenTheTacticStarts) {

@@ -18,7 +18,7 @@
 #include <numbers>
 #include <vector>
 
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 #include "stp/world/world_model.h"
 
 namespace stp::plays {

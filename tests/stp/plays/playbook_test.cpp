@@ -14,9 +14,10 @@ namespace fs = std::filesystem;
 class PlaybookTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("stp-playbook-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("stp-playbook-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     write("a.play", "PLAY Alpha\nAPPLICABLE offense\nROLE 1\n shoot A\n none\n");
@@ -64,8 +65,10 @@ TEST_F(PlaybookTest, ErrorsNameLineAndColumn) {
   EXPECT_EQ(first_error("1 a.play\n  0 b.play\n"),
             "t.playbook:2:3: expected a positive weight, found '0'");
   EXPECT_EQ(first_error("x a.play\n"), "t.playbook:1:1: expected a positive weight, found 'x'");
-  EXPECT_EQ(first_error("1\n"), "t.playbook:1:2: expected a play file or play name after the weight");
-  EXPECT_EQ(first_error("1 missing.play\n"), "t.playbook:1:3: cannot read play file 'missing.play'");
+  EXPECT_EQ(first_error("1\n"),
+            "t.playbook:1:2: expected a play file or play name after the weight");
+  EXPECT_EQ(first_error("1 missing.play\n"),
+            "t.playbook:1:3: cannot read play file 'missing.play'");
   EXPECT_EQ(first_error("1 a.play\n1 Alpha\n"), "t.playbook:2:3: play 'Alpha' listed twice");
   EXPECT_EQ(first_error("# nothing\n"), "t.playbook:1:1: the playbook lists no play");
   const std::string unknown = first_error("1 Gamma\n");
@@ -79,6 +82,25 @@ TEST_F(PlaybookTest, AnErrorInAPlayFileNamesThatFile) {
   ASSERT_FALSE(p.errors.empty());
   const std::string what = p.errors[0].what();
   EXPECT_NE(what.find("bad.play:2:12: unknown predicate 'offens'"), std::string::npos) << what;
+}
+
+TEST(PlaybookWatchTest, EveryPredicateCallOfThePlaysIsRegisteredWhenThePlaybookLoads) {
+  const PlayParse a = parse_play(
+      "PLAY A\nAPPLICABLE offense ball_x_gt 500\nDONE aborted ball_x_lt -200\nROLE 1\n shoot A\n"
+      " none\n",
+      "a.play");
+  const PlayParse b =
+      parse_play("PLAY B\nAPPLICABLE !{nopponents_our_side 2}\nROLE 1\n stop\n none\n", "b.play");
+  ASSERT_TRUE(a.play && b.play);
+  const Playbook book{"book", {{1.0, *a.play, "a.play"}, {1.0, *b.play, "b.play"}}};
+  world::Predicates predicates;
+  watch_predicates(book, predicates);
+  std::vector<std::string> names;
+  for (const world::PredicateValue& v : predicates.values()) names.push_back(v.name);
+  ASSERT_EQ(names.size(), 16u + 3u);
+  EXPECT_EQ(names[16], "nopponents_our_side 2");
+  EXPECT_EQ(names[17], "ball_x_gt 0.5");
+  EXPECT_EQ(names[18], "ball_x_lt -0.2");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "skill_test_world.h"
 #include "stp/skills/skill_geometry.h"
 #include "stp/skills/skill_machine.h"
+#include "stp/world/defense_area.h"
 
 namespace stp::skills {
 namespace {
@@ -84,8 +85,8 @@ TEST(BallApproachTest, AFieldRobotComesAtABallBesideOurAreaFromOutsideTheKeepOut
   const BallApproach a = approach_of(b, move_ball({1.4, 0.0}, KickMode::kKickIfWeCan));
   ASSERT_TRUE(a.against_wall);
   EXPECT_LT(a.dir.x, 0.0);
-  EXPECT_FALSE(in_defense_area(b.field, a.behind_m, -1, 0.09 + 0.05));
-  EXPECT_FALSE(in_defense_area(b.field, a.touch_m, -1, 0.09 + 0.05));
+  EXPECT_FALSE(stp::world::in_defense_area(b.field, a.behind_m, -1, 0.09 + 0.05));
+  EXPECT_FALSE(stp::world::in_defense_area(b.field, a.touch_m, -1, 0.09 + 0.05));
   // The goalie may stand in its area: its approach stays square to the wall.
   SkillRequest g = move_ball({1.4, 0.0}, KickMode::kKickAnywhere, TacticKind::kGoalie);
   g.machine = Machine::kGoalie;

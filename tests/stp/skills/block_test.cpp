@@ -34,25 +34,25 @@ TEST(BlockTest, HoldsThePointFacingTheBall) {
   r.machine = Machine::kBlock;
   r.params.target_m = {-0.9, 0.1};
   r.params.face_ball = true;
-  const RobotCommand c = m.execute(r, b, kId);
+  const nav::RobotCommand c = m.execute(r, b, kId);
   EXPECT_EQ(m.skill(), Skill::kBlock);
-  EXPECT_EQ(c.mode, CommandMode::kMove);  // 0.14 m away: straight there
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);  // 0.14 m away: straight there
   EXPECT_EQ(c.target_m, (Vec2{-0.9, 0.1}));
   EXPECT_NEAR(c.theta_rad, std::atan2(0.3, 1.0), kTol);
   r.params.target_m = {-0.5, 0.1};
-  EXPECT_EQ(m.execute(r, b, kId).mode, CommandMode::kNavigate);
+  EXPECT_EQ(m.execute(r, b, kId).mode, nav::CommandMode::kNavigate);
 }
 
 TEST(BlockTest, TheGoalieClearsABallLyingInTheDefenseArea) {
   auto b = belief_with({-1.3, 0.0}, 0.0, Vec2{-1.25, 0.2});
   SkillMachine m;
   const SkillRequest r = goalie({-1.3, 0.0});
-  RobotCommand c = m.execute(r, b, kId);
+  nav::RobotCommand c = m.execute(r, b, kId);
   ASSERT_EQ(m.skill(), Skill::kGotoBall);
   EXPECT_EQ(m.stats().count(Skill::kBlock, Cause::kBallInDefenseArea, Skill::kGotoBall), 1);
   // Clearing along goal -> ball, unit (0.6, 0.8): staged 0.1965 m behind the ball on that line,
   // inside our own defense area.
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_NEAR(c.target_m.x, -1.25 - 0.6 * (kTouch + 0.1), kTol);
   EXPECT_NEAR(c.target_m.y, 0.2 - 0.8 * (kTouch + 0.1), kTol);
   EXPECT_NEAR(c.theta_rad, std::atan2(0.8, 0.6), kTol);
@@ -119,10 +119,10 @@ TEST(BlockTest, TheGoalieDoesNotPushABallOnOurGoalLineIntoTheGoal) {
   const Vec2 on_line{-1.37, 0.0};
   auto b = belief_with({-1.29, 0.1}, 0.0, on_line);
   SkillMachine m;
-  const RobotCommand c = m.execute(goalie({-1.29, 0.0}), b, kId);
+  const nav::RobotCommand c = m.execute(goalie({-1.29, 0.0}), b, kId);
   EXPECT_EQ(m.skill(), Skill::kBlock);
   EXPECT_TRUE(c.avoid_ball);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   // Beside the mouth, at the end wall, it is cleared as before.
   auto beside = belief_with({-1.29, 0.3}, 0.0, Vec2{-1.37, 0.45});
   SkillMachine n;

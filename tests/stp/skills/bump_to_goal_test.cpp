@@ -19,10 +19,10 @@ TEST(BumpToGoalTest, PushesABallNearTheTargetStraightThrough) {
   const Vec2 ball{1.0, 0.0};
   auto b = belief_with({1.0 - kTouch - 0.05, 0.0}, 0.0, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
   ASSERT_EQ(m.skill(), Skill::kBumpToGoal);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kCanBump, Skill::kBumpToGoal), 1);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, 1.3, kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
   EXPECT_NEAR(c.max_speed_mps, 1.5, kTol);

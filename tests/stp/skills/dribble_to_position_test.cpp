@@ -30,11 +30,11 @@ TEST(DribbleToPositionTest, PivotsAboutTheBallTowardAFarOffHeading) {
   const Vec2 ball = ball_at_front(at, 0.0, 0.005);
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(dribble_to({0.5, 0.5}, 0.0), b, kId);
+  const nav::RobotCommand c = m.execute(dribble_to({0.5, 0.5}, 0.0), b, kId);
   ASSERT_EQ(m.skill(), Skill::kDribbleToPosition);
   // The way to the target is 0.90 rad off: turn by 2.5 rad/s x 1/30 s about the ball.
   const double h = 2.5 / 30;
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.theta_rad, h, kTol);
   EXPECT_NEAR(c.target_m.x, ball.x - kTouch * std::cos(h), kTol);
   EXPECT_NEAR(c.target_m.y, ball.y - kTouch * std::sin(h), kTol);
@@ -48,8 +48,8 @@ TEST(DribbleToPositionTest, CarriesTheBallToTheTarget) {
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
   // 0.3 m straight ahead: within one carrot, the ball goes exactly there (kMove).
-  const RobotCommand c = m.execute(dribble_to(ball + Vec2{0.3, 0.0}, 0.0), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  const nav::RobotCommand c = m.execute(dribble_to(ball + Vec2{0.3, 0.0}, 0.0), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, ball.x + 0.3 - kTouch, kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
 }
@@ -60,9 +60,9 @@ TEST(DribbleToPositionTest, TurnsToTheFinalHeadingOnArrival) {
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
   // The ball at its target (within 0.1 m): turn toward theta = 1 rad, pivoting.
-  const RobotCommand c = m.execute(dribble_to(ball + Vec2{0.05, 0.0}, 1.0), b, kId);
+  const nav::RobotCommand c = m.execute(dribble_to(ball + Vec2{0.05, 0.0}, 1.0), b, kId);
   EXPECT_NEAR(c.theta_rad, 2.5 / 30, kTol);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
 }
 
 TEST(DribbleToPositionTest, LosingTheBallGoesBackToGotoBall) {

@@ -24,9 +24,9 @@ TEST(GotoBallTest, FromTheWrongSideGoesBehindTheBallAvoidingIt) {
   // The robot is between the ball and the target (their goal): it must go round the ball.
   auto b = belief_with({0.5, 0.0}, std::numbers::pi, Vec2{0.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
   EXPECT_EQ(m.skill(), Skill::kGotoBall);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_TRUE(c.avoid_ball);
   EXPECT_NEAR(c.ball_margin_m, 0.03, kTol);
   EXPECT_NEAR(c.target_m.x, -kStage, kTol);
@@ -40,8 +40,8 @@ TEST(GotoBallTest, StagesOnTheLineFromTheTargetThroughTheBall) {
   // Target (1.0, 0.75) from the ball at the origin: unit (0.8, 0.6).
   auto b = belief_with({-0.5, 0.5}, 0.0, Vec2{0.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.0, 0.75}, KickMode::kKickIfWeCan), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  const nav::RobotCommand c = m.execute(move_ball({1.0, 0.75}, KickMode::kKickIfWeCan), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_NEAR(c.target_m.x, -0.8 * kStage, kTol);
   EXPECT_NEAR(c.target_m.y, -0.6 * kStage, kTol);
   EXPECT_NEAR(c.theta_rad, std::atan2(0.6, 0.8), kTol);
@@ -52,8 +52,8 @@ TEST(GotoBallTest, BehindAndFacingItDrivesStraightIntoTheBallSlowly) {
   // (less the 15 mm push), so the robot slides onto the line before it touches.
   auto b = belief_with({-0.25, 0.02}, 0.0, Vec2{0.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_FALSE(c.avoid_ball);
   EXPECT_NEAR(c.target_m.x, -(kTouch - 0.015 + 3 * 0.02), kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
@@ -65,8 +65,8 @@ TEST(GotoBallTest, FacingAwayItTurnsBeforeTheFinalApproach) {
   // Right behind the ball but facing 90 degrees off: stage and turn first.
   auto b = belief_with({-0.25, 0.0}, std::numbers::pi / 2, Vec2{0.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_NEAR(c.target_m.x, -kStage, kTol);
   EXPECT_NEAR(c.theta_rad, 0.0, kTol);
 }
@@ -76,8 +76,8 @@ TEST(GotoBallTest, ABallAgainstTheWallIsApproachedFacingTheWall) {
   // line would be outside the field, so the robot comes straight at the wall.
   auto b = belief_with({0.0, 0.5}, std::numbers::pi / 2, Vec2{0.0, 1.13});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_NEAR(c.target_m.x, 0.0, kTol);
   EXPECT_NEAR(c.target_m.y, 1.13 - kStage, kTol);
   EXPECT_NEAR(c.theta_rad, std::numbers::pi / 2, kTol);
@@ -88,8 +88,8 @@ TEST(GotoBallTest, MeetsARollingBallWhereItWillBe) {
   // after 1 m / 1.5 m/s = 0.667 s, capped at 0.6 s: 0.3 m on.
   auto b = belief_with({-1.0, 0.0}, 0.0, Vec2{0.0, 0.0}, Vec2{0.0, 0.5});
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.3}, KickMode::kKickIfWeCan), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.3}, KickMode::kKickIfWeCan), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_NEAR(c.target_m.x, -kStage, kTol);
   EXPECT_NEAR(c.target_m.y, 0.3, kTol);
 }
@@ -97,9 +97,9 @@ TEST(GotoBallTest, MeetsARollingBallWhereItWillBe) {
 TEST(GotoBallTest, WithoutABallItStandsStill) {
   auto b = belief_with({0.0, 0.0}, 0.0, std::nullopt);
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
   EXPECT_EQ(m.skill(), Skill::kGotoBall);
-  EXPECT_EQ(c.mode, CommandMode::kStop);
+  EXPECT_EQ(c.mode, nav::CommandMode::kStop);
 }
 
 TEST(GotoBallTest, StuckBesideTheBallAtAWallItSpinsTheBallFree) {
@@ -115,14 +115,14 @@ TEST(GotoBallTest, StuckBesideTheBallAtAWallItSpinsTheBallFree) {
   }
   EXPECT_EQ(m.skill(), Skill::kGotoBall);
   next_frame(b);  // 0.5 s still
-  const RobotCommand c = m.execute(r, b, kId);
+  const nav::RobotCommand c = m.execute(r, b, kId);
   ASSERT_EQ(m.skill(), Skill::kSpinAtBall);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kSpinOffWall, Skill::kSpinAtBall), 1);
   // r = ball - robot = (0.06, 0.105); toward the target n ~ (1.34, -1.105): cross(r, n) < 0,
   // so the robot spins clockwise, its surface at the ball moving toward +x, -y. It presses
   // toward the ball at 0.4 m/s (the ball's contacts are frictionless: only the front's edge,
   // swept round into it, moves it), in its frame as turned by half a frame's spin.
-  EXPECT_EQ(c.mode, CommandMode::kVelocity);
+  EXPECT_EQ(c.mode, nav::CommandMode::kVelocity);
   EXPECT_NEAR(c.omega_radps, -8.0, kTol);
   const Vec2 press =
       Vec2{c.vx_mps, c.vy_mps}.rotated(0.5 * c.omega_radps / 30.0);  // back to the world frame

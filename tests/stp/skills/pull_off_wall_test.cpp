@@ -24,10 +24,10 @@ TEST(PullOffWallTest, ABallOnTheWallIsDribbledStraightBack) {
   const Vec2 robot = ball - Vec2{0.0, kTouch + 0.005};
   auto b = belief_with(robot, kUp, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
   ASSERT_EQ(m.skill(), Skill::kPullOffWall);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kBallOnWall, Skill::kPullOffWall), 1);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, robot.x, kTol);
   EXPECT_NEAR(c.target_m.y, robot.y - 0.15, kTol);
   EXPECT_NEAR(c.theta_rad, kUp, kTol);  // the heading is held

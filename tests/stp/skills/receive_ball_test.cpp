@@ -34,11 +34,11 @@ TEST(ReceiveBallTest, MeetsThePassOnItsLineFacingTheBall) {
   // The ball rolls along y = 0.3 at 2 m/s toward x = 0; the robot waits at the origin.
   auto b = belief_with({0.0, 0.0}, 0.0, Vec2{-1.0, 0.3}, Vec2{2.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
   ASSERT_EQ(m.skill(), Skill::kReceiveBall);
   // Straight across onto the path, facing the ball: the ball will meet the front at
   // (-kTouch, 0.3), 0.9 m (0.45 s) away, too early to give way yet.
-  EXPECT_EQ(c.mode, CommandMode::kMove);  // 0.3 m away: straight there
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);  // 0.3 m away: straight there
   EXPECT_NEAR(c.target_m.x, 0.0, kTol);
   EXPECT_NEAR(c.target_m.y, 0.3, kTol);
   EXPECT_NEAR(std::abs(c.theta_rad), std::numbers::pi, kTol);
@@ -49,7 +49,7 @@ TEST(ReceiveBallTest, MeetsThePassOnItsLineFacingTheBall) {
   robot_of(b).pos_m = c.target_m;
   robot_of(b).theta_rad = std::numbers::pi;
   b.ball.pos_m = {-0.9, 0.3};
-  const RobotCommand again = m.execute(receive({0.0, 0.0}), b, kId);
+  const nav::RobotCommand again = m.execute(receive({0.0, 0.0}), b, kId);
   EXPECT_NEAR(again.target_m.x, 0.0, kTol);
   EXPECT_NEAR(again.target_m.y, 0.3, kTol);
 }
@@ -58,7 +58,7 @@ TEST(ReceiveBallTest, GivesWayJustBeforeTheBallArrives) {
   // 0.5 m (0.25 s at 2 m/s) from the front: the robot backs off 0.15 m along the path.
   auto b = belief_with({0.0, 0.3}, std::numbers::pi, Vec2{-0.5 - kTouch, 0.3}, Vec2{2.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
   EXPECT_NEAR(c.target_m.x, 0.15, kTol);
   EXPECT_NEAR(c.target_m.y, 0.3, kTol);
 }
@@ -73,7 +73,7 @@ TEST(ReceiveBallTest, OneTouchFacesTheTargetAndArmsTheKicker) {
   // The simulated kicker sends the ball along the heading whatever its incoming motion.
   auto b = belief_with({0.0, 0.0}, 0.5, kFrom, kPassVel);
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
   const Vec2 face = unit_vector(c.theta_rad);
   const Vec2 meet = c.target_m + face * kTouch;            // where the ball meets the front
   EXPECT_NEAR((meet - kFrom).cross(kPassVel), 0.0, kTol);  // on the ball's path
@@ -89,7 +89,7 @@ TEST(ReceiveBallTest, OneTouchCanFaceTheBisector) {
   SkillConfig cfg;
   cfg.one_touch_incoming_weight = 1.0;
   SkillMachine m(cfg);
-  const RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
   const Vec2 meet = c.target_m + unit_vector(c.theta_rad) * kTouch;
   const double in = std::numbers::pi / 4;  // toward the incoming ball
   const double out = heading_of(kGoal - meet);
@@ -104,7 +104,7 @@ TEST(ReceiveBallTest, AOneTouchTooSharpTurnsOnlySoFar) {
   // at most, or the ball would hit the robot's side.
   auto b = belief_with({0.0, 0.0}, 0.0, Vec2{-1.0, 0.3}, Vec2{2.0, 0.0});
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}, kGoal), b, kId);
   EXPECT_NEAR(c.theta_rad, sim::wire::wrap_angle(std::numbers::pi + 1.0), kTol);
 }
 
@@ -114,9 +114,9 @@ TEST(ReceiveBallTest, ASettledBallIsHeldWhereItIs) {
   const Vec2 ball = ball_at_front(at, std::numbers::pi, 0.005);
   auto b = belief_with(at, std::numbers::pi, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.0, 0.0}), b, kId);
   EXPECT_EQ(m.skill(), Skill::kReceiveBall);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, at.x - 0.005, kTol);  // only closing the 5 mm gap to the bar
   EXPECT_NEAR(c.target_m.y, at.y, kTol);
   EXPECT_TRUE(c.dribble);
@@ -126,9 +126,9 @@ TEST(ReceiveBallTest, ASettledBallIsHeldWhereItIs) {
 TEST(ReceiveBallTest, BeforeThePassItWaitsFacingTheBall) {
   auto b = belief_with({0.3, 0.3}, 0.0, Vec2{-1.0, 0.0});  // the passer still has it
   SkillMachine m;
-  const RobotCommand c = m.execute(receive({0.5, 0.0}), b, kId);
+  const nav::RobotCommand c = m.execute(receive({0.5, 0.0}), b, kId);
   EXPECT_EQ(m.skill(), Skill::kReceiveBall);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_EQ(c.target_m, (Vec2{0.5, 0.0}));
   EXPECT_NEAR(std::abs(c.theta_rad), std::numbers::pi, kTol);
 }

@@ -115,8 +115,8 @@ TEST(SkillMachineTest, RestartIsANewTacticOnTheSameMachine) {
 TEST(SkillMachineTest, ParametersApplyEveryFrame) {
   auto b = belief_with({0, 0}, 0.0, Vec2{1, 1});
   SkillMachine m;
-  RobotCommand c = m.execute(position_at({1.0, 0.0}, 0.5), b, kId);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  nav::RobotCommand c = m.execute(position_at({1.0, 0.0}, 0.5), b, kId);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_EQ(c.target_m, (Vec2{1.0, 0.0}));
   EXPECT_NEAR(c.theta_rad, 0.5, kTol);
   next_frame(b);
@@ -142,12 +142,12 @@ TEST(SkillMachineTest, BallOnTheFrontAndAimedKickIfWeCanReachesKick) {
   const Vec2 ball = ball_at_front(at, 0.0, 0.005);
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan), b, kId);
   EXPECT_EQ(m.skill(), Skill::kKick);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kGotAShot, Skill::kKick), 1);
   EXPECT_NEAR(c.kick_speed_mps, 4.0, kTol);
   EXPECT_TRUE(c.dribble);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   // Closing the last 20 mm to the plate, slowly, holding the aim.
   EXPECT_NEAR(c.target_m.x, ball.x - (kTouch - 0.02), kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
@@ -172,12 +172,12 @@ TEST(SkillMachineTest, NoKickDrivesTheBallWithTheDribbler) {
   const Vec2 ball = ball_at_front(at, 0.0, 0.005);
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
-  const RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kNoKick), b, kId);
+  const nav::RobotCommand c = m.execute(move_ball({1.4, 0.0}, KickMode::kNoKick), b, kId);
   EXPECT_EQ(m.skill(), Skill::kDriveToGoal);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kWithinDriveRange, Skill::kDriveToGoal), 1);
   EXPECT_EQ(c.kick_speed_mps, 0.0);
   EXPECT_TRUE(c.dribble);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);  // Table 4: command.navigate <- true
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);  // Table 4: command.navigate <- true
   // Toward a point 0.4 m ahead of the ball, at dribbling speed and turn rate.
   EXPECT_NEAR(c.target_m.x, ball.x + 0.4 - kTouch, kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
@@ -221,11 +221,11 @@ TEST(SkillMachineTest, DriveToGoalKicksOnceTheShotIsLinedUp) {
   auto b = belief_with(at, 0.0, ball);
   SkillMachine m;
   const SkillRequest r = move_ball(ball + Vec2{0.0, 1.0}, KickMode::kKickIfWeCan);
-  RobotCommand c = m.execute(r, b, kId);
+  nav::RobotCommand c = m.execute(r, b, kId);
   ASSERT_EQ(m.skill(), Skill::kDriveToGoal);
   // Pivoting: the heading leads by 2.5 rad/s x 1/30 s, the centre on the touching circle.
   const double h = 2.5 / 30;
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.theta_rad, h, kTol);
   EXPECT_NEAR(c.target_m.x, ball.x - kTouch * std::cos(h), kTol);
   EXPECT_NEAR(c.target_m.y, ball.y - kTouch * std::sin(h), kTol);
@@ -300,7 +300,7 @@ TEST(SkillMachineTest, DribbleToPointNeverKicks) {
   r.machine = Machine::kDribbleToPoint;
   r.params.target_m = {1.0, 0.0};
   r.params.kick = KickMode::kKickIfWeCan;  // ignored by this machine
-  const RobotCommand c = m.execute(r, b, kId);
+  const nav::RobotCommand c = m.execute(r, b, kId);
   EXPECT_EQ(m.skill(), Skill::kDribbleToPosition);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kGotBall, Skill::kDribbleToPosition), 1);
   EXPECT_EQ(c.kick_speed_mps, 0.0);
@@ -338,8 +338,8 @@ TEST(SkillMachineTest, AMissingRobotGetsAStopAndKeepsItsState) {
   m.execute(r, b, kId);
   ASSERT_EQ(m.skill(), Skill::kDriveToGoal);
   next_frame(b);
-  const RobotCommand c = m.execute(r, b, kId + 1);
-  EXPECT_EQ(c.mode, CommandMode::kStop);
+  const nav::RobotCommand c = m.execute(r, b, kId + 1);
+  EXPECT_EQ(c.mode, nav::CommandMode::kStop);
   EXPECT_EQ(m.diagnostics().robot_missing, 1);
   EXPECT_EQ(m.skill(), Skill::kDriveToGoal);
 }

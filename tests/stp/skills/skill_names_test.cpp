@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "stp/nav/robot_command.h"
 #include "stp/skills/cause.h"
-#include "stp/skills/robot_command.h"
 #include "stp/skills/skill.h"
 #include "stp/skills/skill_request.h"
 
@@ -49,8 +49,8 @@ TEST(SkillNamesTest, MachinesAndModesHaveNames) {
   EXPECT_EQ(std::string(to_string(Machine::kMoveBall)), "MoveBall");
   EXPECT_EQ(std::string(to_string(Machine::kDribbleToPoint)), "DribbleToPoint");
   EXPECT_EQ(std::string(to_string(Machine::kGoalie)), "Goalie");
-  EXPECT_EQ(std::string(to_string(CommandMode::kNavigate)), "navigate");
-  EXPECT_EQ(std::string(to_string(CommandMode::kMove)), "move");
+  EXPECT_EQ(std::string(to_string(nav::CommandMode::kNavigate)), "navigate");
+  EXPECT_EQ(std::string(to_string(nav::CommandMode::kMove)), "move");
   EXPECT_EQ(std::string(to_string(KickMode::kKickIfWeCan)), "KickIfWeCan");
   EXPECT_EQ(std::string(to_string(TacticKind::kCharge)), "charge");
 }

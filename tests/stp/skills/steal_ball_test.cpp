@@ -22,11 +22,11 @@ TEST(StealBallTest, DrivesIntoTheBallAcrossTheOpponentsLine) {
   b.opponents.push_back(opponent_at(3, {0.0, kReach + 0.0185}));
   SkillMachine m;
   const SkillRequest r = move_ball({1.4, 0.0}, KickMode::kKickIfWeCan, TacticKind::kSteal);
-  const RobotCommand c = m.execute(r, b, kId);
+  const nav::RobotCommand c = m.execute(r, b, kId);
   ASSERT_EQ(m.skill(), Skill::kStealBall);
   EXPECT_EQ(m.stats().count(Skill::kGotoBall, Cause::kCanSteal, Skill::kStealBall), 1);
   // Across the opponent's line (0, -1): along +x, on the target's side; straight through.
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, 0.06, kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);
   EXPECT_NEAR(c.theta_rad, 0.0, kTol);
@@ -38,10 +38,10 @@ TEST(StealBallTest, FromTheWrongSideItStagesFirst) {
   auto b = belief_with({0.3, 0.0}, 0.0, Vec2{0.0, 0.0});
   b.opponents.push_back(opponent_at(3, {0.0, kReach + 0.0185}));
   SkillMachine m;
-  const RobotCommand c =
+  const nav::RobotCommand c =
       m.execute(move_ball({1.4, 0.0}, KickMode::kKickIfWeCan, TacticKind::kSteal), b, kId);
   ASSERT_EQ(m.skill(), Skill::kStealBall);
-  EXPECT_EQ(c.mode, CommandMode::kNavigate);
+  EXPECT_EQ(c.mode, nav::CommandMode::kNavigate);
   EXPECT_TRUE(c.avoid_ball);
   EXPECT_NEAR(c.target_m.x, -(kTouch + 0.1), kTol);
   EXPECT_NEAR(c.target_m.y, 0.0, kTol);

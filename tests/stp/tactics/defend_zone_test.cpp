@@ -7,7 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include "stp/tactics/tactic_spec.h"
+#include "stp/plays/language/tactic_line.h"
+#include "stp/tactics/tactic_registry.h"
 
 namespace stp::tactics {
 namespace {
@@ -112,12 +113,13 @@ TEST(DefendZoneTacticTest, EstimatePrefersTheNearerRobot) {
 }
 
 TEST(DefendZoneTacticTest, ParsesWithARegionAndNeedsOne) {
-  const TacticParse ok = parse_tactic_line("defend_zone { R { -900 0 } { -500 0 } 800 }");
+  const plays::TacticParse ok =
+      plays::parse_tactic_line("defend_zone { R { -900 0 } { -500 0 } 800 }");
   ASSERT_TRUE(ok.spec.has_value());
   EXPECT_EQ(ok.spec->name, "defend_zone");
   EXPECT_EQ(make_tactic(*ok.spec)->name(), "defend_zone");
-  EXPECT_EQ(to_string(*ok.spec), "defend_zone {R {-900 0} {-500 0} 800}");
-  const TacticParse missing = parse_tactic_line("defend_zone");
+  EXPECT_EQ(plays::to_string(*ok.spec), "defend_zone {R {-900 0} {-500 0} 800}");
+  const plays::TacticParse missing = plays::parse_tactic_line("defend_zone");
   EXPECT_FALSE(missing.spec.has_value());
   ASSERT_TRUE(missing.error.has_value());
 }

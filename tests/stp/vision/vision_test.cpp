@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "sim/camera.h"
+#include "sim/wire/angle.h"
 #include "sim/world.h"
-#include "stp/team_frame.h"
 
 namespace stp::vision {
 namespace {
@@ -63,7 +63,8 @@ TEST_P(VisionTest, FindsEveryRobotAndTheBallWhereTheyAre) {
       const auto& seen = d.own[r.id];
       ASSERT_EQ(seen.id, r.id);
       EXPECT_LT((seen.pos_m - r.pos_m).norm(), 0.004) << r.id;
-      EXPECT_LT(std::abs(wrap_angle(*seen.theta_rad - r.theta_rad)), 2.0 * std::numbers::pi / 180)
+      EXPECT_LT(std::abs(sim::wire::wrap_angle(*seen.theta_rad - r.theta_rad)),
+                2.0 * std::numbers::pi / 180)
           << r.id;
     } else {
       const bool found = std::any_of(d.opponents.begin(), d.opponents.end(), [&](const auto& o) {

@@ -122,6 +122,7 @@ TEST(PredicatesTest, BallXGtHasItsOwnDeadBand) {
   BeliefBuilder s;
   s.ball({0.6, 0.0}).game(running());
   const PredicateCall gt{P::kBallXGt, 0.5};
+  p.watch(gt);
   const auto at = [&](int f, double x) {
     s.ball_at({x, 0.0});
     p.update(s.at(f));
@@ -148,10 +149,13 @@ TEST(PredicatesTest, ParameterisedCallsWithDifferentArgsKeepTheirOwnState) {
   Predicates p;
   BeliefBuilder s;
   s.ball({0.6, 0.0}).game(running());
+  p.watch({P::kBallXGt, 0.5});
   p.update(s.at(0));
   ASSERT_TRUE(p.value({P::kBallXGt, 0.5}));
   s.ball_at({0.47, 0.0});
   p.update(s.at(1));
+  p.watch({P::kBallXGt, 0.48});  // registered now: they start from this frame
+  p.watch({P::kBallXLt, 0.5});
   // Both thresholds are within 5 cm of the ball; each call remembers only its own past.
   EXPECT_TRUE(p.value({P::kBallXGt, 0.5}));    // was true at 0.6, now inside its band
   EXPECT_FALSE(p.value({P::kBallXGt, 0.48}));  // new: the plain comparison
@@ -161,6 +165,13 @@ TEST(PredicatesTest, ParameterisedCallsWithDifferentArgsKeepTheirOwnState) {
   EXPECT_TRUE(p.value({P::kBallXGt, 0.5}));
   EXPECT_FALSE(p.value({P::kBallXGt, 0.48}));  // 3 cm past 0.48: still inside its band
   EXPECT_TRUE(p.value({P::kBallXLt, 0.5}));
+}
+
+TEST(PredicatesTest, ReadingAnUnregisteredCallIsThePlainComparisonAndChangesNothing) {
+  const Predicates p = with_ball_at({0.52, 0.0});
+  EXPECT_TRUE(p.value({P::kBallXGt, 0.5}));
+  EXPECT_FALSE(p.value({P::kBallXLt, 0.5}));
+  EXPECT_EQ(p.values().size(), 16u);  // no parameterised call is listed: none was registered
 }
 
 TEST(PredicatesTest, WatchedCallsStayCurrentWhenNotAsked) {

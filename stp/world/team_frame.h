@@ -9,7 +9,7 @@
 #include "sim/wire/team_colour.h"
 #include "sim/wire/vec2.h"
 
-namespace stp {
+namespace stp::world {
 
 class TeamFrame {
  public:
@@ -34,4 +34,4 @@ class TeamFrame {
 
 using sim::wire::wrap_angle;
 
-}  // namespace stp
+}  // namespace stp::world

@@ -1,7 +1,7 @@
 // Names of the command modes, for the log and the overlay; see robot_command.h.
-#include "stp/skills/robot_command.h"
+#include "stp/nav/robot_command.h"
 
-namespace stp::skills {
+namespace stp::nav {
 
 const char* to_string(CommandMode m) {
   switch (m) {
@@ -17,4 +17,4 @@ const char* to_string(CommandMode m) {
   return "stop";
 }
 
-}  // namespace stp::skills
+}  // namespace stp::nav

@@ -1,13 +1,14 @@
 // Tests for the play-language parser (stp/plays/play_parser.cpp): the paper's three plays
 // (Tables 5, 7, 8) parse to the structure printed, the canonical text round-trips, each kind of
 // mistake is reported with its line and column, and arbitrary bytes never crash the parser.
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "sim/wire/random_stream.h"
+#include "stp/plays/language/tactic_line.h"
 
 namespace stp::plays {
 namespace {
@@ -40,10 +41,10 @@ TEST(PlayParserTest, NaiveOffenseOfTable5) {
   EXPECT_EQ(p.done[0].when, (Conjunction{{{PredicateId::kOffense, 0}, true}}));
   EXPECT_FALSE(p.timeout_s.has_value());
   ASSERT_EQ(p.roles.size(), 4u);
-  EXPECT_EQ(tactics::to_string(p.roles[0].tactics.at(0)), "shoot A");
-  EXPECT_EQ(tactics::to_string(p.roles[1].tactics.at(0)), "defend_point {-1400 250} 0 700");
-  EXPECT_EQ(tactics::to_string(p.roles[2].tactics.at(0)), "defend_lane {B 0 -200} {B 1175 -200}");
-  EXPECT_EQ(tactics::to_string(p.roles[3].tactics.at(0)), "defend_point {-1400 -250} 0 1400");
+  EXPECT_EQ(to_string(p.roles[0].tactics.at(0)), "shoot A");
+  EXPECT_EQ(to_string(p.roles[1].tactics.at(0)), "defend_point {-1400 250} 0 700");
+  EXPECT_EQ(to_string(p.roles[2].tactics.at(0)), "defend_lane {B 0 -200} {B 1175 -200}");
+  EXPECT_EQ(to_string(p.roles[3].tactics.at(0)), "defend_point {-1400 -250} 0 1400");
 }
 
 TEST(PlayParserTest, CornerDribbleOfTable7) {
@@ -54,10 +55,9 @@ TEST(PlayParserTest, CornerDribbleOfTable7) {
                                              {{PredicateId::kBallInTheirCorner, 0}, false}}));
   EXPECT_EQ(p.timeout_s, 15.0);
   ASSERT_EQ(p.roles.at(0).tactics.size(), 2u);
-  EXPECT_EQ(tactics::to_string(p.roles[0].tactics[0]),
-            "dribble_to_shoot {R {B 1100 800} {B 700 800} 300}");
-  EXPECT_EQ(tactics::to_string(p.roles[0].tactics[1]), "shoot A");
-  EXPECT_EQ(tactics::to_string(p.roles[1].tactics.at(0)), "block 320 900 -1");
+  EXPECT_EQ(to_string(p.roles[0].tactics[0]), "dribble_to_shoot {R {B 1100 800} {B 700 800} 300}");
+  EXPECT_EQ(to_string(p.roles[0].tactics[1]), "shoot A");
+  EXPECT_EQ(to_string(p.roles[1].tactics.at(0)), "block 320 900 -1");
 }
 
 TEST(PlayParserTest, PassOfTable8WithSequencesAndAnOpponentRole) {
@@ -66,7 +66,7 @@ TEST(PlayParserTest, PassOfTable8WithSequencesAndAnOpponentRole) {
   EXPECT_EQ(p.oroles[0], (OpponentRole{0, OpponentCriterion::kClosestToBall}));
   ASSERT_EQ(p.roles.size(), 4u);
   ASSERT_EQ(p.roles[0].tactics.size(), 2u);
-  EXPECT_EQ(tactics::to_string(p.roles[0].tactics[1]), "mark 0 shot");
+  EXPECT_EQ(to_string(p.roles[0].tactics[1]), "mark 0 shot");
   ASSERT_EQ(p.roles[2].tactics.size(), 3u);
   EXPECT_EQ(p.roles[2].tactics[1].name, "receive_pass");
   EXPECT_EQ(p.roles[2].tactics[2].name, "shoot");

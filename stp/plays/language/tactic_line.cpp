@@ -1,79 +1,34 @@
-// The tactic-line parser and printer; see tactic_spec.h. Each tactic of Table 2 has a
-// signature (a list of parameter kinds, trailing ones optional); a line is tokenised (words,
-// numbers, braces), matched against its tactic's signature, and converted to SI. Errors carry the
+// The tactic-line reader and printer; see tactic_line.h. A line is tokenised (tokenizer.h),
+// its tactic is looked up in the registry, its parameters are read by the kinds the tactic
+// declares (trailing ones optional, defaults written in) and converted to SI. Errors carry the
 // 1-based column of the offending token and say what was found and what was expected.
-#include <algorithm>
-#include <array>
+#include "stp/plays/language/tactic_line.h"
+
 #include <cctype>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
-#include "stp/tactics/spelling.h"
-#include "stp/tactics/tactic_references.h"
-#include "stp/tactics/tactic_spec.h"
+#include "stp/plays/language/spelling.h"
+#include "stp/plays/language/tokenizer.h"
+#include "stp/tactics/tactic_registry.h"
 
-namespace stp::tactics {
+namespace stp::plays {
+
+using tactics::CircleArea;
+using tactics::Coordinate;
+using tactics::Keyword;
+using tactics::OpponentRoleRef;
+using tactics::ParamKind;
+using tactics::RectArea;
+using tactics::Region;
+using tactics::RoleRef;
+using tactics::TacticDeclaration;
+using tactics::TacticParam;
+using tactics::TacticSpec;
+using tactics::YAxis;
+using Kind = tactics::ParamKind;
 
 namespace {
-
-enum class Kind {
-  kDistance,      // millimetres -> metres
-  kAngle,         // degrees -> radians
-  kSpeed,         // mm/s -> m/s
-  kAngularSpeed,  // deg/s -> rad/s
-  kSide,          // an integer -1, 0 or 1
-  kCoordinate,
-  kRegion,
-  kRole,
-  kOpponentRole,
-  kShootMode,  // A | N | D <role>
-  kMarkMode,   // ball | our_goal | their_goal | shot
-};
-
-struct Signature {
-  std::string_view name;
-  std::vector<Kind> kinds;
-  int required = 0;  // leading kinds that must be present
-};
-
-// Table 2, in its order: the active tactics, then the non-active ones.
-const std::vector<Signature>& signatures() {
-  static const std::vector<Signature> table = {
-      {"shoot", {Kind::kShootMode}, 0},  // CMDragons'02: `shoot` alone aims
-      {"steal", {Kind::kCoordinate}, 0},
-      {"clear", {}, 0},
-      {"active_def", {Kind::kCoordinate}, 0},
-      {"pass", {Kind::kRole}, 1},
-      {"dribble_to_shoot", {Kind::kRegion}, 1},
-      {"dribble_to_region", {Kind::kRegion}, 1},
-      {"spin_to_region", {Kind::kRegion}, 1},
-      {"receive_pass", {}, 0},
-      {"receive_deflection", {}, 0},
-      {"dribble_to_position", {Kind::kCoordinate, Kind::kAngle}, 1},
-      {"position_for_start", {Kind::kCoordinate, Kind::kAngle}, 1},
-      {"position_for_kick", {}, 0},
-      {"position_for_penalty", {}, 0},
-      {"charge_ball", {}, 0},
-      {"position_for_loose_ball", {Kind::kRegion}, 1},
-      {"position_for_rebound", {Kind::kRegion}, 1},
-      {"position_for_pass", {Kind::kRegion}, 1},
-      {"position_for_deflection", {Kind::kRegion}, 1},
-      {"defend_line", {Kind::kCoordinate, Kind::kCoordinate, Kind::kDistance, Kind::kDistance}, 4},
-      {"defend_point", {Kind::kCoordinate, Kind::kDistance, Kind::kDistance}, 3},
-      {"defend_lane", {Kind::kCoordinate, Kind::kCoordinate}, 2},
-      {"block", {Kind::kDistance, Kind::kDistance, Kind::kSide}, 3},
-      {"mark", {Kind::kOpponentRole, Kind::kMarkMode}, 1},
-      {"goalie", {}, 0},
-      {"stop", {}, 0},
-      {"velocity", {Kind::kSpeed, Kind::kSpeed, Kind::kAngularSpeed}, 3},
-      {"position", {Kind::kCoordinate, Kind::kAngle}, 1},
-      // Arena additions beyond Table 2 (docs/play-language.md).
-      {"defend_zone", {Kind::kRegion}, 1},
-  };
-  return table;
-}
 
 const char* describe(Kind k) {
   switch (k) {
@@ -103,32 +58,6 @@ const char* describe(Kind k) {
   return "a parameter";
 }
 
-struct Token {
-  std::string text;
-  int column = 1;
-};
-
-std::vector<Token> tokenise(std::string_view line) {
-  std::vector<Token> out;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    const char c = line[i];
-    if (c == ' ' || c == '\t' || c == '\r' || c == ',') {
-      ++i;
-    } else if (c == '{' || c == '}') {
-      out.push_back({std::string(1, c), static_cast<int>(i) + 1});
-      ++i;
-    } else {
-      const std::size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-             line[i] != ',' && line[i] != '{' && line[i] != '}')
-        ++i;
-      out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
-    }
-  }
-  return out;
-}
-
 // Reads tokens left to right; every failure is a TacticParseError at the token's column.
 class Reader {
  public:
@@ -150,11 +79,7 @@ class Reader {
   std::optional<TacticParseError> number(double& out, const char* what) {
     if (done()) return error("expected " + std::string(what) + ", found the end of the line");
     const Token t = take();
-    const char* first = t.text.data();
-    const char* last = first + t.text.size();
-    if (!t.text.empty() && *first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, out);
-    if (ec != std::errc() || ptr != last || !std::isfinite(out)) {
+    if (!parse_number(t.text, out)) {
       return TacticParseError{t.column,
                               "expected " + std::string(what) + ", found '" + t.text + "'"};
     }
@@ -419,12 +344,6 @@ std::optional<TacticParseError> read_param(Reader& r, Kind kind, std::vector<Tac
   return std::nullopt;
 }
 
-const Signature* find_signature(std::string_view name) {
-  for (const Signature& s : signatures())
-    if (s.name == name) return &s;
-  return nullptr;
-}
-
 // The paper's form where it can say it; the CMDragons'02 word for a ball origin fixed at start
 // and for its `O` side, which the paper's letters have no spelling for.
 std::string format_coordinate(const Coordinate& c) {
@@ -477,34 +396,29 @@ std::string format_param(const TacticParam& p, Kind kind) {
 
 namespace {
 
-// The parameters CMDragons'02 lets a play leave out, written in: one spec for one meaning, so
-// `mark 0` and `mark 0 ball` print alike (docs/play-language.md lists these defaults).
-void fill_defaults(TacticSpec& spec) {
-  const std::string& n = spec.name;
-  if (n == "shoot" && spec.params.empty()) spec.params.push_back(Keyword{"aim"});
-  if (n == "mark" && spec.params.size() == 1) spec.params.push_back(Keyword{"ball"});
-  if ((n == "position" || n == "position_for_start" || n == "dribble_to_position") &&
-      spec.params.size() == 1)
-    spec.params.push_back(0.0);  // facing +x, toward their goal
+// The parameters a play left out, written in from the tactic's declaration
+// (docs/play-language.md lists these defaults).
+void fill_defaults(TacticSpec& spec, const TacticDeclaration& d) {
+  if (static_cast<int>(spec.params.size()) != d.required) return;
+  for (const TacticParam& p : d.defaults) spec.params.push_back(p);
 }
 
 // parse_tactic_line, collecting the column of every role reference into `columns`.
 TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
-  std::vector<Token> tokens = tokenise(line);
+  std::vector<Token> tokens = tokenize(line, 0, TokenRules{.comma_is_blank = true});
   const int end_column = static_cast<int>(line.size()) + 1;
   if (tokens.empty())
     return {std::nullopt, TacticParseError{1, "expected a tactic, found nothing"}};
   const Token head = tokens.front();
-  std::string name = to_lower(head.text);
-  // CMDragons'02's `success` and `complete` halt the robot; they are not active tactics, so the
-  // status they report never reaches the play (its executor reads only the active one's): in a
-  // role they are `stop`.
-  if (name == "success" || name == "complete") name = "stop";
-  const Signature* sig = find_signature(name);
+  const std::string name = to_lower(head.text);
+  // An alias reads as its tactic: CMDragons'02's `success` and `complete` halt the robot; they
+  // are not active tactics, so the status they report never reaches the play (its executor
+  // reads only the active one's): in a role they are `stop`.
+  const TacticDeclaration* sig = tactics::find_tactic(name);
   if (sig == nullptr) {
     return {std::nullopt,
             TacticParseError{head.column, "unknown tactic '" + head.text + "' (did you mean '" +
-                                              nearest_name(name, tactic_names()) + "'?)"}};
+                                              nearest_name(name, tactics::tactic_names()) + "'?)"}};
   }
   tokens.erase(tokens.begin());
   Reader r(std::move(tokens), end_column);
@@ -521,7 +435,7 @@ TacticParse parse_line(std::string_view line, std::vector<int>& columns) {
     return {std::nullopt, r.error("unexpected '" + r.peek()->text + "' after the parameters of '" +
                                   spec.name + "'")};
   }
-  fill_defaults(spec);
+  fill_defaults(spec, *sig);
   return {std::move(spec), std::nullopt};
 }
 
@@ -539,7 +453,7 @@ std::vector<int> role_reference_columns(std::string_view line) {
 }
 
 std::string to_string(const TacticSpec& spec) {
-  const Signature* sig = find_signature(spec.name);
+  const TacticDeclaration* sig = tactics::find_tactic(spec.name);
   std::string out = spec.name;
   std::size_t k = 0;
   for (const TacticParam& p : spec.params) {
@@ -552,10 +466,4 @@ std::string to_string(const TacticSpec& spec) {
   return out;
 }
 
-std::vector<std::string_view> tactic_names() {
-  std::vector<std::string_view> names;
-  for (const Signature& s : signatures()) names.push_back(s.name);
-  return names;
-}
-
-}  // namespace stp::tactics
+}  // namespace stp::plays

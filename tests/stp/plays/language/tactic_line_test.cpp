@@ -1,4 +1,4 @@
-// Tests for the tactic-line parser (stp/tactics/tactic_parser.cpp): the paper's own tactic lines
+// Tests for the tactic-line parser (stp/plays/language/tactic_line.h): the paper's own tactic lines
 // (Tables 5, 7, 8) parse to typed SI values, canonical printing round-trips, and bad lines give
 // the right column and message.
 #include <gtest/gtest.h>
@@ -6,10 +6,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "stp/tactics/tactic_spec.h"
+#include "stp/plays/language/tactic_line.h"
+#include "stp/tactics/tactic_registry.h"
 
-namespace stp::tactics {
+namespace stp::plays {
 namespace {
+
+using namespace stp::tactics;
 
 TacticSpec parse_ok(std::string_view line) {
   TacticParse p = parse_tactic_line(line);
@@ -24,7 +27,7 @@ TacticParseError parse_error(std::string_view line) {
   return p.error.value_or(TacticParseError{0, "no error"});
 }
 
-TEST(TacticParserTest, DefendPointFromTable5InMetres) {
+TEST(TacticLineTest, DefendPointFromTable5InMetres) {
   const TacticSpec s = parse_ok("defend_point {-1400 250} 0 700");
   EXPECT_EQ(s.name, "defend_point");
   ASSERT_EQ(s.params.size(), 3u);
@@ -36,7 +39,7 @@ TEST(TacticParserTest, DefendPointFromTable5InMetres) {
   EXPECT_DOUBLE_EQ(std::get<double>(s.params[2]), 0.7);
 }
 
-TEST(TacticParserTest, BallRelativeCoordinatesOfTable5) {
+TEST(TacticLineTest, BallRelativeCoordinatesOfTable5) {
   const TacticSpec s = parse_ok("defend_lane {B 0 -200} {B 1175 -200}");
   const Coordinate b = std::get<Coordinate>(s.params[1]);
   EXPECT_EQ(b.origin, Coordinate::Origin::kBall);
@@ -44,7 +47,7 @@ TEST(TacticParserTest, BallRelativeCoordinatesOfTable5) {
   EXPECT_DOUBLE_EQ(b.offset_m.y, -0.2);
 }
 
-TEST(TacticParserTest, RegionWithSpacesInsideBracesOfTable7) {
+TEST(TacticLineTest, RegionWithSpacesInsideBracesOfTable7) {
   const TacticSpec s = parse_ok("dribble_to_shoot { R { B 1100 800 } { B 700 800 } 300 }");
   const Region r = std::get<Region>(s.params[0]);
   const RectArea rect = std::get<RectArea>(r.shape);
@@ -54,14 +57,14 @@ TEST(TacticParserTest, RegionWithSpacesInsideBracesOfTable7) {
   EXPECT_DOUBLE_EQ(rect.width_m, 0.3);
 }
 
-TEST(TacticParserTest, CircleRegion) {
+TEST(TacticLineTest, CircleRegion) {
   const TacticSpec s = parse_ok("position_for_loose_ball {C {500 -300} 250}");
   const CircleArea c = std::get<CircleArea>(std::get<Region>(s.params[0]).shape);
   EXPECT_DOUBLE_EQ(c.centre.offset_m.x, 0.5);
   EXPECT_DOUBLE_EQ(c.radius_m, 0.25);
 }
 
-TEST(TacticParserTest, ShootModesAndBothSpellingsOfMark) {
+TEST(TacticLineTest, ShootModesAndBothSpellingsOfMark) {
   EXPECT_EQ(std::get<Keyword>(parse_ok("shoot A").params[0]).word, "aim");
   EXPECT_EQ(std::get<Keyword>(parse_ok("shoot Noaim").params[0]).word, "noaim");
   const TacticSpec d = parse_ok("shoot Deflect 3");
@@ -73,7 +76,7 @@ TEST(TacticParserTest, ShootModesAndBothSpellingsOfMark) {
   EXPECT_EQ(std::get<OpponentRoleRef>(parse_ok("mark 2 ball").params[0]).orole, 2);
 }
 
-TEST(TacticParserTest, AnglesInDegreesAndSpeedsInMillimetres) {
+TEST(TacticLineTest, AnglesInDegreesAndSpeedsInMillimetres) {
   const TacticSpec p = parse_ok("position {0 -500} 90");
   EXPECT_NEAR(std::get<double>(p.params[1]), std::numbers::pi / 2, 1e-12);
   const TacticSpec v = parse_ok("velocity 500 0 -180");
@@ -82,14 +85,14 @@ TEST(TacticParserTest, AnglesInDegreesAndSpeedsInMillimetres) {
   EXPECT_DOUBLE_EQ(std::get<double>(parse_ok("block 320 900 -1").params[2]), -1.0);
 }
 
-TEST(TacticParserTest, OptionalParametersAndCase) {
+TEST(TacticLineTest, OptionalParametersAndCase) {
   EXPECT_TRUE(parse_ok("steal").params.empty());
   EXPECT_EQ(parse_ok("steal {1400 0}").params.size(), 1u);
   EXPECT_EQ(parse_ok("GOALIE").name, "goalie");
   EXPECT_EQ(parse_ok("\tpass   3  ").params.size(), 1u);
 }
 
-TEST(TacticParserTest, CanonicalFormRoundTrips) {
+TEST(TacticLineTest, CanonicalFormRoundTrips) {
   for (const char* line :
        {"shoot A", "shoot D 2", "defend_point {-1400 250} 0 700",
         "defend_lane {B 0 -200} {B 1175 -200}", "dribble_to_shoot {R {B 1100 800} {B 700 800} 300}",
@@ -101,13 +104,13 @@ TEST(TacticParserTest, CanonicalFormRoundTrips) {
   }
 }
 
-TEST(TacticParserTest, UnknownTacticSuggestsTheNearestName) {
+TEST(TacticLineTest, UnknownTacticSuggestsTheNearestName) {
   const TacticParseError e = parse_error("  defend_lien {0 0} {1 1}");
   EXPECT_EQ(e.column, 3);
   EXPECT_EQ(e.message, "unknown tactic 'defend_lien' (did you mean 'defend_line'?)");
 }
 
-TEST(TacticParserTest, MissingAndExtraParametersNameTheColumn) {
+TEST(TacticLineTest, MissingAndExtraParametersNameTheColumn) {
   const TacticParseError missing = parse_error("defend_point {-1400 250} 0");
   EXPECT_EQ(missing.column, 27);
   EXPECT_EQ(missing.message,
@@ -117,7 +120,7 @@ TEST(TacticParserTest, MissingAndExtraParametersNameTheColumn) {
   EXPECT_EQ(extra.message, "unexpected '3' after the parameters of 'goalie'");
 }
 
-TEST(TacticParserTest, WrongTypesNameWhatWasExpected) {
+TEST(TacticLineTest, WrongTypesNameWhatWasExpected) {
   EXPECT_EQ(parse_error("pass A").message, "expected a role number, found 'A'");
   EXPECT_EQ(parse_error("shoot X").message,
             "expected A, N or D <role> (Aim, Noaim, Deflect), found 'X'");
@@ -135,7 +138,7 @@ TEST(TacticParserTest, WrongTypesNameWhatWasExpected) {
   EXPECT_EQ(parse_error("position {0 0} nan").message, "expected an angle in degrees, found 'nan'");
 }
 
-TEST(TacticParserTest, TableTwoNamesInOrder) {
+TEST(TacticLineTest, TableTwoNamesInOrder) {
   const auto names = tactic_names();
   // Table 2's 28, then the arena's additions (defend_zone, docs/play-language.md).
   ASSERT_EQ(names.size(), 29u);
@@ -144,7 +147,7 @@ TEST(TacticParserTest, TableTwoNamesInOrder) {
   EXPECT_EQ(names.back(), "defend_zone");
 }
 
-TEST(TacticParserTest, SideLettersOfSection523) {
+TEST(TacticLineTest, SideLettersOfSection523) {
   const Coordinate s = std::get<Coordinate>(parse_ok("position {S 0 300} 0").params[0]);
   EXPECT_EQ(s.axis, YAxis::kBallSide);
   EXPECT_FALSE(s.dynamic);
@@ -158,7 +161,7 @@ TEST(TacticParserTest, SideLettersOfSection523) {
             "a coordinate is either absolute (A) or ball-relative (B)");
 }
 
-TEST(TacticParserTest, SideDependentCoordinatesResolveAndBind) {
+TEST(TacticLineTest, SideDependentCoordinatesResolveAndBind) {
   world::Belief b;
   b.ball.pos_m = {0.2, -0.5};
   for (const Vec2 p : {Vec2{0.0, 0.4}, Vec2{0.5, 0.6}}) {
@@ -190,4 +193,4 @@ TEST(TacticParserTest, SideDependentCoordinatesResolveAndBind) {
 }
 
 }  // namespace
-}  // namespace stp::tactics
+}  // namespace stp::plays

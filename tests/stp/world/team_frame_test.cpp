@@ -1,12 +1,12 @@
 // The team frame (stp/team_frame.cpp): each team attacks +x in its own frame, and the frame
 // flips when the second half starts.
-#include "stp/team_frame.h"
+#include "stp/world/team_frame.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-namespace stp {
+namespace stp::world {
 namespace {
 
 using sim::wire::TeamColour;
@@ -38,4 +38,4 @@ TEST(TeamFrameTest, WrapAngleStaysInHalfOpenRange) {
 }
 
 }  // namespace
-}  // namespace stp
+}  // namespace stp::world

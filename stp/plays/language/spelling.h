@@ -1,13 +1,13 @@
-// Text helpers shared by the play-language parsers (tactic lines here, whole plays in
-// stp/plays/): case folding, the "did you mean" suggestion by edit distance, and the one number
-// format the canonical texts print, so that every message and every printed play looks alike.
+// Text helpers shared by the play-language parsers (tactic_line.h, play_parser.h): case folding,
+// the "did you mean" suggestion by edit distance, and the one number format the canonical texts
+// print, so that every message and every printed play looks alike.
 #pragma once
 
 #include <span>
 #include <string>
 #include <string_view>
 
-namespace stp::tactics {
+namespace stp::plays {
 
 std::string to_lower(std::string_view s);
 std::string to_upper(std::string_view s);
@@ -18,4 +18,4 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
 // Up to ten significant digits, no "-0": what a value read from text prints back as.
 std::string format_number(double v);
 
-}  // namespace stp::tactics
+}  // namespace stp::plays

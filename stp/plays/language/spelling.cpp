@@ -1,12 +1,12 @@
 // Text helpers of the play-language parsers; see spelling.h.
-#include "stp/tactics/spelling.h"
+#include "stp/plays/language/spelling.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <vector>
 
-namespace stp::tactics {
+namespace stp::plays {
 
 std::string to_lower(std::string_view s) {
   std::string out(s);
@@ -55,4 +55,4 @@ std::string format_number(double v) {
   return buf;
 }
 
-}  // namespace stp::tactics
+}  // namespace stp::plays

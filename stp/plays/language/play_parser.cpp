@@ -1,11 +1,12 @@
 // The play-language parser; see play_parser.h. The file is read line by line; a line outside a
-// role is a directive, a line inside a role is a tactic (tactic_parser.cpp) or `none`. Errors
+// role is a directive, a line inside a role is a tactic (tactic_line.h) or `none`. Errors
 // are collected (up to kMaxErrors) and parsing goes on at the next line, so one run reports
 // most of a file's mistakes.
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 
-#include "stp/tactics/spelling.h"
-#include "stp/tactics/tactic_references.h"
+#include "stp/plays/language/spelling.h"
+#include "stp/plays/language/tactic_line.h"
+#include "stp/plays/language/tokenizer.h"
 
 #include <algorithm>
 #include <array>
@@ -42,48 +43,6 @@ std::string criterion_list() {
     out += to_string(kCriteria[i]);
   }
   return out;
-}
-
-struct Token {
-  std::string text;
-  int column = 1;
-};
-
-// Words, with `{`, `}` and a leading `!` as tokens of their own.
-std::vector<Token> tokenise(std::string_view line, std::size_t from) {
-  std::vector<Token> out;
-  std::size_t i = from;
-  while (i < line.size()) {
-    const char c = line[i];
-    if (c == ' ' || c == '\t' || c == '\r') {
-      ++i;
-    } else if (c == '{' || c == '}' || c == '!') {
-      out.push_back({std::string(1, c), static_cast<int>(i) + 1});
-      ++i;
-    } else {
-      const std::size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
-             line[i] != '{' && line[i] != '}')
-        ++i;
-      out.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
-    }
-  }
-  return out;
-}
-
-bool parse_number(std::string_view text, double& out) {
-  const char* first = text.data();
-  const char* last = first + text.size();
-  if (first != last && *first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, last, out);
-  return ec == std::errc() && ptr == last && std::isfinite(out);
-}
-
-bool parse_int(std::string_view text, int& out) {
-  double v = 0.0;
-  if (!parse_number(text, v) || v != std::floor(v) || std::abs(v) > 1e6) return false;
-  out = static_cast<int>(v);
-  return true;
 }
 
 // The state of one parse: the play being built, the role being read, the errors so far.
@@ -159,11 +118,11 @@ void Parser::line(std::string_view raw, int number) {
     error(number, static_cast<int>(raw.find('\0')) + 1, "unexpected byte 0x00 in a comment");
     return;
   }
-  const std::vector<Token> tokens = tokenise(text, 0);
+  const std::vector<Token> tokens = tokenize(text, 0, TokenRules{.bang_is_token = true});
   if (tokens.empty()) return;
-  const std::string head = tactics::to_upper(tokens.front().text);
+  const std::string head = to_upper(tokens.front().text);
   if (open_role_) {
-    if (tactics::to_lower(tokens.front().text) == "none") {
+    if (to_lower(tokens.front().text) == "none") {
       if (tokens.size() > 1)
         error(number, tokens[1].column, "unexpected '" + tokens[1].text + "' after 'none'");
       if (play_.roles[*open_role_].tactics.empty() && !role_had_error_)
@@ -185,13 +144,13 @@ void Parser::tactic(std::string_view text, std::size_t start, int line) {
   std::string_view body = text.substr(start);
   while (!body.empty() && (body.back() == ' ' || body.back() == '\t' || body.back() == '\r'))
     body.remove_suffix(1);
-  const tactics::TacticParse p = tactics::parse_tactic_line(body);
+  const TacticParse p = parse_tactic_line(body);
   if (p.error) {
     error(line, static_cast<int>(start) + p.error->column, p.error->message);
     role_had_error_ = true;
     return;
   }
-  const std::vector<int> columns = tactics::role_reference_columns(body);
+  const std::vector<int> columns = role_reference_columns(body);
   std::size_t k = 0;
   for (const tactics::TacticParam& param : p.spec->params) {
     const auto* role = std::get_if<tactics::RoleRef>(&param);
@@ -291,8 +250,7 @@ std::optional<Literal> Parser::literal(const std::vector<Token>& tokens, std::si
   if (!spec) {
     error(line, name.column,
           "unknown predicate '" + name.text + "' (did you mean '" +
-              tactics::nearest_name(tactics::to_lower(name.text), world::predicate_names()) +
-              "'?)");
+              nearest_name(to_lower(name.text), world::predicate_names()) + "'?)");
     return std::nullopt;
   }
   lit.call.id = spec->id;
@@ -328,12 +286,12 @@ std::optional<Conjunction> Parser::literals(const std::vector<Token>& tokens, st
 
 void Parser::directive(const std::vector<Token>& tokens, std::string_view text, int line) {
   const Token& head = tokens.front();
-  const std::string kw = tactics::to_upper(head.text);
+  const std::string kw = to_upper(head.text);
   const int end_column = static_cast<int>(text.size()) + 1;
   if (std::find(kKeywords.begin(), kKeywords.end(), kw) == kKeywords.end()) {
     error(line, head.column,
-          "unknown keyword '" + head.text + "' (did you mean '" +
-              tactics::nearest_name(kw, kKeywords) + "'? tactics go inside a ROLE)");
+          "unknown keyword '" + head.text + "' (did you mean '" + nearest_name(kw, kKeywords) +
+              "'? tactics go inside a ROLE)");
     return;
   }
   if (kw != "PLAY" && !have_name_) {
@@ -376,7 +334,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
       error(line, end_column, "DONE expects a result (succeeded, completed, aborted or failed)");
       return;
     }
-    const std::optional<PlayResult> result = play_result_from(tactics::to_lower(tokens[1].text));
+    const std::optional<PlayResult> result = play_result_from(to_lower(tokens[1].text));
     if (!result) {
       error(line, tokens[1].column,
             "unknown result '" + tokens[1].text +
@@ -425,7 +383,7 @@ void Parser::directive(const std::vector<Token>& tokens, std::string_view text, 
       return;
     }
     const std::optional<OpponentCriterion> criterion =
-        opponent_criterion_from(tactics::to_lower(tokens[2].text));
+        opponent_criterion_from(to_lower(tokens[2].text));
     if (!criterion) {
       error(line, tokens[2].column,
             "unknown opponent criterion '" + tokens[2].text + "' (expected " + criterion_list() +
@@ -486,8 +444,8 @@ PlayParse Parser::finish(int last_line) {
 std::string literal_arg(const Literal& l) {
   const world::PredicateSpec& spec = world::predicate_spec(l.call.id);
   if (spec.arity == 0) return "";
-  if (spec.param == world::ParamKind::kCount) return " " + tactics::format_number(l.call.arg);
-  return " " + tactics::format_number(l.call.arg * 1000.0);
+  if (spec.param == world::ParamKind::kCount) return " " + format_number(l.call.arg);
+  return " " + format_number(l.call.arg * 1000.0);
 }
 
 }  // namespace
@@ -605,7 +563,7 @@ std::string to_text(const Play& play) {
   for (const Conjunction& c : play.applicable) out += "APPLICABLE" + conj(c) + "\n";
   for (const DoneCondition& d : play.done)
     out += std::string("DONE ") + to_string(d.result) + conj(d.when) + "\n";
-  if (play.timeout_s) out += "TIMEOUT " + tactics::format_number(*play.timeout_s) + "\n";
+  if (play.timeout_s) out += "TIMEOUT " + format_number(*play.timeout_s) + "\n";
   if (play.fixed_roles) {
     out += "FIXEDROLES";
     for (int n : play.fixed_role_order) out += " " + std::to_string(n);
@@ -617,7 +575,7 @@ std::string to_text(const Play& play) {
   out += "\n";
   for (const Role& r : play.roles) {
     out += "ROLE " + std::to_string(r.number) + "\n";
-    for (const tactics::TacticSpec& t : r.tactics) out += "  " + tactics::to_string(t) + "\n";
+    for (const tactics::TacticSpec& t : r.tactics) out += "  " + to_string(t) + "\n";
     out += "  none\n";
   }
   return out;

@@ -3,12 +3,13 @@
 // or through navigation." The mode says which; the navigator (stp/nav/navigator.h) turns the
 // command into a radio packet: ERRT for kNavigate, trapezoidal motion control toward the target
 // for kNavigate and kMove, the velocity as it is for kVelocity, zero for kStop. Team frame,
-// SI units.
+// SI units. The hand-off from skills to navigation, so it belongs to the layer that reads it:
+// navigation sits below skills and knows nothing of them.
 #pragma once
 
 #include "sim/wire/vec2.h"
 
-namespace stp::skills {
+namespace stp::nav {
 
 using sim::wire::Vec2;
 
@@ -51,4 +52,4 @@ struct RobotCommand {
   bool operator==(const RobotCommand&) const = default;
 };
 
-}  // namespace stp::skills
+}  // namespace stp::nav
