@@ -10,7 +10,7 @@
 //
 // Realism, all from the team's own camera random stream: per-pixel sensor noise, a fixed
 // illumination fall-off toward the corners, a per-frame brightness jitter, and dropped frames.
-// Speed (issue 3): the static scene is rendered once (4x4 supersampled) into a cached
+// Speed: the static scene is rendered once (4x4 supersampled) into a cached
 // background; each frame is that background plus noise read from a precomputed Gaussian tile at
 // a random offset (sim/camera_noise.h: one saturating pass, no per-pixel draw), and then only
 // the moving objects are drawn, each over the row spans it can touch (sim/camera_raster.h),

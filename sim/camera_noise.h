@@ -1,4 +1,4 @@
-// The camera's sensor noise without a random draw per pixel (issue 3): a tile of signed
+// The camera's sensor noise without a random draw per pixel (for speed): a tile of signed
 // Gaussian bytes, drawn once per camera from its own stream, with the Y sigma on the Y bytes and
 // the chroma sigma on the U and V bytes of UYVY. Each frame draws one offset; row v of the frame
 // reads the tile from that offset plus v times a fixed step (modulo the tile), always a multiple

@@ -1,4 +1,4 @@
-// Row spans for the camera's object passes (sim/camera.cpp, issue 3's speed item): the part of
+// Row spans for the camera's object passes (sim/camera.cpp, for speed): the part of
 // one image row that a shape covers, so that a pass visits only the pixels an object can touch
 // instead of its bounding box. Every shape here is convex, so its cut by a row is one interval;
 // all coordinates are pixels (pixel i's centre at i + 0.5), rows are the line y = const.

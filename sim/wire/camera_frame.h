@@ -1,6 +1,6 @@
 // One overhead camera image as it reaches a team (paper, section 2.2.1): YUV 4:2:2 pixels in
 // UYVY byte order and the tick at which the image was captured. The renderer that fills it
-// is the perception issue's sim/camera.cpp; the type is fixed here so the wall is complete.
+// is sim/camera.cpp.
 #pragma once
 
 #include <cstdint>

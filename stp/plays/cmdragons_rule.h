@@ -16,14 +16,14 @@
 // multiplication, so it never drifts: a success followed by a failure leaves it exactly where
 // it was. The rule ignores the selection probability.
 //
-// The bounds (DESIGN.md section 7 gives the multipliers; the bounds are ours, issue 13):
+// The bounds (DESIGN.md section 7 gives the multipliers; the bounds are ours):
 //  - the floor, 0.01, keeps every play selectable so that the team can come back to it when the
 //    opponent changes (a play at the floor next to plays of weight 1 is still tried about once
 //    in a hundred selections). The paper's Table 9 shows weights down to 0.015 after a half.
 //  - the ceiling, 16 = 4^2, two net successes above a playbook weight of 1: a play that did well
 //    is never more than two failures from an ordinary weight, so the team re-adapts within a few
 //    selections when it stops working. Without it a play that keeps completing climbs by 4/3
-//    each time (issue 13: a defensive play reached 875 in one match), and every other play
+//    each time (a defensive play reached 875 in one match), and every other play
 //    applicable beside it is then hardly ever tried again. The paper's largest weight
 //    after a half is 2.631 (Table 9), well inside it. The bound also keeps the bandit tool's
 //    thousands of rounds finite (4^n would overflow).

@@ -1,4 +1,4 @@
-// The pinned ball (ball_sensors.h's ball_pinned; issue 12's hard cases): a ball at the robot
+// The pinned ball (ball_sensors.h's ball_pinned, one of the hard cases): a ball at the robot
 // that a wall or an opponent holds from the other side and that stays still while the robot
 // pushes. DriveToGoal, PullOffWall, StealBall and GotoBall then spin it free (SpinAtBall, with
 // Table 11's SpinOffWall at a wall and BallPinned against an opponent); a spin that fails is
@@ -83,11 +83,11 @@ TEST(BallPinnedTest, DriveToGoalSpinsABallPinnedByAnOpponent) {
     ASSERT_EQ(m.skill(), Skill::kDriveToGoal) << i;
   }
   next_frame(b);
-  const RobotCommand c = m.execute(r, b, kId);
+  const nav::RobotCommand c = m.execute(r, b, kId);
   EXPECT_EQ(m.skill(), Skill::kSpinAtBall);
   EXPECT_EQ(m.stats().count(Skill::kDriveToGoal, Cause::kBallPinned, Skill::kSpinAtBall), 1);
   // It spins and presses toward the ball (straight ahead, turned back by half a frame's turn).
-  EXPECT_EQ(c.mode, CommandMode::kVelocity);
+  EXPECT_EQ(c.mode, nav::CommandMode::kVelocity);
   EXPECT_NEAR(std::abs(c.omega_radps), 8.0, kTol);
   EXPECT_NEAR(std::hypot(c.vx_mps, c.vy_mps), 0.4, 1e-9);
   EXPECT_GT(c.vx_mps, 0.38);
@@ -126,14 +126,14 @@ TEST(BallPinnedTest, AFailedSpinBacksOffBeforeTryingAgain) {
   }
   ASSERT_EQ(m.skill(), Skill::kSpinAtBall);
   // Nothing moves for the spin's 1 s: Timeout, then GotoBall backs away from the ball.
-  RobotCommand c;
+  nav::RobotCommand c;
   for (int i = 0; i < 31; ++i) {
     next_frame(b);
     c = m.execute(r, b, kId);
   }
   ASSERT_EQ(m.skill(), Skill::kGotoBall);
   EXPECT_EQ(m.stats().count(Skill::kSpinAtBall, Cause::kTimeout, Skill::kGotoBall), 1);
-  EXPECT_EQ(c.mode, CommandMode::kMove);
+  EXPECT_EQ(c.mode, nav::CommandMode::kMove);
   EXPECT_NEAR(c.target_m.x, ball.x, 1e-6);
   EXPECT_NEAR(c.target_m.y, ball.y - (kTouch + 0.12), 1e-6);
   EXPECT_FALSE(c.dribble);
@@ -167,7 +167,7 @@ TEST(BallPinnedTest, AStealAlongAWallKeepsItsPointsOffTheWall) {
   auto b = belief_with({-0.35, 0.95}, 0.0, ball);
   b.opponents.push_back(opponent_at(3, ball - Vec2{0.0, kReach + 0.002}));
   SkillMachine m;
-  const RobotCommand c =
+  const nav::RobotCommand c =
       m.execute(move_ball({1.4, 0.0}, KickMode::kNoKick, TacticKind::kSteal), b, kId);
   ASSERT_EQ(m.skill(), Skill::kStealBall);
   EXPECT_LE(c.target_m.y, 1.15 - 0.11 + kTol);
@@ -191,13 +191,13 @@ TEST(BallPinnedTest, BlockNavigatesAroundARobotInTheWay) {
   r.machine = Machine::kBlock;
   r.params.target_m = {0.25, 0.0};
   SkillMachine m;
-  EXPECT_EQ(m.execute(r, b, kId).mode, CommandMode::kMove);
+  EXPECT_EQ(m.execute(r, b, kId).mode, nav::CommandMode::kMove);
   world::OwnRobot mate;
   mate.id = 2;
   mate.pos_m = {0.2, 0.05};
   b.own.push_back(mate);
   next_frame(b);
-  EXPECT_EQ(m.execute(r, b, kId).mode, CommandMode::kNavigate);
+  EXPECT_EQ(m.execute(r, b, kId).mode, nav::CommandMode::kNavigate);
 }
 
 }  // namespace

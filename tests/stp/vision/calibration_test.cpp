@@ -1,6 +1,6 @@
 // Camera calibration (stp/vision/calibration.cpp) against the overhead camera renderer
-// (sim/camera.cpp), the perception issue's section 6: from a rendered empty field at default
-// noise the true parameters come back (position within 10 mm, angles within 0.2 degrees), the
+// (sim/camera.cpp): from a rendered empty field at default noise the true parameters come back
+// (position within 10 mm, angles within 0.2 degrees), the
 // reprojection error is under 1 pixel RMS, and what perception needs, positions on the
 // carpet and at robot-top height, is off by well under 2 mm anywhere on the field. Frames that
 // are not an empty field fail with a status, and the same frame gives the same result.
