@@ -118,7 +118,7 @@ struct RefereeOutput {
   bool mirror_robots = false;
 };
 
-// Why the referee made a decision, for the arena's game-quality figures (arena/game_quality.h),
+// Why the referee made a decision, for the arena's game-quality figures (arena/run/game_quality.h),
 // so that they need not read the detail's words. kNone for decisions with one reason only
 // (kickoffs, half time, ...) and for operator commands.
 enum class RefereeCause {

@@ -8,7 +8,7 @@
 #include "arena/io/perception_config.h"
 #include "arena/io/sha256.h"
 #include "arena/io/team_config_json.h"
-#include "stp/plays/play_parser.h"
+#include "stp/plays/language/play_parser.h"
 
 namespace arena {
 

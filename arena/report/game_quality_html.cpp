@@ -103,7 +103,8 @@ std::string quality_totals_html(const std::vector<QualityTotals>& totals) {
       "Judged from the truth of each match (definitions: docs/log-format.md, \"quality\"). Counts "
       "are means per 20 min of game time with the bootstrap 95 % interval over the matches; "
       "rates are pooled proportions with Wilson's 95 % interval over the trials; n is matches or "
-      "trials. * marks the targets of issue 12.");
+      "trials. * marks the figures with a target (stuck-ball free kicks, restarts ready in time, "
+      "defense-area fouls, pass completion).");
   std::vector<QualityTotals> shown;  // journals written before the figures have none
   for (const QualityTotals& t : totals)
     if (t.matches > 0) shown.push_back(t);

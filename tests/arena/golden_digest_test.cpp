@@ -30,19 +30,19 @@ constexpr std::string_view kGoldenScenario = R"({
     {"t": 1.2, "place_ball": {"x": 0, "y": 0, "vx": 0.5, "vy": -0.5}}
   ]})";
 
-// Updated for log format version 2 (issue 3, section 4): the header gains "teams" and
+// Updated for log format version 2: the header gains "teams" and
 // config.perception, and its version is 2. The scenario keeps both teams "none", so the frame
 // lines hold no beliefs and this stays a physics golden; its frame lines are byte for byte those
 // of the previous build but for the referee's operator-event detail ("stop" for "operator:
 // stop"), a sim/referee.cpp change that had already moved the old digest, as had the camera
 // config fields added to the header by the perception commits.
 //
-// Updated for log format version 3 (issue 4, acting teams): the only changed byte is the header's
+// Updated for log format version 3 (acting teams): the only changed byte is the header's
 // "version" (2 -> 3); with that one digit put back, the log hashes to the version 2 digest
 // d2a1e0c4f1548e8af782e30ae8c416c0f8eb488b5c78b00f82455144b22d9d97, so the frame lines (teams
 // "none": no robot records) are byte for byte those of version 2.
 //
-// Updated for log format version 4 (issue 5, plays): again only the header's "version" changed
+// Updated for log format version 4 (plays): again only the header's "version" changed
 // (3 -> 4); with it put back the log hashes to the version 3 digest a8ca801f...5d40.
 //
 // Updated when the referee gained placement_defense_margin_m (free kicks placed clear of the

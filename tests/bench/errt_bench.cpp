@@ -1,4 +1,4 @@
-// One ERRT query in a crowded field (issue 4, section 8: under 60 microseconds median):
+// One ERRT query in a crowded field (target: under 60 microseconds median):
 // ten robots in a staggered wall between the start and the goal (tests/stp/nav/
 // field_builder.h). Cold: a fresh planner's empty cache each query (the first frame).
 // Warm: the same planner replanning every frame, as the team does, reusing its cache.

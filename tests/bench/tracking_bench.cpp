@@ -1,6 +1,6 @@
 // One frame of the tracking module (stp/tracking/tracker.cpp) for all eleven objects of the
-// paper (section 2.2.1): the ball, five own robots and five opponents. Target (issue 3,
-// section 7): update + belief under 20 microseconds.
+// paper (section 2.2.1): the ball, five own robots and five opponents. Target: update +
+// belief under 20 microseconds.
 //
 // The inputs are a deterministic 20-second stream (synthetic_stream.h: the simulator's ball
 // and servo kinematics, seeded camera noise): own robots circle under recorded commands,
