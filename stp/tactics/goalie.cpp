@@ -25,27 +25,7 @@ bool Goalie::wants_clear(const world::Belief& b) const {
   return near_area(config_.clear_enter_margin_m) && speed < config_.clear_enter_mps;
 }
 
-// The ball on our goal line: closer to it than the goalie's own line, where no shot crosses the
-// line the defense guards. Beside the goal it rolls along the end wall into the mouth past the
-// post, so the goalie holds that post, its side across the ball's lane. In the mouth a touch
-// from the field side pushes it in, so the goalie holds still. Seen in matches: the goalie
-// stepped along its line toward such a ball and pushed it over the line, about two own goals a
-// match against press.
-std::optional<Vec2> Goalie::goal_line_target(const world::Belief& b,
-                                             std::optional<Vec2> goalie_m) const {
-  if (!b.ball.valid) return std::nullopt;
-  const eval::Segment mouth = our_goal_mouth(b);
-  const Vec2 ball = b.ball.pos_m;
-  if (ball.x >= mouth.a.x + config_.distance_m) return std::nullopt;
-  const double half_mouth = b.field.goal_width_m / 2;
-  if (std::abs(ball.y) >= half_mouth)
-    return Vec2{mouth.a.x + config_.distance_m, std::copysign(half_mouth, ball.y)};
-  return goalie_m;
-}
-
-Vec2 Goalie::block_target(const world::Belief& b, std::optional<Vec2> goalie_m) const {
-  if (const std::optional<Vec2> t = goal_line_target(b, goalie_m))
-    return legal_position(b, *t, Placement::kGoalie, config_.rules);
+Vec2 Goalie::block_target(const world::Belief& b) const {
   const eval::Segment mouth = our_goal_mouth(b);
   eval::BallState ball = ball_state(b);
   // A ball on or behind the goal line (in the goal, rolling along it) is defended as if just
@@ -84,8 +64,7 @@ TacticOutput Goalie::run(const TacticContext& ctx) {
   p.avoid_our_defense_area = false;
   p.ball_keep_out_m =
       ball_keep_out_applies(b, Placement::kGoalie) ? config_.rules.stop_keep_out_m : 0.0;
-  const world::OwnRobot* self = b.robot(ctx.robot_id);
-  const Vec2 t = block_target(b, self != nullptr ? std::optional<Vec2>(self->pos_m) : std::nullopt);
+  const Vec2 t = block_target(b);
   p.target_m = t;
   p.face_ball = true;
   p.theta_rad = heading_to_ball(b, t);
@@ -105,11 +84,7 @@ TacticOutput Goalie::run(const TacticContext& ctx) {
 }
 
 double Goalie::estimated_time_s(const TacticContext& ctx) const {
-  const world::OwnRobot* self = ctx.belief.robot(ctx.robot_id);
-  const Vec2 t = wants_clear(ctx.belief)
-                     ? ctx.belief.ball.pos_m
-                     : block_target(ctx.belief, self != nullptr ? std::optional<Vec2>(self->pos_m)
-                                                                : std::nullopt);
+  const Vec2 t = wants_clear(ctx.belief) ? ctx.belief.ball.pos_m : block_target(ctx.belief);
   return time_to_reach(ctx.belief, ctx.robot_id, t);
 }
 

@@ -4,9 +4,7 @@
 //    `distance_m` in front of the goal line, so a still ball is met where blocking either post
 //    takes equal time and a ball kicked fast at the goal pulls the goalie onto its predicted
 //    crossing (the interception Gaussian takes over, no mode switch). The target is clamped to
-//    the goal mouth's span and to the defense area. A ball on our goal line (nearer it than the
-//    goalie's line) is guarded apart: beside the goal the goalie holds the near post, in the
-//    mouth it holds still (goal_line_target). Teammates are not obstacles for it: the
+//    the goal mouth's span and to the defense area. Teammates are not obstacles for it: the
 //    goalie guards the whole mouth, and the defenders place themselves around it (block.h).
 //    Request: target_m the point to hold, face_ball, kick kNoKick.
 //  - clear: the ball lies (slower than clear_enter_mps) in our defense area while the game
@@ -64,10 +62,7 @@ class Goalie : public Tactic {
 
  private:
   bool wants_clear(const world::Belief& belief) const;
-  // goalie_m: where the goalie stands now, if known.
-  Vec2 block_target(const world::Belief& belief, std::optional<Vec2> goalie_m) const;
-  std::optional<Vec2> goal_line_target(const world::Belief& belief,
-                                       std::optional<Vec2> goalie_m) const;
+  Vec2 block_target(const world::Belief& belief) const;
   Vec2 clear_aim(const world::Belief& belief, int robot_id) const;
 
   GoalieConfig config_;

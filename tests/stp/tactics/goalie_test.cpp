@@ -193,25 +193,5 @@ TEST(GoalieTacticTest, EstimatePrefersTheNearerRobot) {
             t.estimated_time_s(TacticContext{b, 4, roles, rng}));
 }
 
-// A ball on our goal line, nearer it than the goalie's line: beside the goal (rolling along the
-// end wall toward the mouth) the goalie holds the near post on its line, whatever the ball's
-// speed; in the mouth it holds still, where a step toward the ball would push it in.
-TEST(GoalieTacticTest, ABallOnOurGoalLineIsMetAtThePostOrLeftAlone) {
-  Goalie t;
-  for (const double side : {-1.0, 1.0}) {
-    const Vec2 p =
-        run(t, belief({-1.4 + 0.0215, side * 0.45}, {0.0, -side * 0.5})).request.params.target_m;
-    EXPECT_NEAR(p.x, kLineX, kTol);
-    EXPECT_NEAR(p.y, side * 0.35, kTol);
-  }
-  world::Belief in_mouth = belief({-1.4 + 0.03, 0.2}, {0.0, -0.3});
-  in_mouth.own[0].pos_m = {-1.29, 0.32};
-  const Vec2 hold = run(t, in_mouth).request.params.target_m;
-  EXPECT_NEAR(hold.x, -1.29, kTol);
-  EXPECT_NEAR(hold.y, 0.32, kTol);
-  // A ball out in front of the goalie's line is defended as before.
-  EXPECT_NEAR(run(t, belief({-1.2, 0.45})).request.params.target_m.x, kLineX, kTol);
-}
-
 }  // namespace
 }  // namespace stp::tactics
