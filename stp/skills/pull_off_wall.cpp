@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "stp/nav/obstacles.h"
 #include "stp/skills/ball_approach.h"
 #include "stp/skills/skill_geometry.h"
 
@@ -19,10 +20,9 @@ constexpr double kAreaNear_m = 0.5;
 // bisector, which points at the area's side: the ball was carried over its line, or an opponent
 // pushing from behind shoved robot and ball across it, a penalty each time (seen against press).
 Vec2 away_from_our_area(const sim::wire::FieldGeometry& field, Vec2 ball, Vec2 away) {
-  const double goal_x = -field.half_length();
-  const Vec2 nearest{
-      std::clamp(ball.x, goal_x, goal_x + field.defense_area_depth_m),
-      std::clamp(ball.y, -field.defense_area_width_m / 2, field.defense_area_width_m / 2)};
+  const nav::Box area = nav::defense_area(field, -1, 0.0, 0.0);
+  const Vec2 nearest{std::clamp(ball.x, area.min_m.x, area.max_m.x),
+                     std::clamp(ball.y, area.min_m.y, area.max_m.y)};
   const Vec2 to_area = nearest - ball;
   const double dist = to_area.norm();
   if (dist > kAreaNear_m || dist < 1e-9) return away;
