@@ -17,6 +17,7 @@ add_library(sim STATIC
   world.cpp
   camera.cpp
   detection_camera.cpp
+  camera_link.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC sim_wire box2d::box2d)

@@ -4,7 +4,7 @@
 namespace sim {
 
 Radio::Radio(const RadioConfig& config, wire::TickRate rate, wire::RandomStream stream)
-    : config_(config), latency_ticks_(rate.ticks(config.latency_s)), stream_(stream) {}
+    : config_(config), stream_(stream), in_flight_(rate.ticks(config.latency_s)) {}
 
 void Radio::send(const std::vector<wire::RadioPacket>& packets, wire::Time now) {
   for (const wire::RadioPacket& p : packets) {
@@ -13,16 +13,12 @@ void Radio::send(const std::vector<wire::RadioPacket>& packets, wire::Time now) 
       ++stats_.lost;
       continue;
     }
-    in_flight_.push_back({now + latency_ticks_, p});
+    in_flight_.send(p, now);
   }
 }
 
 std::vector<wire::RadioPacket> Radio::deliver(wire::Time now) {
-  std::vector<wire::RadioPacket> out;
-  while (!in_flight_.empty() && in_flight_.front().arrival <= now) {
-    out.push_back(in_flight_.front().packet);
-    in_flight_.pop_front();
-  }
+  std::vector<wire::RadioPacket> out = in_flight_.take_all_arrived(now);
   stats_.delivered += static_cast<std::int64_t>(out.size());
   return out;
 }

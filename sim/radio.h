@@ -4,9 +4,9 @@
 // match seed and on what that team sent.
 #pragma once
 
-#include <deque>
 #include <vector>
 
+#include "sim/delay_line.h"
 #include "sim/wire/radio_packet.h"
 #include "sim/wire/random_stream.h"
 #include "sim/wire/time.h"
@@ -29,7 +29,7 @@ class Radio {
  public:
   Radio(const RadioConfig& config, wire::TickRate rate, wire::RandomStream stream);
 
-  std::int64_t latency_ticks() const { return latency_ticks_; }
+  std::int64_t latency_ticks() const { return in_flight_.delay_ticks(); }
   const RadioStats& stats() const { return stats_; }
 
   void send(const std::vector<wire::RadioPacket>& packets, wire::Time now);
@@ -37,15 +37,9 @@ class Radio {
   std::vector<wire::RadioPacket> deliver(wire::Time now);
 
  private:
-  struct InFlight {
-    wire::Time arrival;
-    wire::RadioPacket packet;
-  };
-
   RadioConfig config_;
-  std::int64_t latency_ticks_;
   wire::RandomStream stream_;
-  std::deque<InFlight> in_flight_;  // arrival times never decrease: latency is constant
+  DelayLine<wire::RadioPacket> in_flight_;
   RadioStats stats_;
 };
 

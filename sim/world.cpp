@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <numbers>
+#include <string>
 
 #include "sim/wire/angle.h"
 
@@ -38,10 +39,11 @@ World::World(const WorldConfig& config, std::uint64_t match_seed)
     : config_(config),
       physics_(config.physics, config.field),
       ball_(physics_, config.ball),
+      match_seed_(match_seed),
       radios_{Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "yellow/radio")),
               Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "blue/radio"))},
       referee_(config.referee, config.field, physics_.rate(), config.ball.radius_m),
-      referee_latency_ticks_(physics_.rate().ticks(config.referee.latency_s)) {}
+      referee_link_(physics_.rate().ticks(config.referee.latency_s)) {}
 
 std::int64_t World::camera_period_ticks() const {
   return std::max<std::int64_t>(1, config_.physics.physics_hz / config_.camera.frame_hz);
@@ -73,6 +75,17 @@ void World::place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps) {
 
 void World::send_radio(wire::TeamColour team, const std::vector<wire::RadioPacket>& packets) {
   radios_[wire::index(team)].send(packets, now_);
+}
+
+void World::attach_camera(wire::TeamColour team, CameraOutput output, const DetectionNoise& noise) {
+  const std::string stream = std::string(wire::to_string(team)) + "/camera";
+  cameras_[wire::index(team)].emplace(output, config_, noise, team,
+                                      wire::RandomStream(match_seed_, stream));
+}
+
+CameraLink* World::camera(wire::TeamColour team) {
+  std::optional<CameraLink>& c = cameras_[wire::index(team)];
+  return c ? &*c : nullptr;
 }
 
 void World::inject_referee(wire::RefereeCommand command) {
@@ -148,7 +161,7 @@ void World::run_referee() {
 
 void World::apply(const RefereeOutput& out) {
   for (wire::RefereeCommand c : out.commands) {
-    referee_queue_.push_back({now_ + referee_latency_ticks_, c});
+    referee_link_.send(c, now_);
   }
   if (out.place_ball_m) ball_.place(*out.place_ball_m, {});
   if (out.mirror_robots) {
@@ -162,12 +175,7 @@ void World::apply(const RefereeOutput& out) {
 }
 
 TickEvents World::deliver_referee() {
-  TickEvents events;
-  while (!referee_queue_.empty() && referee_queue_.front().arrival <= now_) {
-    events.referee.push_back(referee_queue_.front().command);
-    referee_queue_.pop_front();
-  }
-  return events;
+  return TickEvents{referee_link_.take_all_arrived(now_)};
 }
 
 WorldTruth World::truth() const {

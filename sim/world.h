@@ -5,12 +5,13 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
 #include "sim/ball.h"
 #include "sim/camera_config.h"
+#include "sim/camera_link.h"
+#include "sim/delay_line.h"
 #include "sim/physics.h"
 #include "sim/radio.h"
 #include "sim/referee.h"
@@ -59,6 +60,11 @@ class World {
   void place_ball(wire::Vec2 pos_m, wire::Vec2 vel_mps);
   // A team's radio packets sent now; they reach the robots after the radio latency.
   void send_radio(wire::TeamColour team, const std::vector<wire::RadioPacket>& packets);
+  // Game setup: gives a team its overhead camera, whose frames reach it after the vision
+  // latency (camera_link.h). Its noise draws from the stream "<colour>/camera" of the match seed.
+  void attach_camera(wire::TeamColour team, CameraOutput output, const DetectionNoise& noise);
+  // A team's camera, or nothing before attach_camera.
+  CameraLink* camera(wire::TeamColour team);
   // A scripted RefBox command, issued now and delivered after the referee latency.
   void inject_referee(wire::RefereeCommand command);
   // The first-half kickoff procedure of a match.
@@ -87,19 +93,15 @@ class World {
   void apply(const RefereeOutput& out);
   TickEvents deliver_referee();
 
-  struct PendingCommand {
-    wire::Time arrival;
-    wire::RefereeCommand command;
-  };
-
   WorldConfig config_;
   Physics physics_;
   Ball ball_;
   std::vector<Robot> robots_;  // yellow first, then blue, each by id
+  std::uint64_t match_seed_;
   std::array<Radio, 2> radios_;
+  std::array<std::optional<CameraLink>, 2> cameras_;
   Referee referee_;
-  std::int64_t referee_latency_ticks_;
-  std::deque<PendingCommand> referee_queue_;
+  DelayLine<wire::RefereeCommand> referee_link_;  // the RefBox's serial line to the teams
   std::vector<BallTouch> touches_;
   std::vector<BallTouch> handling_touches_;
   WorldTruth referee_view_;  // reused every tick to avoid an allocation

@@ -66,14 +66,13 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
   for (int id = 0; id < config_.robots; ++id) roles_.role_robot[static_cast<std::size_t>(id)] = id;
 }
 
-const CalibrationReport& Team::on_setup_frame(const sim::wire::CameraFrame& frame) {
+void Team::calibrate(const sim::wire::CameraFrame& frame) {
   const vision::CalibrationResult r = vision::calibrate_camera(
       frame, field_, setup_guess(config_.camera_guess), config_.calibration);
   // A failed calibration keeps its best model only when it is usable at all: a team with a
   // poor camera model still plays, as a real team would, and the report says so.
   if (r.ok() || r.status == vision::CalibrationStatus::kNoConvergence) vision_.set_camera(r.model);
   report_.calibration = CalibrationReport{r.status, r.message, r.model, r.rms_px, r.samples};
-  return *report_.calibration;
 }
 
 void Team::on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets,
@@ -88,15 +87,26 @@ void Team::on_referee(sim::wire::RefereeCommand command) {
   world_.on_referee(command, last_think_.value_or(sim::wire::Time{}));
 }
 
-std::vector<sim::wire::RadioPacket> Team::on_frame(const sim::wire::CameraFrame& frame,
-                                                   sim::wire::Time now) {
-  return on_detections(see(frame), now);
+FrameResult Team::on_frame(const sim::wire::CameraFrame& frame, sim::wire::Time now,
+                           const std::function<void()>& vision_done) {
+  if (frame.setup) {
+    calibrate(frame);
+    return {};
+  }
+  FrameResult result;
+  result.detections = vision_.process(frame);
+  report_.vision = vision_.counts();
+  if (vision_done) vision_done();
+  result.packets = on_detections(result.detections, now);
+  return result;
 }
 
-sim::wire::DetectionFrame Team::see(const sim::wire::CameraFrame& frame) {
-  sim::wire::DetectionFrame detections = vision_.process(frame);
-  report_.vision = vision_.counts();
-  return detections;
+FrameResult Team::on_frame(const sim::wire::DetectionFrame& frame, sim::wire::Time now) {
+  // No image, so no regions: the counts are those of the delivered detections.
+  report_.vision = vision::VisionCounts{0, static_cast<int>(frame.balls.size()),
+                                        static_cast<int>(frame.own.size()),
+                                        static_cast<int>(frame.opponents.size())};
+  return FrameResult{on_detections(frame, now), frame};
 }
 
 std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::DetectionFrame& frame,
@@ -165,13 +175,6 @@ std::vector<const plays::RobotTask*> Team::play_tasks(const world::Belief& belie
   } else if (frame.started || frame.ended) {
     report_.play = PlayReport{"", 0, {}, frame.started, frame.ended};
   }
-  return out;
-}
-
-std::vector<RobotSkillStats> Team::skill_stats() const {
-  std::vector<RobotSkillStats> out;
-  for (const RobotControl& robot : controls_)
-    out.push_back({robot.id, robot.machine.stats(), robot.machine.loops().reports()});
   return out;
 }
 

@@ -1,13 +1,15 @@
 // One STP team as the arena sees it (DESIGN.md section 3): RefBox characters and camera frames
 // in, radio packets out, and a report for the log. This is Table 1 of the paper, one execution
-// per delivered camera frame; so far its perception part (section 2.2.1): camera calibration
-// at game setup, vision on every frame, and Kalman tracking predicted to the present. A team
-// that only perceives sends no commands (the "idle" team of scenarios).
+// per delivered camera frame: camera calibration at game setup, then on every frame vision,
+// tracking, the world model and predicates, the play, and each robot's tactic, skill state
+// machine, navigation and motion control. A team that only perceives sends no commands (the
+// "idle" team of scenarios).
 //
 // The team never sees ground truth: it gets the pixels of its own camera (or, in the reduced
 // perception mode, that camera's detections) and its own RefBox stream.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -125,48 +127,45 @@ struct TeamReport {
   std::int64_t stale_frames = 0;                 // frames older than one already used
 };
 
+// What one execution of Table 1 hands back: the radio packets to send now, and the detections the
+// team's vision made of the frame (in the reduced perception mode, the delivered detections), which
+// the arena judges against the truth.
+struct FrameResult {
+  std::vector<sim::wire::RadioPacket> packets;
+  sim::wire::DetectionFrame detections;
+};
+
+// DESIGN.md section 3's surface: built from a team config, fed RefBox characters and camera
+// frames, read through its report. TeamProbe (team_probe.h) is the harness's read-only window
+// for what a log line or a match summary needs beyond the last frame's report.
 class Team {
  public:
   Team(const TeamConfig& config, sim::wire::TeamColour colour,
        const sim::wire::FieldGeometry& field, sim::wire::TickRate rate,
        sim::wire::RandomStream decisions);
 
-  sim::wire::TeamColour colour() const { return colour_; }
-  const TeamConfig& config() const { return config_; }
-  // Game setup: the empty field seen by the team's camera; the vision uses the calibrated model
-  // from then on (the setup guess until then).
-  const CalibrationReport& on_setup_frame(const sim::wire::CameraFrame& frame);
   void on_referee(sim::wire::RefereeCommand command);
-  // One execution of Table 1 on a delivered frame; returns the radio packets to send now.
-  // It is on_detections(see(frame), now).
-  std::vector<sim::wire::RadioPacket> on_frame(const sim::wire::CameraFrame& frame,
-                                               sim::wire::Time now);
-  // Radio packets sent to the team's robots at `sent` on the team's behalf (a scenario's
-  // script standing in for the team's control layer): tracking predicts those robots with them,
-  // as it does with the commands the team sends itself.
+  // One execution of Table 1 on a delivered frame: vision, tracking, the world model, the play,
+  // each robot's tactic, skill and navigation; returns the packets and the frame's detections.
+  // A `setup` frame (the empty field at game setup) calibrates the camera instead: the vision
+  // uses the calibrated model from then on (the setup guess until then), and nothing is sent.
+  // `vision_done`, when given, is called between the vision and the rest, so that the arena can
+  // time the two apart; nothing flows back from it.
+  FrameResult on_frame(const sim::wire::CameraFrame& frame, sim::wire::Time now,
+                       const std::function<void()>& vision_done = {});
+  // The same in the reduced perception mode: the camera delivers detections, and the team's
+  // vision is skipped.
+  FrameResult on_frame(const sim::wire::DetectionFrame& frame, sim::wire::Time now);
+  // Radio packets that a scenario's script sent to the team's robots at `sent`, standing in for
+  // the team's own control: tracking predicts those robots with them, as with the team's own
+  // commands. Only scripted scenarios call it; a match never does.
   void on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets, sim::wire::Time sent);
-  // The vision half of on_frame alone: the frame's detections, with their counts in
-  // report().vision (the arena times vision and the rest apart, and judges the detections).
-  sim::wire::DetectionFrame see(const sim::wire::CameraFrame& frame);
-  // The same from detections (the reduced perception mode skips the team's vision).
-  std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
-                                                    sim::wire::Time now);
-
-  // The team's belief about the world at `now`, in the world frame.
-  tracking::TrackedWorld belief(sim::wire::Time now) const { return tracker_.belief(now); }
+  // The last frame's calibration, vision counts, play and robots, for the log only.
   const TeamReport& report() const { return report_; }
-  const world::TeamFrame& frame() const { return frame_; }
-  const vision::Vision& vision() const { return vision_; }
-  // Each robot's skill transition statistics and loops so far (empty for a team that does not
-  // act), for the match summary.
-  std::vector<RobotSkillStats> skill_stats() const;
-  // The team-frame belief of the last frame the team acted on.
-  const world::Belief& world_belief() const { return world_.belief(); }
-  const world::Predicates& predicates() const { return predicates_; }
-  // The play engine (history, weights, usage), for a team with a playbook.
-  const plays::PlayEngine* plays() const { return engine_ ? &*engine_ : nullptr; }
 
  private:
+  friend class TeamProbe;
+
   // Everything one robot's control keeps between frames (Table 1, per robot). A pinned robot
   // (and the goalie) owns its tactic; a robot playing a role runs the play's tactic, and has
   // tactic == nullptr.
@@ -180,6 +179,9 @@ class Team {
     int last_role = -1;
   };
 
+  void calibrate(const sim::wire::CameraFrame& frame);
+  std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
+                                                    sim::wire::Time now);
   std::vector<sim::wire::RadioPacket> think(sim::wire::Time now);
   sim::wire::RadioPacket control(RobotControl& robot, const world::Belief& belief,
                                  tactics::TacticOutput out, const std::string& line, int role,

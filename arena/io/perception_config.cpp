@@ -37,6 +37,11 @@ void read_object(JsonReader reader, PerceptionConfig& perception) {
 
 }  // namespace
 
+sim::CameraOutput camera_output(PerceptionMode mode) {
+  return mode == PerceptionMode::kPixels ? sim::CameraOutput::kPixels
+                                         : sim::CameraOutput::kDetections;
+}
+
 std::string_view to_string(PerceptionMode mode) {
   return mode == PerceptionMode::kPixels ? "pixels" : "detections";
 }

@@ -22,6 +22,7 @@
 
 #include "arena/io/config_json.h"
 #include "arena/io/json_reader.h"
+#include "sim/camera_link.h"
 #include "sim/detection_camera.h"
 #include "sim/world.h"
 
@@ -35,6 +36,8 @@ struct PerceptionConfig {
   bool operator==(const PerceptionConfig&) const = default;
 };
 
+// What the team's camera delivers in this mode: pixels, or detections.
+sim::CameraOutput camera_output(PerceptionMode mode);
 // "pixels" / "detections".
 std::string_view to_string(PerceptionMode mode);
 Json to_json(const PerceptionConfig& perception);

@@ -127,4 +127,38 @@ Json to_json(const TeamPlaySummary& s) {
   return j;
 }
 
+// Records only grow at the end and end in order, so counters suffice for starts and ends.
+PlayLine PlayLogCursor::next(const stp::plays::PlayEngine& engine,
+                             const std::optional<stp::PlayReport>& running) {
+  const std::vector<stp::plays::PlayRecord>& history = engine.history();
+  PlayLine line;
+  line.running = running;
+  if (line.running && line.running->name.empty()) line.running.reset();
+  for (; started_logged_ < history.size(); ++started_logged_)
+    line.started.push_back(history[started_logged_]);
+  for (; ended_logged_ < history.size() && history[ended_logged_].end_s; ++ended_logged_)
+    line.ended.push_back(history[ended_logged_]);
+  late_logged_.resize(history.size(), false);
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    if (!history[i].late_result || late_logged_[i]) continue;
+    late_logged_[i] = true;
+    line.late_credits.push_back(history[i]);
+  }
+  if (!line.started.empty() || !line.ended.empty() || !line.late_credits.empty())
+    line.weights = engine.weights();
+  return line;
+}
+
+TeamPlaySummary PlayLogCursor::summary(const stp::plays::PlayEngine& engine,
+                                       sim::wire::TeamColour team, const std::string& rule) const {
+  TeamPlaySummary s;
+  s.team = team;
+  s.rule = rule;
+  s.history = engine.history();
+  s.half_time = half_time_usage_;
+  s.end = engine.usage();
+  s.diagnostics = engine.diagnostics();
+  return s;
+}
+
 }  // namespace arena

@@ -41,6 +41,28 @@ struct TeamPlaySummary {
   stp::plays::PlayEngineDiagnostics diagnostics;
 };
 
+// What a team's frame lines have told of its plays so far, so that each play record is told once
+// as started, once as ended and once as late-credited; and its usage at half time, for the
+// summary.
+class PlayLogCursor {
+ public:
+  // The play part of the next frame line: `running` is the team's last report of its play.
+  PlayLine next(const stp::plays::PlayEngine& engine,
+                const std::optional<stp::PlayReport>& running);
+  // Keeps the usage now as the half-time Tables 9 and 10.
+  void snapshot_half_time(const stp::plays::PlayEngine& engine) {
+    half_time_usage_ = engine.usage();
+  }
+  TeamPlaySummary summary(const stp::plays::PlayEngine& engine, sim::wire::TeamColour team,
+                          const std::string& rule) const;
+
+ private:
+  std::size_t started_logged_ = 0;
+  std::size_t ended_logged_ = 0;
+  std::vector<bool> late_logged_;  // by history index
+  std::optional<std::vector<stp::plays::PlayUsage>> half_time_usage_;
+};
+
 // The play part of a frame line, streamed into it (match_log.cpp; json_writer.h).
 void write_json(JsonWriter& out, const PlayLine& plays);
 Json to_json(const stp::plays::PlayRecord& record);

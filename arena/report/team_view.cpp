@@ -71,7 +71,8 @@ Result<RgbImage> render_team_view(const Scenario& s, std::uint64_t seed,
   }
   PerceivingTeam* perceiving = run.team(request.team);
   std::optional<sim::Camera> own_camera;
-  sim::Camera* camera = perceiving != nullptr ? perceiving->camera() : nullptr;
+  sim::Camera* camera = nullptr;
+  if (sim::CameraLink* link = run.camera(request.team)) camera = link->camera();
   if (camera == nullptr) {
     const std::string stream = std::string(sim::wire::to_string(request.team)) + "/camera";
     own_camera.emplace(s.config.camera, s.config.field, s.config.robot, s.config.ball, request.team,

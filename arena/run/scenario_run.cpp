@@ -89,10 +89,13 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
   place_everything(s, world_, schedule_);
   for (TeamColour colour : sim::wire::kBothTeams) {
     if (!s.teams.of(colour).has_team()) continue;
+    Stopwatch watch;
+    world_.attach_camera(colour, camera_output(s.perception.mode), s.perception.detection_noise);
+    profile_.setup_s += watch.lap_s();
     teams_.push_back(std::make_unique<PerceivingTeam>(
-        colour, team_config_for(s.teams.of(colour), s.config, colour), s.config, s.perception,
+        colour, team_config_for(s.teams.of(colour), s.config, colour), s.config, s.perception.mode,
         seed));
-    teams_.back()->set_up(world_.now());
+    teams_.back()->set_up(*world_.camera(colour), world_.now());
   }
   // A scenario that starts running starts as after a force start: the teams are told so, or an
   // acting team would wait for a RefBox character that never comes (its game state starts
@@ -128,10 +131,10 @@ void ScenarioRun::handle_tick() {
   sim::WorldTruth truth;
   if (camera_tick) {
     truth = world_.truth();
-    for (auto& t : teams_) t->capture(truth, now.tick / period_);  // 2
+    for (auto& t : teams_) t->capture(*world_.camera(t->colour()), truth, now.tick / period_);  // 2
   }
   for (auto& t : teams_) {  // 3
-    std::vector<sim::wire::RadioPacket> packets = t->deliver_due(now);
+    std::vector<sim::wire::RadioPacket> packets = t->deliver_due(*world_.camera(t->colour()), now);
     std::erase_if(packets, [&](const sim::wire::RadioPacket& p) {
       return radio_.drives(t->colour(), p.robot_id);
     });
@@ -224,7 +227,7 @@ MatchSummary ScenarioRun::finish() {
   RunProfile profile = profile_;
   for (const auto& t : teams_) {
     summary.perception.push_back(t->report());
-    std::vector<stp::RobotSkillStats> skills = t->team().skill_stats();
+    std::vector<stp::RobotSkillStats> skills = t->skill_stats();
     if (!skills.empty()) summary.skills.push_back({t->colour(), std::move(skills)});
     if (std::optional<TeamPlaySummary> plays = t->play_summary()) {
       summary.plays.push_back(std::move(*plays));

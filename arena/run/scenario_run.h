@@ -104,6 +104,8 @@ class ScenarioRun {
   std::int64_t end_tick() const { return end_tick_; }
   // The perceiving team of a colour, or nothing for a team set up as "none".
   PerceivingTeam* team(sim::wire::TeamColour colour);
+  // The camera of a perceiving team, or nothing for a team set up as "none".
+  sim::CameraLink* camera(sim::wire::TeamColour colour) { return world_.camera(colour); }
 
  private:
   void apply(const ScenarioEvent& event);

@@ -16,6 +16,8 @@ struct CameraFrame {
   int width_px = 640;
   int height_px = 480;
   std::vector<std::uint8_t> uyvy;  // width_px * height_px * 2 bytes: U0 Y0 V0 Y1 per pixel pair
+  // The empty field at game setup, shot for the team's calibration: not a frame of play.
+  bool setup = false;
 
   bool operator==(const CameraFrame&) const = default;
 };

@@ -108,7 +108,7 @@ void BM_TeamCycle(benchmark::State& state) {
       state.ResumeTiming();
     }
     const double start = thread_cpu_us();
-    benchmark::DoNotOptimize(team->on_detections(stream[next].frame, stream[next].now));
+    benchmark::DoNotOptimize(team->on_frame(stream[next].frame, stream[next].now));
     times_us.push_back(thread_cpu_us() - start);
     ++next;
   }
