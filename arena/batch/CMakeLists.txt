@@ -1,5 +1,6 @@
 # arena/batch: many matches and their figures: tournament specs and runs, journals, standings,
-# statistics, A/B comparisons, regret, synthetic bandits and JUnit summaries.
+# statistics, A/B comparisons, regret, synthetic bandits, JUnit summaries, and playbook coverage
+# (many game states).
 arena_room(batch
   SOURCES
     statistics.cpp
@@ -14,4 +15,5 @@ arena_room(batch
     regret.cpp
     bandit.cpp
     junit.cpp
+    playbook_coverage.cpp
   LINKS arena_run)

@@ -16,6 +16,7 @@ arena_room(commands
     render_command.cpp
     bandit_command.cpp
     playbook_command.cpp
+    coverage_command.cpp
   LINKS arena_report CLI11::CLI11)
 target_compile_definitions(arena_commands PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 

@@ -1,8 +1,13 @@
 // Checking and printing plays and playbooks; see playbook_cli.h.
 #include "arena/cli/playbook_cli.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 
+#include "arena/batch/playbook_coverage.h"
+#include "arena/io/json_reader.h"
+#include "arena/report/coverage_report.h"
 #include "stp/plays/playbook.h"
 
 namespace arena {
@@ -33,6 +38,13 @@ void add_errors(const std::vector<stp::plays::ParseError>& errors, PlaybookComma
   if (!errors.empty()) r.ok = false;
 }
 
+bool write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  return static_cast<bool>(out);
+}
+
 std::string format_weight(double w) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", w);
@@ -41,7 +53,70 @@ std::string format_weight(double w) {
 
 }  // namespace
 
-PlaybookCommandResult check_playbook_files(const std::vector<std::filesystem::path>& files) {
+namespace {
+
+// The hole situations of a playbook, as errors.
+void add_coverage_holes(const std::filesystem::path& f, const stp::plays::Playbook& playbook,
+                        PlaybookCommandResult& r) {
+  const CoverageResult c = playbook_coverage(playbook);
+  if (c.holes() == 0) {
+    r.out += f.string() + ": coverage: a play applies in every one of " +
+             std::to_string(c.states()) + " game states\n";
+    return;
+  }
+  r.holes = true;
+  r.err += f.string() + ": coverage: no play applies in " + std::to_string(c.holes()) + " of " +
+           std::to_string(c.states()) + " game states:\n";
+  for (const CoverageSituation& s : c.situations) {
+    const auto n = std::count(s.count.begin(), s.count.end(), 0);
+    if (n > 0)
+      r.err += "  " + std::string(to_string(s.referee)) + ", ball " + to_string(s.owner) + ", " +
+               std::to_string(s.opponents_our_half) +
+               " opponents in our half: " + std::to_string(n) + " ball cells\n";
+  }
+}
+
+}  // namespace
+
+PlaybookCommandResult coverage_of_playbook(const std::filesystem::path& file,
+                                           const std::filesystem::path& out_dir, double cell_m,
+                                           int many, const std::string& command) {
+  PlaybookCommandResult r;
+  if (!(cell_m > 0.0 && cell_m <= 0.1)) {
+    r.ok = false;
+    r.err = "--cell-m: must be in (0, 0.1] metres, got " + format_number(cell_m) + "\n";
+    return r;
+  }
+  if (many < 0) {
+    r.ok = false;
+    r.err = "--many: must be 0 (half the playbook) or more, got " + std::to_string(many) + "\n";
+    return r;
+  }
+  const stp::plays::PlaybookParse p = stp::plays::load_playbook(file);
+  add_errors(p.errors, r);
+  if (!p.playbook) return r;
+  CoverageConfig config;
+  config.cell_m = cell_m;
+  config.many = many;
+  const CoverageResult c = playbook_coverage(*p.playbook, config);
+  r.out = coverage_summary(c);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  const bool written = !ec &&
+                       write_text_file(out_dir / "coverage.json", to_json(c).dump(1) + "\n") &&
+                       write_text_file(out_dir / "coverage.html", coverage_html(c, command));
+  if (!written) {
+    r.ok = false;
+    r.err += out_dir.string() + ": cannot write coverage.json and coverage.html there\n";
+    return r;
+  }
+  r.out += "wrote " + (out_dir / "coverage.json").string() + " and " +
+           (out_dir / "coverage.html").string() + "\n";
+  return r;
+}
+
+PlaybookCommandResult check_playbook_files(const std::vector<std::filesystem::path>& files,
+                                           bool coverage) {
   PlaybookCommandResult r;
   for (const std::filesystem::path& f : files) {
     if (f.extension() == ".playbook" || f.extension() == ".plb") {
@@ -50,6 +125,7 @@ PlaybookCommandResult check_playbook_files(const std::vector<std::filesystem::pa
       if (p.playbook) {
         for (const stp::plays::PlaybookEntry& e : p.playbook->entries)
           r.out += summary_line(e.play, f.string() + " [" + format_weight(e.weight) + "]");
+        if (coverage) add_coverage_holes(f, *p.playbook, r);
       }
     } else {
       const stp::plays::PlayParse p = stp::plays::load_play(f);

@@ -15,19 +15,21 @@ namespace {
 struct PlaybookOptions {
   CLI::App* check = nullptr;
   std::vector<std::string> check_files;
+  bool coverage = false;
   std::string show_file;
 };
 
 int print_playbook_result(const PlaybookCommandResult& r) {
   std::cout << r.out;
   std::cerr << r.err;
-  return r.ok ? 0 : kExitBadInput;
+  if (!r.ok) return kExitBadInput;
+  return r.holes ? 1 : 0;
 }
 
 int run_playbook_command(const PlaybookOptions& options) {
   if (options.check->parsed()) {
-    return print_playbook_result(
-        check_playbook_files({options.check_files.begin(), options.check_files.end()}));
+    return print_playbook_result(check_playbook_files(
+        {options.check_files.begin(), options.check_files.end()}, options.coverage));
   }
   return print_playbook_result(show_playbook_file(options.show_file));
 }
@@ -41,6 +43,9 @@ Command add_playbook_command(CLI::App& app) {
   options->check = playbook->add_subcommand(
       "check", "Parse and type-check play (.play, .ply) and playbook (.playbook, .plb) files.");
   options->check->add_option("files", options->check_files, "Play or playbook files")->required();
+  options->check->add_flag("--coverage", options->coverage,
+                           "Also fail (exit 1) when a playbook has a game state where no play "
+                           "applies (arena coverage)");
   CLI::App* show =
       playbook->add_subcommand("show", "Print a play (or a playbook's plays) in canonical form.");
   show->add_option("file", options->show_file, "Play or playbook file")->required();

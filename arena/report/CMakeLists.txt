@@ -17,4 +17,5 @@ arena_room(report
     match_folder.cpp
     overlay.cpp
     team_view.cpp
+    coverage_report.cpp
   LINKS arena_batch)
