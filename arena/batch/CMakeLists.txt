@@ -16,4 +16,5 @@ arena_room(batch
     bandit.cpp
     junit.cpp
     playbook_coverage.cpp
+    log_coverage.cpp
   LINKS arena_run)

@@ -1,9 +1,10 @@
-// `arena coverage PLAYBOOK [--out DIR] [--cell-m X] [--many N]`: every play's APPLICABLE over a
-// grid of game states (batch/playbook_coverage.h), the summary on stdout, coverage.json and
-// coverage.html in DIR.
+// `arena coverage PLAYBOOK [--out DIR] [--cell-m X] [--many N] [--logs DIR...]`: every play's
+// APPLICABLE over a grid of game states (batch/playbook_coverage.h), the summary on stdout,
+// coverage.json and coverage.html in DIR.
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "arena/cli/commands.h"
 #include "arena/cli/playbook_cli.h"
@@ -18,6 +19,7 @@ struct CoverageOptions {
   std::string out;
   double cell_m = 0.1;
   int many = 0;
+  std::vector<std::string> logs;
 };
 
 }  // namespace
@@ -36,6 +38,9 @@ Command add_coverage_command(CLI::App& app) {
                        "Ball grid spacing in metres, in (0, 0.1] (default 0.1)");
   coverage->add_option("--many", options->many,
                        "A state where more plays apply is crowded (default 0: half the playbook)");
+  coverage->add_option("--logs", options->logs,
+                       "Match logs (log.jsonl, or folders searched for them): also report the "
+                       "game states they show, weighted by time");
   return {coverage, [options] {
             std::filesystem::path out = options->out;
             if (out.empty())
@@ -43,6 +48,7 @@ Command add_coverage_command(CLI::App& app) {
                     std::filesystem::path(options->playbook).stem();
             const PlaybookCommandResult r =
                 coverage_of_playbook(options->playbook, out, options->cell_m, options->many,
+                                     {options->logs.begin(), options->logs.end()},
                                      "arena coverage " + shell_word(options->playbook));
             std::cout << r.out;
             std::cerr << r.err;

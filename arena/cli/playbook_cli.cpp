@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "arena/batch/log_coverage.h"
 #include "arena/batch/playbook_coverage.h"
 #include "arena/io/json_reader.h"
 #include "arena/report/coverage_report.h"
@@ -80,7 +81,8 @@ void add_coverage_holes(const std::filesystem::path& f, const stp::plays::Playbo
 
 PlaybookCommandResult coverage_of_playbook(const std::filesystem::path& file,
                                            const std::filesystem::path& out_dir, double cell_m,
-                                           int many, const std::string& command) {
+                                           int many, const std::vector<std::filesystem::path>& logs,
+                                           const std::string& command) {
   PlaybookCommandResult r;
   if (!(cell_m > 0.0 && cell_m <= 0.1)) {
     r.ok = false;
@@ -100,11 +102,23 @@ PlaybookCommandResult coverage_of_playbook(const std::filesystem::path& file,
   config.many = many;
   const CoverageResult c = playbook_coverage(*p.playbook, config);
   r.out = coverage_summary(c);
+  std::optional<LogCoverage> seen;
+  if (!logs.empty()) {
+    Result<LogCoverage> l = log_coverage(*p.playbook, logs, config);
+    if (!l.ok()) {
+      r.ok = false;
+      r.err += std::string("arena: error: ") + l.error().what() + "\n";
+      return r;
+    }
+    seen = l.value();
+    r.out += log_coverage_summary(*seen);
+  }
+  Json json = to_json(c);
+  if (seen) json["logs"] = to_json(*seen);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  const bool written = !ec &&
-                       write_text_file(out_dir / "coverage.json", to_json(c).dump(1) + "\n") &&
-                       write_text_file(out_dir / "coverage.html", coverage_html(c, command));
+  const bool written = !ec && write_text_file(out_dir / "coverage.json", json.dump(1) + "\n") &&
+                       write_text_file(out_dir / "coverage.html", coverage_html(c, seen, command));
   if (!written) {
     r.ok = false;
     r.err += out_dir.string() + ": cannot write coverage.json and coverage.html there\n";

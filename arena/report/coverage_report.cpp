@@ -127,7 +127,34 @@ std::string field_map(const CoverageResult& r, int referee, int owner) {
 
 }  // namespace
 
-std::string coverage_html(const CoverageResult& r, const std::string& command) {
+std::string log_coverage_summary(const LogCoverage& c) {
+  std::ostringstream out;
+  const double frames = static_cast<double>(std::max<std::int64_t>(1, c.frames));
+  out << "over " << c.logs << " logs: " << c.frames << " side-frames (" << fixed_text(c.seconds, 1)
+      << " s of play, both sides)\n";
+  out << "holes: " << c.holes << " side-frames (" << percent_text(c.holes / frames, 1)
+      << " of the time) where no play applies\n";
+  for (int r = 0; r < kRefereeSituations; ++r)
+    for (int o = 0; o < kBallOwners; ++o) {
+      const std::size_t k = static_cast<std::size_t>(r * kBallOwners + o);
+      if (c.situation_holes[k] == 0) continue;
+      out << "  " << to_string(static_cast<RefereeSituation>(r)) << ", ball "
+          << to_string(static_cast<BallOwner>(o)) << ": " << c.situation_holes[k] << " of "
+          << c.situation_frames[k] << " frames\n";
+    }
+  std::string never;
+  for (std::size_t j = 0; j < c.plays.size(); ++j)
+    if (c.frames_per_play[j] == 0) never += (never.empty() ? "" : ", ") + c.plays[j];
+  out << "plays that never applied: " << (never.empty() ? "none" : never) << "\n";
+  out << "crowded (more than " << c.many << " plays apply): " << c.crowded << " side-frames\n";
+  out << "share of the time each play applies:\n";
+  for (std::size_t j = 0; j < c.plays.size(); ++j)
+    out << "  " << c.plays[j] << "  " << percent_text(c.frames_per_play[j] / frames, 1) << "\n";
+  return out.str();
+}
+
+std::string coverage_html(const CoverageResult& r, const std::optional<LogCoverage>& logs,
+                          const std::string& command) {
   HtmlPage page;
   page.title = "Playbook coverage: " + r.playbook;
   page.command = command;
@@ -159,6 +186,19 @@ std::string coverage_html(const CoverageResult& r, const std::string& command) {
   page.contents = {{"plays", "Plays"}, {"maps", "Field maps"}};
   page.body =
       html_section("plays", "Plays", html_table(table)) + html_section("maps", "Field maps", maps);
+  if (logs) {
+    HtmlTable seen;
+    seen.caption = "Over " + std::to_string(logs->logs) +
+                   " logged matches, both sides: " + std::to_string(logs->frames) +
+                   " frames, of which " + std::to_string(logs->holes) + " with no applicable play";
+    seen.header = {"play", "share of the time it applies"};
+    const double frames = static_cast<double>(std::max<std::int64_t>(1, logs->frames));
+    for (std::size_t j = 0; j < logs->plays.size(); ++j)
+      seen.rows.push_back({code_cell(logs->plays[j]),
+                           number_cell(percent_text(logs->frames_per_play[j] / frames, 1))});
+    page.contents.push_back({"logs", "In the logs"});
+    page.body += html_section("logs", "In the logs", html_table(seen));
+  }
   return html_page(page);
 }
 

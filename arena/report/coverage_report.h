@@ -6,11 +6,17 @@
 
 #include <string>
 
+#include <optional>
+
+#include "arena/batch/log_coverage.h"
 #include "arena/batch/playbook_coverage.h"
 
 namespace arena {
 
 std::string coverage_summary(const CoverageResult& result);
-std::string coverage_html(const CoverageResult& result, const std::string& command);
+// The same over logged matches, weighted by time.
+std::string log_coverage_summary(const LogCoverage& logs);
+std::string coverage_html(const CoverageResult& result, const std::optional<LogCoverage>& logs,
+                          const std::string& command);
 
 }  // namespace arena

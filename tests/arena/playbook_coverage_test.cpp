@@ -5,12 +5,15 @@
 // with the right exit codes.
 #include "arena/batch/playbook_coverage.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "arena/batch/log_coverage.h"
 #include "arena/io/json_reader.h"
 #include "run_arena.h"
 #include "stp/plays/playbook.h"
@@ -146,6 +149,51 @@ TEST_F(PlaybookCoverageTest, CheckGatesOnTheHoleAndCoverageWritesItsFiles) {
   const Outcome bad = run_arena("coverage " + quoted(path_) + " --cell-m 0.2");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("--cell-m: must be in (0, 0.1]"), std::string::npos) << bad.output;
+}
+
+TEST_F(PlaybookCoverageTest, TheLogsGameStatesAreCountedPerSideAndABrokenLogIsNamed) {
+  const fs::path match = dir_ / "match";
+  const fs::path config = dir_ / "detections.json";
+  write(config, "{\"perception\":\"detections\"}");
+  const fs::path source(STP_ARENA_SOURCE_DIR);
+  const Outcome played =
+      run_arena("match --yellow " + quoted(source / "playbooks/teams/cmdragons.json") + " --blue " +
+                quoted(source / "playbooks/teams/wall.json") + " --seed 2 --half-s 4 --config " +
+                quoted(config) + " --out " + quoted(match));
+  ASSERT_EQ(played.exit_code, 0) << played.output;
+  stp::plays::PlaybookParse p =
+      stp::plays::load_playbook(source / "playbooks/cmdragons/cmdragons.playbook");
+  ASSERT_TRUE(p.playbook);
+  const Result<LogCoverage> seen = log_coverage(*p.playbook, {match});
+  ASSERT_TRUE(seen.ok()) << seen.error().what();
+  const LogCoverage& c = seen.value();
+  EXPECT_EQ(c.logs, 1);
+  // Two sides per frame line, at most: frames in a break are left out.
+  std::int64_t lines = -1;  // the header
+  std::string text;
+  for (std::ifstream in(match / "log.jsonl"); std::getline(in, text);) ++lines;
+  // Two sides, two halves of 4 s at 30 frames a second: the breaks (before the match, at half
+  // time, after it) are left out.
+  EXPECT_LT(c.frames, 2 * lines);
+  EXPECT_NEAR(static_cast<double>(c.frames), 2 * 2 * 4 * 30, 2 * 30);
+  EXPECT_NEAR(c.seconds, 2 * 2 * 4.0, 2.0);
+  EXPECT_EQ(c.holes, 0);  // the shipped playbook has a play for every state
+  // The kickoffs of both halves: each side's kickoff play applied for part of the time.
+  auto frames_of = [&](const std::string& play) {
+    const auto at = std::find(c.plays.begin(), c.plays.end(), play);
+    EXPECT_NE(at, c.plays.end()) << play;
+    return c.frames_per_play[static_cast<std::size_t>(at - c.plays.begin())];
+  };
+  EXPECT_GT(frames_of("r_our_kickoff"), 0);
+  EXPECT_GT(frames_of("r_their_kickoff"), 0);
+  EXPECT_EQ(frames_of("r_our_penalty"), 0);
+  std::ofstream(match / "log.jsonl", std::ios::app) << "{\"type\":\"frame\",\"tick\":\n";
+  const Outcome broken =
+      run_arena("coverage " + quoted(source / "playbooks/cmdragons/cmdragons.playbook") +
+                " --logs " + quoted(match) + " --out " + quoted(dir_ / "o"));
+  EXPECT_EQ(broken.exit_code, 2);
+  EXPECT_NE(broken.output.find("log.jsonl:" + std::to_string(lines + 2)), std::string::npos)
+      << broken.output;
 }
 
 }  // namespace
