@@ -44,6 +44,14 @@ add_test(NAME Scripts.tables_9_10_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tables_9_10_test.py
           $<TARGET_FILE:arena_cli>)
 
+# The replay page (`arena view`) in a real browser: Debian's headless Chromium driven by
+# python3-selenium, which is a package of Debian's own Python (scripts/setup installs them).
+find_program(STP_ARENA_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME ReplayPage.InChromium
+  COMMAND ${STP_ARENA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/arena/replay_page_test.py
+          --arena $<TARGET_FILE:arena_cli>)
+set_tests_properties(ReplayPage.InChromium PROPERTIES TIMEOUT 180)
+
 # The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
 # the same check before compiling them; the test says so in the suite's results too.
 add_test(NAME ArenaRooms.NoFileIncludesARoomAboveIts

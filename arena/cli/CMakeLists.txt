@@ -14,6 +14,7 @@ arena_room(commands
     verify_command.cpp
     frame_command.cpp
     render_command.cpp
+    view_command.cpp
     bandit_command.cpp
     playbook_command.cpp
   LINKS arena_report CLI11::CLI11)

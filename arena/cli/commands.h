@@ -17,6 +17,7 @@ Command add_merge_command(CLI::App& app);       // merge_command.cpp
 Command add_verify_command(CLI::App& app);      // verify_command.cpp
 Command add_frame_command(CLI::App& app);       // frame_command.cpp
 Command add_render_command(CLI::App& app);      // render_command.cpp
+Command add_view_command(CLI::App& app);        // view_command.cpp
 Command add_bandit_command(CLI::App& app);      // bandit_command.cpp
 Command add_playbook_command(CLI::App& app);    // playbook_command.cpp
 

@@ -17,7 +17,11 @@ using sim::wire::Vec2;
 constexpr double kCaptionPx = 28.0;  // the band above the field that holds the caption
 constexpr double kMarginM = 0.06;    // beyond the walls and goals
 constexpr double kCrossHalfM = 0.04;
-constexpr double kLabelOffsetM = 0.03;  // from the robot's edge
+constexpr double kLabelGapPx = 4.0;  // from the robot's edge
+constexpr double kLabelFontPx = 13.0;
+constexpr double kLabelCharPx = 7.2;  // sans-serif at 13 px averages less; textLength makes it so
+constexpr double kLabelHeightPx = 17.0;
+constexpr double kLabelPadPx = 2.0;  // inside the box, left and right
 
 // Fig. 5 draws debug output in dark lines; each team's are a dark shade of its colour.
 const char* team_fill(TeamColour t) {
@@ -51,6 +55,8 @@ class Canvas {
     return num(kCaptionPx + (extent_y_m_ - y_m) * kSvgPixelsPerMetre);
   }
   std::string len(double m) const { return num(m * kSvgPixelsPerMetre); }
+  double px_x(double x_m) const { return (x_m + extent_x_m_) * kSvgPixelsPerMetre; }
+  double px_y(double y_m) const { return kCaptionPx + (extent_y_m_ - y_m) * kSvgPixelsPerMetre; }
   std::string point(Vec2 p) const { return x(p.x) + "," + y(p.y); }
   // A rectangle from its corner of least x and greatest y (the top left in the picture).
   std::string rect(double x_min, double y_max, double w_m, double h_m) const {
@@ -131,8 +137,13 @@ const PictureRobot* find_robot(const FieldPicture& p, TeamColour team, int id) {
   return nullptr;
 }
 
+std::string label_text(const PicturePlan& plan) {
+  return plan.tactic + (plan.skill.empty() ? "" : " / " + plan.skill);
+}
+
+// Draws the plan's path, aim and target, and its label in `box` when it has one.
 void draw_plan(std::ostream& out, const Canvas& c, const FieldPicture& picture,
-               const PicturePlan& plan) {
+               const PicturePlan& plan, const LabelBox* box) {
   const char* ink = team_ink(plan.team);
   const PictureRobot* robot = find_robot(picture, plan.team, plan.id);
   out << "<g class=\"plan " << team_name(plan.team) << "\" stroke=\"" << ink
@@ -156,19 +167,40 @@ void draw_plan(std::ostream& out, const Canvas& c, const FieldPicture& picture,
         << c.point(t + Vec2{h, h}) << " M" << c.point(t + Vec2{-h, h}) << " L"
         << c.point(t + Vec2{h, -h}) << "\" stroke-width=\"3\"/>\n";
   }
-  if (robot != nullptr) {
-    const double right = picture.robot_radius_m + kLabelOffsetM;
-    const std::string text = plan.tactic + (plan.skill.empty() ? "" : " / " + plan.skill);
-    out << "<text class=\"label\" x=\"" << c.x(robot->pos_m.x + right) << "\" y=\""
-        << c.y(robot->pos_m.y + picture.robot_radius_m)
-        << "\" font-size=\"13\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\" "
-           "fill=\""
-        << ink << "\">" << xml_escaped(text) << "</text>\n";
+  if (box != nullptr) {
+    // The baseline sits where 13 px text fills the box's height without descenders leaving it.
+    out << "<text class=\"label\" x=\"" << num(box->x + kLabelPadPx) << "\" y=\""
+        << num(box->y + kLabelHeightPx - 4.0) << "\" textLength=\"" << num(box->w - 2 * kLabelPadPx)
+        << "\" lengthAdjust=\"spacingAndGlyphs\" font-size=\"" << num(kLabelFontPx)
+        << "\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\" fill=\"" << ink << "\">"
+        << xml_escaped(label_text(plan)) << "</text>\n";
   }
   out << "</g>\n";
 }
 
 }  // namespace
+
+LabelBox field_picture_bounds(const FieldPicture& picture) {
+  const Canvas c(picture.field);
+  return {0.0, kCaptionPx, c.width_px(), c.height_px() - kCaptionPx};
+}
+
+std::vector<LabelBox> field_label_boxes(const FieldPicture& picture) {
+  const Canvas c(picture.field);
+  const double r = picture.robot_radius_m * kSvgPixelsPerMetre;
+  std::vector<LabelBox> robots;
+  for (const PictureRobot& robot : picture.robots)
+    robots.push_back({c.px_x(robot.pos_m.x) - r, c.px_y(robot.pos_m.y) - r, 2 * r, 2 * r});
+  std::vector<LabelRequest> requests;
+  for (const PicturePlan& plan : picture.plans) {
+    const PictureRobot* robot = find_robot(picture, plan.team, plan.id);
+    if (robot == nullptr) continue;
+    const double w = 2 * kLabelPadPx + kLabelCharPx * static_cast<double>(label_text(plan).size());
+    requests.push_back(
+        {c.px_x(robot->pos_m.x), c.px_y(robot->pos_m.y), r, w, kLabelHeightPx, kLabelGapPx});
+  }
+  return place_labels(requests, field_picture_bounds(picture), robots);
+}
 
 std::string field_svg(const FieldPicture& picture) {
   const Canvas c(picture.field);
@@ -186,7 +218,12 @@ std::string field_svg(const FieldPicture& picture) {
     out << "<circle class=\"ball\" " << c.circle(*picture.ball_m, picture.ball_radius_m)
         << " fill=\"#ff8c00\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
   }
-  for (const PicturePlan& plan : picture.plans) draw_plan(out, c, picture, plan);
+  const std::vector<LabelBox> boxes = field_label_boxes(picture);
+  std::size_t label = 0;
+  for (const PicturePlan& plan : picture.plans) {
+    const bool labelled = find_robot(picture, plan.team, plan.id) != nullptr;
+    draw_plan(out, c, picture, plan, labelled ? &boxes[label++] : nullptr);
+  }
   out << "</svg>\n";
   return out.str();
 }

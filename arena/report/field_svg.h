@@ -3,7 +3,9 @@
 // areas, penalty marks and goals; every robot in its team's colour with its heading and id; the
 // ball; and over them each acting robot's debug output in dark lines: its planned path as a
 // polyline, its aim point as a dashed line from the ball, its target position as a cross, and a
-// label with its tactic and skill.
+// label with its tactic and skill. Labels are placed beside their robots so that none leaves the
+// picture or covers another (label_placement.h); each is drawn at its box's width (SVG
+// textLength), so the box it was placed with is the box it covers.
 //
 // The picture is drawn from plain values (FieldPicture; log_frame.h fills one from a match log),
 // world frame, metres. It is scaled to kSvgPixelsPerMetre with +x to the right and +y up, as the
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "arena/report/label_placement.h"
 #include "sim/wire/field_geometry.h"
 #include "sim/wire/team_colour.h"
 #include "sim/wire/vec2.h"
@@ -54,5 +57,10 @@ struct FieldPicture {
 // The SVG document (UTF-8, ending in a newline). Text is escaped; plans of robots that are not
 // in `robots` still get their path, aim and target, but no label.
 std::string field_svg(const FieldPicture& picture);
+
+// The boxes of the picture's labels in picture pixels, one per plan whose robot is in `robots`,
+// in plan order; and the picture's size. field_svg draws the labels in these boxes.
+std::vector<LabelBox> field_label_boxes(const FieldPicture& picture);
+LabelBox field_picture_bounds(const FieldPicture& picture);
 
 }  // namespace arena

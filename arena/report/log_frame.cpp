@@ -7,8 +7,7 @@
 #include <string>
 
 #include "arena/io/config_json.h"
-#include "arena/io/perception_config.h"
-#include "arena/log/match_log.h"
+#include "arena/report/log_header.h"
 
 namespace arena {
 
@@ -20,18 +19,6 @@ using sim::wire::Vec2;
 // "LOG:5" names a line the way a compiler does.
 std::string line_name(const std::filesystem::path& log, std::int64_t line) {
   return log.string() + ":" + std::to_string(line);
-}
-
-// One line as JSON. parse_json_text numbers lines within its text, which here is the one line:
-// its "NAME:1:COL: ..." becomes "LOG:LINE:COL: ...".
-Json parse_line(const std::string& text, const std::filesystem::path& log, std::int64_t line) {
-  try {
-    return parse_json_text(text, "");
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    const std::string rest = message.rfind(":1:", 0) == 0 ? message.substr(2) : message;
-    throw InputError(line_name(log, line) + rest);
-  }
 }
 
 std::string read_string(JsonReader& reader, std::string_view key) {
@@ -83,36 +70,7 @@ PicturePlan read_plan(JsonReader reader, TeamColour team) {
   return plan;
 }
 
-struct Header {
-  std::string scenario;
-  std::uint64_t seed = 0;
-  sim::WorldConfig config;
-};
-
-Header read_header(const Json& json, const std::string& name) {
-  JsonReader reader(json, name);
-  if (!reader.has("type") || reader.raw("type") != "header" || !reader.has("format") ||
-      reader.raw("format") != kLogFormat) {
-    reader.fail_here("not a match log header (expected \"type\": \"header\", \"format\": \"" +
-                     std::string(kLogFormat) + "\")");
-  }
-  int version = 0;
-  reader.read_required("version", version);
-  if (version < 1 || version > kLogVersion) {
-    reader.fail("version", "this arena reads log versions 1 to " + std::to_string(kLogVersion) +
-                               ", got " + std::to_string(version));
-  }
-  Header header;
-  reader.read("scenario", header.scenario);
-  reader.read("seed", header.seed);
-  JsonReader config = reader.object("config");
-  PerceptionConfig perception;
-  read_perception(config, perception);  // first: from_json rejects keys not yet read
-  from_json(config, header.config);
-  return header;
-}
-
-std::string caption(const Header& h, std::int64_t frame, JsonReader& line) {
+std::string caption(const LogHeader& h, std::int64_t frame, JsonReader& line) {
   std::int64_t tick = 0;
   double t = 0.0;
   std::string phase;
@@ -133,7 +91,7 @@ std::string caption(const Header& h, std::int64_t frame, JsonReader& line) {
   return out.str();
 }
 
-FieldPicture read_frame(const Json& json, const std::string& name, const Header& h,
+FieldPicture read_frame(const Json& json, const std::string& name, const LogHeader& h,
                         std::int64_t frame) {
   JsonReader line(json, name);
   if (!line.has("type") || line.raw("type") != "frame") {
@@ -181,12 +139,12 @@ Result<FieldPicture> read_log_frame(const std::filesystem::path& log, std::int64
     if (!in) throw InputError(log.string() + ": cannot open file");
     std::string text;
     if (!std::getline(in, text)) throw InputError(log.string() + ": empty file, not a match log");
-    const Header header = read_header(parse_line(text, log, 1), line_name(log, 1));
+    const LogHeader header = read_log_header(parse_log_line(text, log, 1), line_name(log, 1));
     // Frame k is line k + 2: every line after the header is a frame line.
     std::int64_t frames = 0;
     for (std::int64_t line = 2; std::getline(in, text); ++line, ++frames) {
       if (frames != frame) continue;
-      return read_frame(parse_line(text, log, line), line_name(log, line), header, frame);
+      return read_frame(parse_log_line(text, log, line), line_name(log, line), header, frame);
     }
     if (in.bad()) throw InputError(log.string() + ": cannot read file");
     throw InputError(log.string() + ": --frame " + std::to_string(frame) +

@@ -1,0 +1,62 @@
+// Reading a match log's header line; see log_header.h.
+#include "arena/report/log_header.h"
+
+#include "arena/io/config_json.h"
+#include "arena/io/perception_config.h"
+#include "arena/log/match_log.h"
+
+namespace arena {
+
+namespace {
+
+// A team's entry in the header's "teams": a string before version 3, else a string or the team
+// config object (a playbook team names its playbook).
+std::string team_name(const Json& team) {
+  if (team.is_string()) return team.get<std::string>();
+  if (team.is_object() && team.contains("playbook") && team.at("playbook").is_string())
+    return team.at("playbook").get<std::string>();
+  return team.is_object() ? "tactics" : "none";
+}
+
+}  // namespace
+
+// parse_json_text numbers lines within its text, which here is the one line: its
+// "NAME:1:COL: ..." becomes "LOG:LINE:COL: ...".
+Json parse_log_line(const std::string& text, const std::filesystem::path& log, std::int64_t line) {
+  try {
+    return parse_json_text(text, "");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    const std::string rest = message.rfind(":1:", 0) == 0 ? message.substr(2) : message;
+    throw InputError(log.string() + ":" + std::to_string(line) + rest);
+  }
+}
+
+LogHeader read_log_header(const Json& json, const std::string& name) {
+  JsonReader reader(json, name);
+  if (!reader.has("type") || reader.raw("type") != "header" || !reader.has("format") ||
+      reader.raw("format") != kLogFormat) {
+    reader.fail_here("not a match log header (expected \"type\": \"header\", \"format\": \"" +
+                     std::string(kLogFormat) + "\")");
+  }
+  LogHeader header;
+  reader.read_required("version", header.version);
+  if (header.version < 1 || header.version > kLogVersion) {
+    reader.fail("version", "this arena reads log versions 1 to " + std::to_string(kLogVersion) +
+                               ", got " + std::to_string(header.version));
+  }
+  reader.read("scenario", header.scenario);
+  reader.read("seed", header.seed);
+  if (reader.has("teams") && reader.raw("teams").is_object()) {
+    const Json& teams = reader.raw("teams");
+    if (teams.contains("yellow")) header.teams[0] = team_name(teams.at("yellow"));
+    if (teams.contains("blue")) header.teams[1] = team_name(teams.at("blue"));
+  }
+  JsonReader config = reader.object("config");
+  PerceptionConfig perception;
+  read_perception(config, perception);  // first: from_json rejects keys not yet read
+  from_json(config, header.config);
+  return header;
+}
+
+}  // namespace arena
