@@ -27,6 +27,7 @@ if(STP_ARENA_BENCHMARKS)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE sim stp arena benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE STP_ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
 

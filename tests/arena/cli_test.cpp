@@ -166,5 +166,36 @@ TEST(CliTest, RenderBadInputExitsTwo) {
   EXPECT_PRED2(contains, unwritable.output, "arena: error: --out: ");
 }
 
+TEST(CliTest, ViewWritesTheReplayPageBesideTheLogOrWhereAsked) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(run_arena("scenario " + quoted(file) + " --out " + quoted(out)).exit_code, 0);
+  std::filesystem::remove(out / "view.html");
+  const Outcome beside = run_arena("view " + quoted(out / "log.jsonl"));
+  EXPECT_EQ(beside.exit_code, 0) << beside.output;
+  EXPECT_PRED2(contains, beside.output, "(16 frames)");
+  const std::string page = arena::testing::read_file(out / "view.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  const auto there = dir.path() / "page.html";
+  EXPECT_EQ(run_arena("view " + quoted(out / "log.jsonl") + " --out " + quoted(there)).exit_code,
+            0);
+  EXPECT_EQ(arena::testing::read_file(there), page) << "the same log gives the same page";
+}
+
+TEST(CliTest, ViewBadInputExitsTwoAndLeavesNoPage) {
+  const TempDir dir;
+  const auto log = dir.write("log.jsonl", "{\"type\": \"frame\"}\n");
+  const Outcome o = run_arena("view " + quoted(log));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_PRED2(contains, o.output,
+               "arena: error: " + log.string() + ":1: top level: not a match log header");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "view.html"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "view.html.part"));
+  const Outcome missing = run_arena("view " + quoted(dir.path() / "absent.jsonl"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_PRED2(contains, missing.output, "absent.jsonl: cannot open file");
+}
+
 }  // namespace
 }  // namespace arena

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "arena/io/perception_config.h"
@@ -132,6 +133,38 @@ TEST(FieldSvgTest, EscapesTextAndDrawsPlansOfAbsentRobotsWithoutALabel) {
   EXPECT_EQ(count(svg, "class=\"label\""), 0u) << "robot blue/4 is not on the field";
   EXPECT_EQ(count(svg, "class=\"aim\""), 0u);
   EXPECT_EQ(count(svg, "<circle class=\"ball\""), 0u);
+}
+
+// The picture's labels: ten robots crowded at the right edge, each acting with a long tactic
+// line; every label box is inside the picture and none overlaps another, and each is drawn at
+// its box (its x, and its width as textLength).
+TEST(FieldSvgTest, LabelsStayInsideThePictureAndApart) {
+  FieldPicture p;
+  for (int id = 0; id < 10; ++id) {
+    const TeamColour team = id < 5 ? TeamColour::kYellow : TeamColour::kBlue;
+    p.robots.push_back({team, id % 5, {1.35, -1.1 + 0.24 * id}, 0.0});
+    p.plans.push_back({team,
+                       id % 5,
+                       "position_for_rebound {R {S 600 400} {S 900 300} 300}",
+                       "Position",
+                       std::nullopt,
+                       std::nullopt,
+                       {}});
+  }
+  const std::vector<LabelBox> boxes = field_label_boxes(p);
+  const LabelBox bounds = field_picture_bounds(p);
+  ASSERT_EQ(boxes.size(), 10u);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_TRUE(inside(boxes[i], bounds)) << "label " << i << " at x " << boxes[i].x;
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_EQ(overlap_area(boxes[i], boxes[j]), 0.0) << "labels " << j << " and " << i;
+  }
+  const std::string svg = field_svg(p);
+  EXPECT_EQ(count(svg, "<text class=\"label\""), 10u);
+  char first[64];
+  std::snprintf(first, sizeof first, "<text class=\"label\" x=\"%.1f\"", boxes[0].x + 2.0);
+  EXPECT_PRED2(contains, svg, first);
+  EXPECT_PRED2(contains, svg, "lengthAdjust=\"spacingAndGlyphs\"");
 }
 
 TEST(LogFrameTest, AFrameOutOfRangeNamesKAndTheCount) {
