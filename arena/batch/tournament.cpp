@@ -48,9 +48,8 @@ Json replay_config(const TournamentSpec& spec) {
 
 std::filesystem::path log_path(const std::filesystem::path& out_dir, const MatchJob& job,
                                const TournamentSpec& spec) {
-  return out_dir / "logs" /
-         (std::to_string(job.index) + "-" + spec.teams[job.yellow].name + "-vs-" +
-          spec.teams[job.blue].name + "-seed" + std::to_string(job.seed) + ".jsonl");
+  return match_log_path(out_dir, job.index, spec.teams[job.yellow].name, spec.teams[job.blue].name,
+                        job.seed);
 }
 
 // A match the harness flags for --logs failures: it failed, or a team could not calibrate.
@@ -248,6 +247,14 @@ std::string replay_command(const TournamentSpec& spec, const Json& entry,
          path_of(entry.at("blue")) + " --config " + shell_word((dir / "match.json").string()) +
          " --half-s " + format_number(spec.match.world.referee.half_duration_s) + " --seed " +
          std::to_string(entry.at("seed").get<std::uint64_t>());
+}
+
+std::filesystem::path match_log_path(const std::filesystem::path& out_dir, std::int64_t index,
+                                     const std::string& yellow, const std::string& blue,
+                                     std::uint64_t seed) {
+  return out_dir / "logs" /
+         (std::to_string(index) + "-" + yellow + "-vs-" + blue + "-seed" + std::to_string(seed) +
+          ".jsonl");
 }
 
 std::optional<KeepLogs> keep_logs_from(std::string_view name) {

@@ -58,6 +58,12 @@ struct TournamentResult {
   std::string example_replay;  // the replay command of the journal's first match
 };
 
+// Where a kept match log goes: DIR/logs/<index>-<yellow>-vs-<blue>-seed<seed>.jsonl (the
+// journal line's index, team names and seed).
+std::filesystem::path match_log_path(const std::filesystem::path& out_dir, std::int64_t index,
+                                     const std::string& yellow, const std::string& blue,
+                                     std::uint64_t seed);
+
 // The `arena match` command that plays journal line `entry` of a tournament in `dir` again, with
 // the same log (DIR/match.json is the match config the tournament wrote).
 std::string replay_command(const TournamentSpec& spec, const Json& entry,

@@ -1,5 +1,6 @@
 // `arena scenario FILE.json [--seed N] [--out DIR]`: runs a scenario (arena/run/scenario.h) and
-// writes DIR/log.jsonl and DIR/summary.json (default DIR: runs/scenarios/<scenario name>), then
+// writes DIR/log.jsonl, DIR/summary.json and DIR/view.html, the replay page of the log
+// (arena/report/replay_page.h; default DIR: runs/scenarios/<scenario name>), then
 // prints a short summary: score, referee events, digest, for each perceiving team a line of its
 // perception error report (arena/run/perception_report.h), and the speed of the run with the
 // wall time of its parts.
@@ -12,6 +13,7 @@
 
 #include "arena/cli/commands.h"
 #include "arena/io/number_format.h"
+#include "arena/report/replay_page.h"
 #include "arena/run/scenario.h"
 
 namespace arena::cli {
@@ -105,7 +107,7 @@ void print_summary(const MatchSummary& s, const std::filesystem::path& out_dir) 
   for (const PerceptionReport& r : s.perception) print_perception(r);
   std::cout << "digest    " << s.log_digest << "\n";
   print_profile(s);
-  std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json)\n";
+  std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json, view.html)\n";
 }
 
 int run_scenario_command(ScenarioOptions& options) {
@@ -119,6 +121,9 @@ int run_scenario_command(ScenarioOptions& options) {
                           : std::filesystem::path(options.out);
   const Result<MatchSummary> run = run_scenario_to_dir(scenario, seed, out_dir);
   if (!run.ok()) return bad_input(run.error().what());
+  const Result<std::size_t> view =
+      write_replay_page_file(out_dir / "log.jsonl", replay_page_path(out_dir / "log.jsonl"));
+  if (!view.ok()) return bad_input(view.error().what());
   print_summary(run.value(), out_dir);
   return 0;
 }

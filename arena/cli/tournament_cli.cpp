@@ -17,6 +17,7 @@
 #include "arena/report/ab_html_report.h"
 #include "arena/report/match_report.h"
 #include "arena/report/regret_html_report.h"
+#include "arena/report/replay_page.h"
 #include "arena/report/tournament_html_report.h"
 #include "arena/run/match.h"
 #include "arena/run/match_summary.h"
@@ -157,6 +158,27 @@ std::string half_flag(std::optional<double> half_s) {
   return half_s ? " --half-s " + format_number(*half_s) : "";
 }
 
+// The replay page of a journal line's match, relative to DIR, when DIR/logs keeps its log: the
+// page is written beside the log (replay_page.h) unless it is already there and newer. Empty
+// when the log was not kept, or when its page cannot be written (the report says "–").
+std::string match_view(const std::filesystem::path& dir, const Json& e) {
+  if (!e.contains("index") || !e.contains("yellow") || !e.contains("blue") || !e.contains("seed") ||
+      !e.at("index").is_number_integer() || !e.at("yellow").is_string() ||
+      !e.at("blue").is_string() || !e.at("seed").is_number_unsigned())
+    return "";
+  const std::filesystem::path log =
+      match_log_path(dir, e.at("index").get<std::int64_t>(), e.at("yellow").get<std::string>(),
+                     e.at("blue").get<std::string>(), e.at("seed").get<std::uint64_t>());
+  std::error_code ec;
+  if (!std::filesystem::exists(log, ec)) return "";
+  const std::filesystem::path page = replay_page_path(log);
+  const bool fresh =
+      std::filesystem::exists(page, ec) &&
+      std::filesystem::last_write_time(page, ec) >= std::filesystem::last_write_time(log, ec);
+  if (!fresh && !write_replay_page_file(log, page).ok()) return "";
+  return "logs/" + page.filename().string();
+}
+
 // The report's input shared by the commands: the journal's lines with their replay commands
 // (none when `spec` is null) and the facts every page gives. The command line leaves out
 // --jobs, --resume and --junit, which change nothing in the results, so that the page of a run
@@ -173,6 +195,7 @@ TournamentHtmlInput html_input(const std::string& title, const std::string& comm
   for (const Json& e : in.entries) {
     failed += e.contains("error") ? 1 : 0;
     in.replay.push_back(spec != nullptr ? replay_command(*spec, e, dir) : "");
+    in.views.push_back(match_view(dir, e));
   }
   in.facts.emplace_back("spec digest", digest);
   if (spec != nullptr) {

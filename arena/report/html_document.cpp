@@ -51,6 +51,7 @@ const char* cell_class(CellKind k) {
     case CellKind::kRowHeading:
       return " class=\"head\"";
     case CellKind::kText:
+    case CellKind::kLink:
       break;
   }
   return "";
@@ -58,6 +59,8 @@ const char* cell_class(CellKind k) {
 
 std::string cell_html(const HtmlCell& c) {
   const std::string text = xml_escaped(c.text);
+  if (c.kind == CellKind::kLink)
+    return "<td><a href=\"" + xml_escaped(c.href) + "\">" + text + "</a></td>";
   return std::string("<td") + cell_class(c.kind) + ">" +
          (c.kind == CellKind::kCode ? "<code>" + text + "</code>" : text) + "</td>";
 }

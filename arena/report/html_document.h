@@ -33,24 +33,29 @@ enum class CellKind {
   kNumber,      // right-aligned, tabular figures
   kCode,        // a command or digest, monospace
   kRowHeading,  // bold: the first cell of a group (Table 11's skill)
+  kLink,        // the text as a link to href (a match's replay page)
 };
 
 struct HtmlCell {
   std::string text;
   CellKind kind = CellKind::kText;
+  std::string href;  // kLink only: relative to the page
 };
 
 inline HtmlCell text_cell(std::string t) {
-  return {std::move(t), CellKind::kText};
+  return {std::move(t), CellKind::kText, {}};
 }
 inline HtmlCell number_cell(std::string t) {
-  return {std::move(t), CellKind::kNumber};
+  return {std::move(t), CellKind::kNumber, {}};
 }
 inline HtmlCell code_cell(std::string t) {
-  return {std::move(t), CellKind::kCode};
+  return {std::move(t), CellKind::kCode, {}};
 }
 inline HtmlCell heading_cell(std::string t) {
-  return {std::move(t), CellKind::kRowHeading};
+  return {std::move(t), CellKind::kRowHeading, {}};
+}
+inline HtmlCell link_cell(std::string t, std::string href) {
+  return {std::move(t), CellKind::kLink, std::move(href)};
 }
 
 struct HtmlTable {

@@ -6,6 +6,7 @@
 
 #include "arena/report/match_html_report.h"
 #include "arena/report/match_report.h"
+#include "arena/report/replay_page.h"
 #include "arena/run/scenario.h"
 
 namespace arena {
@@ -30,9 +31,12 @@ Result<MatchSummary> run_match_to_dir(const MatchSetup& setup, std::uint64_t see
   const std::filesystem::path config = out_dir / "match.json";
   if (!write_text(config, to_json(setup.config.world, setup.config.perception).dump(2) + "\n"))
     return InputError(config.string() + ": write failed");
+  const Result<std::size_t> view =
+      write_replay_page_file(out_dir / "log.jsonl", out_dir / "view.html");
+  if (!view.ok()) return view.error();
   const std::filesystem::path report = out_dir / "report.html";
-  if (!write_text(report,
-                  match_html(setup, run.value(), match_replay_command(setup, seed, config))))
+  if (!write_text(report, match_html(setup, run.value(), match_replay_command(setup, seed, config),
+                                     "view.html")))
     return InputError(report.string() + ": write failed");
   return run;
 }

@@ -13,7 +13,8 @@
 namespace arena {
 
 // Plays the match into a folder: DIR/log.jsonl, DIR/summary.json, DIR/match.json (the resolved
-// match config, which the replay command reads) and DIR/report.html.
+// match config, which the replay command reads), DIR/view.html (the replay page, replay_page.h)
+// and DIR/report.html, which links to it.
 Result<MatchSummary> run_match_to_dir(const MatchSetup& setup, std::uint64_t seed,
                                       const std::filesystem::path& out_dir);
 

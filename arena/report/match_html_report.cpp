@@ -1,6 +1,7 @@
 // The HTML report of a match (match_html_report.h).
 #include "arena/report/match_html_report.h"
 
+#include "arena/io/html_escape.h"
 #include "arena/report/game_quality_html.h"
 #include "arena/report/html_document.h"
 #include "arena/report/html_report_tables.h"
@@ -118,8 +119,15 @@ std::string perception_section(const MatchSetup& setup, const MatchSummary& s) {
 
 }  // namespace
 
-std::string match_html(const MatchSetup& setup, const MatchSummary& s, const std::string& replay) {
+std::string match_html(const MatchSetup& setup, const MatchSummary& s, const std::string& replay,
+                       const std::string& view) {
   HtmlSections sections;
+  if (!view.empty()) {
+    sections.add("watch", "Watch the match",
+                 "<p><a href=\"" + xml_escaped(view) + "\">" + xml_escaped(view) +
+                     "</a>: the replay page of the log (arena view), the field and every "
+                     "robot's tactic frame by frame.</p>\n");
+  }
   sections.add("score", "Score and referee decisions", score_section(setup, s));
   sections.add("plays", "Plays (Tables 9 and 10)", plays_section(setup, s));
   sections.add("skills", "Skill transitions (Table 11)", skills_section(setup, s));

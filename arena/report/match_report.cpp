@@ -122,6 +122,7 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
   out += "out       " + out_dir.string() +
          " (log.jsonl; summary.json with Tables 9 and 10 under \"plays\")\n";
   out += "report    " + (out_dir / "report.html").string() + "\n";
+  out += "view      " + (out_dir / "view.html").string() + " (the replay page)\n";
   return out;
 }
 

@@ -102,6 +102,12 @@ std::string matches_table(const TournamentHtmlInput& in) {
   t.header_kinds = {CellKind::kNumber, CellKind::kText, CellKind::kText,   CellKind::kNumber,
                     CellKind::kNumber, CellKind::kText, CellKind::kNumber, CellKind::kText};
   t.css_class = "matches";
+  const bool watch = std::any_of(in.views.begin(), in.views.end(),
+                                 [](const std::string& v) { return !v.empty(); });
+  if (watch) {
+    t.header.push_back("watch");
+    t.header_kinds.push_back(CellKind::kText);
+  }
   for (std::size_t i = 0; i < in.entries.size(); ++i) {
     const Json& e = in.entries[i];
     const bool failed = e.contains("error");
@@ -115,6 +121,9 @@ std::string matches_table(const TournamentHtmlInput& in) {
          failed ? text_cell("failed: " + string_or(e, "error", "")) : number_cell(score_text(e)),
          code_cell(string_or(e, "log_digest", "").substr(0, 12)), number_cell(wall),
          code_cell(i < in.replay.size() ? in.replay[i] : "")});
+    if (!watch) continue;
+    const std::string view = i < in.views.size() ? in.views[i] : "";
+    t.rows.back().push_back(view.empty() ? text_cell("\u2013") : link_cell("view", view));
   }
   return html_table(t);
 }

@@ -8,7 +8,8 @@
 //     figures against each opponent and over all, with 95 % intervals (game_quality_totals.h);
 //   - one row per match: index, yellow, blue, seed, score, log digest prefix, wall time (the
 //     journal's "wall", the only value that differs between identical runs) and the command that
-//     replays it (tournament.h, replay_command), or the error of a match that failed.
+//     replays it (tournament.h, replay_command), or the error of a match that failed; and, when
+//     some match's log was kept, a link to each kept match's replay page.
 #pragma once
 
 #include <string>
@@ -27,6 +28,8 @@ struct TournamentHtmlInput {
   Standings standings;
   std::vector<Json> entries;        // the journal lines, in journal order
   std::vector<std::string> replay;  // the replay command of each entry (empty: none known)
+  // The replay page of each entry relative to the report, where its log was kept (empty: none).
+  std::vector<std::string> views;
 };
 
 // The sections of a page, with their table of contents.
