@@ -487,6 +487,9 @@ TEST(MatchHtmlTest, ScoreGoalTimesPlaysTablesAndTheReplayCommand) {
   EXPECT_PRED2(contains, html, "<pre class=\"command\">" + xml_escaped(replay) + "</pre>");
   EXPECT_FALSE(contains(html, "<b>&"));
   EXPECT_EQ(html, match_html(setup, s, replay));
+  EXPECT_FALSE(contains(html, "view.html")) << "no replay page given, no link";
+  EXPECT_PRED2(contains, match_html(setup, s, replay, "view.html"),
+               "<a href=\"view.html\">view.html</a>");
 }
 
 TEST(MatchReplayConfigTest, TheWrittenMatchConfigLoadsBackAsTheSameConfig) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -174,6 +176,14 @@ TEST(MatchCommandTest, PrintsTheResultAndWritesLogAndSummary) {
   const Json summary = parse_json_file(dir.path() / "out" / "summary.json");
   EXPECT_TRUE(summary.at("plays").at("yellow").at("tables").contains("end"));
   EXPECT_EQ(summary.at("plays").at("yellow").at("rule"), "cmdragons");
+  // The replay page beside the log, which the report links and the result names.
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "view.html"));
+  std::ifstream report(dir.path() / "out" / "report.html");
+  const std::string html((std::istreambuf_iterator<char>(report)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<a href=\"view.html\">view.html</a>"), std::string::npos);
+  EXPECT_NE(run.output.find("view      " + (dir.path() / "out" / "view.html").string()),
+            std::string::npos);
 }
 
 }  // namespace

@@ -262,6 +262,37 @@ TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
   EXPECT_EQ(count_of(verified, "<failure message=\"log digest "), 1) << verified;
 }
 
+// With --logs all every kept log gets its replay page beside it, and the report's matches table
+// links each page; without kept logs the table has no "watch" column.
+TEST(TournamentViewTest, KeptLogsGetReplayPagesThatTheReportLinks) {
+  testing::TempDir dir;
+  const std::filesystem::path spec = dir.write("small.json", small_spec("[3]"));
+  const auto out = dir.path() / "t";
+  const auto run = testing::run_arena("tournament " + testing::quoted(spec) +
+                                      " --jobs 2 --logs all --out " + testing::quoted(out));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string report = read_text(out / "report.html");
+  int pages = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "logs")) {
+    if (entry.path().extension() != ".jsonl") continue;
+    const std::filesystem::path page =
+        std::filesystem::path(entry.path()).replace_extension(".html");
+    EXPECT_TRUE(std::filesystem::exists(page)) << page;
+    EXPECT_NE(report.find("<a href=\"logs/" + page.filename().string() + "\">view</a>"),
+              std::string::npos)
+        << page.filename();
+    ++pages;
+  }
+  EXPECT_EQ(pages, 2);
+  EXPECT_EQ(count_of(report, ">watch</th>"), 1);
+  const auto bare = dir.path() / "bare";
+  ASSERT_EQ(testing::run_arena("tournament " + testing::quoted(spec) + " --jobs 2 --out " +
+                               testing::quoted(bare))
+                .exit_code,
+            0);
+  EXPECT_EQ(count_of(read_text(bare / "report.html"), ">watch</th>"), 0);
+}
+
 TEST(TournamentMergeTest, MergeRefusesShardsOfDifferentSpecs) {
   testing::TempDir dir;
   const std::filesystem::path a = dir.write("a.json", small_spec("[3]"));
