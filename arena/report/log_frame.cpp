@@ -133,13 +133,10 @@ FieldPicture read_frame(const Json& json, const std::string& name, const LogHead
 
 Result<FieldPicture> read_log_frame(const std::filesystem::path& log, std::int64_t frame) {
   try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(log, ec)) throw InputError(log.string() + ": is a directory");
-    std::ifstream in(log, std::ios::binary);
-    if (!in) throw InputError(log.string() + ": cannot open file");
+    OpenLog open = open_log(log);
+    std::ifstream& in = open.in;
+    const LogHeader& header = open.header;
     std::string text;
-    if (!std::getline(in, text)) throw InputError(log.string() + ": empty file, not a match log");
-    const LogHeader header = read_log_header(parse_log_line(text, log, 1), line_name(log, 1));
     // Frame k is line k + 2: every line after the header is a frame line.
     std::int64_t frames = 0;
     for (std::int64_t line = 2; std::getline(in, text); ++line, ++frames) {

@@ -32,6 +32,18 @@ Json parse_log_line(const std::string& text, const std::filesystem::path& log, s
   }
 }
 
+OpenLog open_log(const std::filesystem::path& log) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(log, ec)) throw InputError(log.string() + ": is a directory");
+  OpenLog open{std::ifstream(log, std::ios::binary), {}};
+  if (!open.in) throw InputError(log.string() + ": cannot open file");
+  std::string text;
+  if (!std::getline(open.in, text))
+    throw InputError(log.string() + ": empty file, not a match log");
+  open.header = read_log_header(parse_log_line(text, log, 1), log.string() + ":1");
+  return open;
+}
+
 LogHeader read_log_header(const Json& json, const std::string& name) {
   JsonReader reader(json, name);
   if (!reader.has("type") || reader.raw("type") != "header" || !reader.has("format") ||

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "arena/io/json_reader.h"
@@ -28,5 +29,13 @@ Json parse_log_line(const std::string& text, const std::filesystem::path& log, s
 
 // Throws InputError naming `name` (the file and line, "LOG:1") and the key.
 LogHeader read_log_header(const Json& line, const std::string& name);
+
+// A log opened for reading line by line, its header line read.
+struct OpenLog {
+  std::ifstream in;  // at line 2, the first frame line
+  LogHeader header;
+};
+// Throws InputError for a folder, a file that cannot be opened, an empty file and a bad header.
+OpenLog open_log(const std::filesystem::path& log);
 
 }  // namespace arena

@@ -287,14 +287,10 @@ void clear(ReplayColumns& c) {
 
 std::size_t read_replay_log(const std::filesystem::path& log, std::size_t chunk_frames,
                             ReplayStrings& strings, const ReplayLogHandlers& handlers) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(log, ec)) throw InputError(log.string() + ": is a directory");
-  std::ifstream in(log, std::ios::binary);
-  if (!in) throw InputError(log.string() + ": cannot open file");
+  OpenLog open = open_log(log);
+  std::ifstream& in = open.in;
+  handlers.header(open.header);
   std::string text;
-  if (!std::getline(in, text)) throw InputError(log.string() + ": empty file, not a match log");
-  const std::string first = log.string() + ":1";
-  handlers.header(read_log_header(parse_log_line(text, log, 1), first));
   simdjson::dom::parser parser;
   ReplayColumns columns;
   std::size_t frames = 0;

@@ -57,7 +57,7 @@ def browser():
     options = webdriver.ChromeOptions()
     options.binary_location = chromium
     for flag in ["--headless=new", "--window-size=1280,900", "--force-device-scale-factor=2",
-                 "--disable-gpu", "--no-first-run", "--allow-file-access-from-files"]:
+                 "--disable-gpu", "--no-first-run", "--disable-dev-shm-usage"]:
         options.add_argument(flag)
     if os.geteuid() == 0:
         options.add_argument("--no-sandbox")
