@@ -3,11 +3,13 @@
 // the page's string table (replay_strings.h). A frame has one value in each per-frame column;
 // a list in a frame (robots, events, a team's plans, ...) has a per-frame count column and one
 // value per item in its item columns, items in frame order, so the page finds frame k's items
-// by the running sum of the counts.
+// by the running sum of the counts. The page stores most columns as differences from the
+// previous frame (replay_page.h), which these columns do not: they hold the values.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace arena {
@@ -59,31 +61,57 @@ struct ReplayColumns {
   std::size_t frames() const { return tick.size(); }
 };
 
-// Calls f(name, column) for every column, in the order the page's script lists them too
-// (arena/report/replay/replay.js, COLUMNS); team columns are named "yellow.ball_n", ...
+// Calls f(name, column, counts) for every column, in the order the page's script lists them
+// too (arena/report/replay/replay.js, COLUMNS); team columns are named "yellow.ball_n", ...
+// `counts` is the per-frame count column of an item column, nullptr for a per-frame column,
+// and &kNoDelta for the path columns, whose items follow each robot report's path_n.
+inline const ReplayColumn kNoDelta;
+
 template <class Columns, class F>
 void for_each_team_column(Columns& t, F&& f) {
-  f("ball_n", t.ball_n), f("own_n", t.own_n), f("opp_n", t.opp_n), f("plan_n", t.plan_n);
-  f("play", t.play), f("weight_n", t.weight_n), f("started_n", t.started_n);
-  f("ended_n", t.ended_n), f("ball_x", t.ball_x), f("ball_y", t.ball_y);
-  f("ball_seen", t.ball_seen), f("own_id", t.own_id), f("own_x", t.own_x), f("own_y", t.own_y);
-  f("own_theta", t.own_theta), f("opp_x", t.opp_x), f("opp_y", t.opp_y);
-  f("plan_id", t.plan_id), f("plan_tactic", t.plan_tactic), f("plan_skill", t.plan_skill);
-  f("plan_flags", t.plan_flags), f("plan_aim_x", t.plan_aim_x), f("plan_aim_y", t.plan_aim_y);
-  f("plan_target_x", t.plan_target_x), f("plan_target_y", t.plan_target_y);
-  f("plan_path_n", t.plan_path_n), f("path_x", t.path_x), f("path_y", t.path_y);
-  f("weight", t.weight), f("started_play", t.started_play), f("started_entry", t.started_entry);
-  f("ended_play", t.ended_play), f("ended_result", t.ended_result);
+  for (auto [name, column] : {std::pair{"ball_n", &t.ball_n},
+                              {"own_n", &t.own_n},
+                              {"opp_n", &t.opp_n},
+                              {"plan_n", &t.plan_n},
+                              {"play", &t.play},
+                              {"weight_n", &t.weight_n},
+                              {"started_n", &t.started_n},
+                              {"ended_n", &t.ended_n}})
+    f(name, *column, nullptr);
+  f("ball_x", t.ball_x, &t.ball_n), f("ball_y", t.ball_y, &t.ball_n);
+  f("ball_seen", t.ball_seen, &t.ball_n);
+  f("own_id", t.own_id, &t.own_n), f("own_x", t.own_x, &t.own_n);
+  f("own_y", t.own_y, &t.own_n), f("own_theta", t.own_theta, &t.own_n);
+  f("opp_x", t.opp_x, &t.opp_n), f("opp_y", t.opp_y, &t.opp_n);
+  f("plan_id", t.plan_id, &t.plan_n), f("plan_tactic", t.plan_tactic, &t.plan_n);
+  f("plan_skill", t.plan_skill, &t.plan_n), f("plan_flags", t.plan_flags, &t.plan_n);
+  f("plan_aim_x", t.plan_aim_x, &t.plan_n), f("plan_aim_y", t.plan_aim_y, &t.plan_n);
+  f("plan_target_x", t.plan_target_x, &t.plan_n);
+  f("plan_target_y", t.plan_target_y, &t.plan_n);
+  f("plan_path_n", t.plan_path_n, &t.plan_n);
+  f("path_x", t.path_x, &kNoDelta), f("path_y", t.path_y, &kNoDelta);
+  f("weight", t.weight, &t.weight_n);
+  f("started_play", t.started_play, &t.started_n);
+  f("started_entry", t.started_entry, &t.started_n);
+  f("ended_play", t.ended_play, &t.ended_n), f("ended_result", t.ended_result, &t.ended_n);
 }
 
 template <class Columns, class F>
 void for_each_frame_column(Columns& c, F&& f) {
-  f("tick", c.tick), f("phase", c.phase), f("referee", c.referee);
-  f("score_yellow", c.score_yellow), f("score_blue", c.score_blue), f("ball_x", c.ball_x);
-  f("ball_y", c.ball_y), f("robot_n", c.robot_n), f("event_n", c.event_n);
-  f("robot_key", c.robot_key), f("robot_x", c.robot_x), f("robot_y", c.robot_y);
-  f("robot_theta", c.robot_theta), f("event_kind", c.event_kind), f("event_team", c.event_team);
-  f("event_detail", c.event_detail);
+  for (auto [name, column] : {std::pair{"tick", &c.tick},
+                              {"phase", &c.phase},
+                              {"referee", &c.referee},
+                              {"score_yellow", &c.score_yellow},
+                              {"score_blue", &c.score_blue},
+                              {"ball_x", &c.ball_x},
+                              {"ball_y", &c.ball_y},
+                              {"robot_n", &c.robot_n},
+                              {"event_n", &c.event_n}})
+    f(name, *column, nullptr);
+  f("robot_key", c.robot_key, &c.robot_n), f("robot_x", c.robot_x, &c.robot_n);
+  f("robot_y", c.robot_y, &c.robot_n), f("robot_theta", c.robot_theta, &c.robot_n);
+  f("event_kind", c.event_kind, &c.event_n), f("event_team", c.event_team, &c.event_n);
+  f("event_detail", c.event_detail, &c.event_n);
 }
 
 }  // namespace arena

@@ -278,9 +278,9 @@ void read_frame(const Line& l, object frame, ReplayColumns& c) {
 }
 
 void clear(ReplayColumns& c) {
-  for_each_frame_column(c, [](const char*, ReplayColumn& column) { column.clear(); });
-  for (TeamReplayColumns& t : c.teams)
-    for_each_team_column(t, [](const char*, ReplayColumn& column) { column.clear(); });
+  const auto empty = [](const char*, ReplayColumn& column, const ReplayColumn*) { column.clear(); };
+  for_each_frame_column(c, empty);
+  for (TeamReplayColumns& t : c.teams) for_each_team_column(t, empty);
 }
 
 }  // namespace

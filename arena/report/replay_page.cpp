@@ -57,6 +57,27 @@ Json header_json(const LogHeader& h) {
           {"ball_radius_mm", mm(h.config.ball.radius_m)}};
 }
 
+// A column as the page stores it (docs/replay-page.md): each value less the value of the same
+// item in the previous frame of the chunk, when that frame had as many items (a per-frame
+// column: the previous frame's value); the values themselves in the chunk's first frame, where
+// the count changed, and for the path columns. Robots, beliefs and reports come in the same
+// order every frame and move a little per frame, so most differences are a digit or two.
+ReplayColumn frame_differences(const ReplayColumn& items, const ReplayColumn* counts,
+                               std::size_t frames) {
+  if (counts == &kNoDelta) return items;
+  ReplayColumn out(items.size());
+  std::size_t start = 0, previous_start = 0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const std::size_t n = counts ? static_cast<std::size_t>((*counts)[f]) : 1;
+    const bool aligned = f > 0 && (counts ? (*counts)[f - 1] == (*counts)[f] : true);
+    for (std::size_t j = 0; j < n; ++j)
+      out[start + j] = aligned ? items[start + j] - items[previous_start + j] : items[start + j];
+    previous_start = start;
+    start += n;
+  }
+  return out;
+}
+
 void append_column(std::string& out, const char* name, const ReplayColumn& column) {
   out += '"';
   out += name;
@@ -75,20 +96,23 @@ void write_chunk(std::ostream& out, const ReplayColumns& c, std::string& buffer)
   buffer.clear();
   buffer += "<script type=\"application/json\" class=\"replay-chunk\">{\"frames\":";
   buffer += std::to_string(c.frames());
-  for_each_frame_column(c, [&](const char* name, const ReplayColumn& column) {
-    buffer += ',';
-    append_column(buffer, name, column);
-  });
+  const std::size_t frames = c.frames();
+  for_each_frame_column(
+      c, [&](const char* name, const ReplayColumn& column, const ReplayColumn* counts) {
+        buffer += ',';
+        append_column(buffer, name, frame_differences(column, counts, frames));
+      });
   const char* colours[] = {"yellow", "blue"};
   for (int team = 0; team < 2; ++team) {
     buffer += ",\"";
     buffer += colours[team];
     buffer += "\":{";
     bool first = true;
-    for_each_team_column(c.teams[team], [&](const char* name, const ReplayColumn& column) {
+    for_each_team_column(c.teams[team], [&](const char* name, const ReplayColumn& column,
+                                            const ReplayColumn* counts) {
       if (!first) buffer += ',';
       first = false;
-      append_column(buffer, name, column);
+      append_column(buffer, name, frame_differences(column, counts, frames));
     });
     buffer += '}';
   }

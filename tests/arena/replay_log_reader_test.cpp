@@ -174,7 +174,7 @@ TEST(ReplayPageTest, ThePageEmbedsHeaderChunksStringsAndScript) {
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_PRED2(contains, page, "<script type=\"application/json\" id=\"replay-header\">");
   EXPECT_PRED2(contains, page, "\"length_mm\":2800");
-  EXPECT_PRED2(contains, page, "class=\"replay-chunk\">{\"frames\":2,\"tick\":[8,16]");
+  EXPECT_PRED2(contains, page, "class=\"replay-chunk\">{\"frames\":2,\"tick\":[8,8]");
   EXPECT_PRED2(contains, page, "yellow <\\/script> scores") << "no \"</\" inside a script element";
   EXPECT_PRED2(contains, page, "const ReplayLabels") << "the embedded script";
   EXPECT_EQ(page.find("http://"), std::string::npos) << "nothing from the network";

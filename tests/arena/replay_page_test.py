@@ -4,6 +4,7 @@ headless Chromium driven by python3-selenium (both installed by scripts/setup).
 
 The page of a shipped scenario's log (scenarios/tactic_shoot.json: yellow's robot 1 shoots and
 scores, yellow perceives and acts) is opened from file:// at a device pixel ratio of 2, and:
+  - the data the page decodes is the log's (ticks, ball and robots in mm, at a few frames);
   - no console error is logged and the canvas is drawn at the device pixel ratio;
   - "next goal" seeks to the goal's frame, where the score shown is 1 : 0 (0 : 0 a frame before);
   - frames stepped with the arrow key move the frame and the URL fragment by one each, and the
@@ -15,6 +16,7 @@ scores, yellow perceives and acts) is opened from file:// at a device pixel rati
 Usage: replay_page_test.py --arena build/arena
 """
 import argparse
+import json
 import math
 import os
 import pathlib
@@ -75,6 +77,12 @@ def make_page(arena, folder):
     return page
 
 
+def mm(metres):
+    """Metres to the page's millimetres as the arena rounds them (half away from zero)."""
+    v = metres * 1000
+    return int(math.copysign(math.floor(abs(v) + 0.5), v))
+
+
 def canvas_digest(d):
     return d.execute_script(
         "const c = document.getElementById('field');"
@@ -115,6 +123,20 @@ def run(d, page):
     check(dpr == 2 and abs(size[0] - 2 * size[1]) <= 1,
           f"the canvas is drawn at the device pixel ratio (ratio {dpr}, {size[0]} px for "
           f"{size[1]} CSS px)")
+
+    # The page's data decoded in the browser is the log's: ticks, ball and robots in mm.
+    lines = (page.parent / "run" / "log.jsonl").read_text().splitlines()[1:]
+    for k in [0, 1, 2, 44, 90, 120]:
+        line = json.loads(lines[k])
+        want = [[0 if r["team"] == "yellow" else 1, r["id"], mm(r["x"]), mm(r["y"])]
+                for r in line["robots"]]
+        got = [[r["team"], r["id"], r["x"], r["y"]]
+               for r in d.execute_script("return replay.robots(arguments[0]);", k)]
+        ball = d.execute_script("return replay.ball(arguments[0]);", k)
+        tick = d.execute_script("return replay.tick(arguments[0]);", k)
+        check(got == want and tick == line["tick"] and
+              ball == [mm(line["ball"]["x"]), mm(line["ball"]["y"])],
+              f"frame {k}: tick, ball and robots in the page are the log's ({tick}, {ball}, {got})")
 
     goals = d.execute_script("return replay.goals;")
     check(len(goals) == 1, f"the timeline has the scenario's one goal (got {goals})")

@@ -8,6 +8,7 @@
 "use strict";
 
 (() => {
+  const startMs = performance.now();
   const TEAMS = ["yellow", "blue"];
   const FILL = ["#f5d90a", "#2f6fde"];
   const INK = ["#5c4a00", "#0a1f5c"];  // Fig. 5's dark debug lines, in each team's shade
@@ -48,6 +49,44 @@
     "opp_x", "opp_y", "plan_id", "plan_tactic", "plan_skill", "plan_flags", "plan_aim_x",
     "plan_aim_y", "plan_target_x", "plan_target_y", "plan_path_n", "path_x", "path_y", "weight",
     "started_play", "started_entry", "ended_play", "ended_result"];
+
+  // The count column of each item column (docs/replay-page.md); the others are per frame, but
+  // for the path columns, which the page keeps as values.
+  const COUNTS = { robot_key: "robot_n", robot_x: "robot_n", robot_y: "robot_n",
+    robot_theta: "robot_n", event_kind: "event_n", event_team: "event_n", event_detail: "event_n" };
+  const TEAM_COUNTS = { ball_x: "ball_n", ball_y: "ball_n", ball_seen: "ball_n", own_id: "own_n",
+    own_x: "own_n", own_y: "own_n", own_theta: "own_n", opp_x: "opp_n", opp_y: "opp_n",
+    plan_id: "plan_n", plan_tactic: "plan_n", plan_skill: "plan_n", plan_flags: "plan_n",
+    plan_aim_x: "plan_n", plan_aim_y: "plan_n", plan_target_x: "plan_n", plan_target_y: "plan_n",
+    plan_path_n: "plan_n", path_x: null, path_y: null, weight: "weight_n",
+    started_play: "started_n", started_entry: "started_n", ended_play: "ended_n",
+    ended_result: "ended_n" };
+
+  // Undoes the chunk's differences from the previous frame, in place: per-frame columns first,
+  // whose counts the item columns need.
+  function undoDifferences(columns, counts, frames) {
+    for (const name of Object.keys(columns)) {
+      if (name in counts) continue;
+      const v = columns[name];
+      for (let f = 1; f < v.length; ++f) v[f] += v[f - 1];
+    }
+    for (const [name, countName] of Object.entries(counts)) {
+      if (countName === null || !(name in columns)) continue;
+      const v = columns[name], n = columns[countName];
+      let start = 0, previous = 0;
+      for (let f = 0; f < frames; ++f) {
+        if (f > 0 && n[f] === n[f - 1]) for (let j = 0; j < n[f]; ++j) v[start + j] += v[previous + j];
+        previous = start;
+        start += n[f];
+      }
+    }
+  }
+  for (const c of chunks) {
+    const frameColumns = {};
+    for (const name of FRAME_COLUMNS) frameColumns[name] = c[name];
+    undoDifferences(frameColumns, COUNTS, c.frames);
+    for (const team of TEAMS) undoDifferences(c[team], TEAM_COUNTS, c.frames);
+  }
 
   const D = {};
   for (const name of FRAME_COLUMNS) D[name] = join((c) => c[name]);
@@ -560,12 +599,15 @@
   // The interface the browser test (tests/view/replay_page_test.py) drives.
   window.replay = {
     frames: FRAMES,
+    startMs: Math.round(performance.now() - startMs),  // joining the data and the first frame
     goals,
     stops,
     frame: () => state.frame,
     seek,
     score: () => $("score").textContent,
     robots: (k) => robotsAt(k ?? state.frame),
+    ball: (k) => [D.ball_x[k ?? state.frame], D.ball_y[k ?? state.frame]],
+    tick: (k) => D.tick[k ?? state.frame],
     // World millimetres to the canvas's device pixels.
     devicePixel: (x, y) => {
       const dpr = window.devicePixelRatio || 1;
