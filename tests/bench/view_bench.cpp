@@ -7,7 +7,8 @@
 // The log is played once at start-up on the detections path (some 20 s; the same bytes every
 // time: seed 1), or read from STP_ARENA_VIEW_LOG when that names an existing log.
 //
-// Measured on the 2-core development machine (shared, loaded): see README "Watch a match".
+// Measured on the 2-core development machine (shared, loaded), on a pixels-path log of the same
+// match (229 MB): 0.89 s of CPU per page of 25 MB (README, "Watch a match").
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
