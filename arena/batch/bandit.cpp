@@ -8,6 +8,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "arena/io/bounds.h"
 #include "arena/io/number_format.h"
 #include "sim/wire/random_stream.h"
 
@@ -23,7 +24,7 @@ using stp::plays::RuleKind;
 // Sizes beyond these are typing mistakes, not experiments (1e9 rounds would run for hours).
 constexpr std::size_t kMaxArms = 1000;
 constexpr std::int64_t kMaxRounds = 1'000'000'000;
-constexpr std::int64_t kMaxSeeds = 1'000'000;
+constexpr auto kMaxSeeds = static_cast<std::int64_t>(bounds::kMaxSeeds);  // arena/io/bounds.h
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);

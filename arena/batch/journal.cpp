@@ -15,6 +15,10 @@
 #include <system_error>
 #include <utility>
 
+#include "arena/batch/tournament_spec.h"
+#include "arena/io/replace_file.h"
+#include "sim/wire/input_file.h"
+
 namespace arena {
 
 namespace {
@@ -295,6 +299,39 @@ std::string shard_of(const JournalHeader& header) {
   return it == header.fields.end() ? "none" : it->dump();
 }
 
+// Shards 1/N to N/N, each once: a merge of fewer would write standings over part of the matches.
+void check_shard_set(const std::vector<Journal>& journals,
+                     std::span<const std::filesystem::path> inputs) {
+  const std::string hint = " (give --partial to merge an incomplete set on purpose)";
+  std::map<int, std::size_t> by_k;
+  int n = 0;
+  for (std::size_t i = 0; i < journals.size(); ++i) {
+    const auto it = journals[i].header.fields.find(kShardField);
+    if (it == journals[i].header.fields.end() || !it->is_string()) {
+      if (journals.size() == 1) return;  // one whole, unsharded run
+      throw InputError(inputs[i].string() + ": is not a shard (its header has no \"shard\")" +
+                       hint);
+    }
+    const Result<Shard> shard = parse_shard(it->get<std::string>());
+    if (!shard.ok()) throw InputError(inputs[i].string() + ": header field 'shard': " + it->dump());
+    if (n == 0) n = shard.value().n;
+    if (shard.value().n != n) {
+      throw InputError(inputs[i].string() + ": is shard " + to_string(shard.value()) + ", but " +
+                       inputs[0].string() + " is a shard of " + std::to_string(n) + hint);
+    }
+    if (const auto seen = by_k.find(shard.value().k); seen != by_k.end()) {
+      throw InputError(inputs[i].string() + ": shard " + to_string(shard.value()) + " is also " +
+                       inputs[seen->second].string());
+    }
+    by_k.emplace(shard.value().k, i);
+  }
+  std::string missing;
+  for (int k = 1; k <= n; ++k) {
+    if (!by_k.contains(k)) missing += (missing.empty() ? "" : ", ") + to_string(Shard{k, n});
+  }
+  if (!missing.empty()) throw InputError("shards " + missing + " are missing" + hint);
+}
+
 // The fields that must agree between shards: all but "shard".
 nlohmann::json common_fields(const JournalHeader& header) {
   nlohmann::json fields = sorted(header.fields);
@@ -326,14 +363,12 @@ Result<Journal> parse_journal(std::string_view text, std::string_view file) {
 
 Result<Journal> read_journal(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return InputError(name + ": is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return InputError(name + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return InputError(name + ": cannot read file");
-  return parse_journal(text.str(), name);
+  std::string text;
+  std::string error;
+  if (!sim::wire::read_input_file(path, text, error, sim::wire::kMaxJournalBytes)) {
+    return InputError(name + ": " + error);
+  }
+  return parse_journal(text, name);
 }
 
 // ---- JournalWriter ----
@@ -456,7 +491,7 @@ Result<int> JournalWriter::append(const Json& entry) {
 // ---- merge ----
 
 Result<Journal> merge_journals(std::span<const std::filesystem::path> inputs,
-                               const std::filesystem::path& output) {
+                               const std::filesystem::path& output, bool partial) {
   try {
     if (inputs.empty()) throw InputError(output.string() + ": no journals to merge");
     std::vector<Journal> journals;
@@ -486,6 +521,8 @@ Result<Journal> merge_journals(std::span<const std::filesystem::path> inputs,
                          "'s");
       }
     }
+
+    if (!partial) check_shard_set(journals, inputs);
 
     struct Source {
       std::size_t input = 0;
@@ -525,6 +562,8 @@ Result<Journal> merge_journals(std::span<const std::filesystem::path> inputs,
     }
     merged.complete_bytes = text.size();
 
+    if (const auto problem = replace_problem(output))
+      throw InputError(output.string() + ": " + *problem);
     const std::filesystem::path temp = temp_path(output, "merge");
     write_temp_file(temp, text);
     if (::rename(temp.c_str(), output.c_str()) != 0) {

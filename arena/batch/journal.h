@@ -132,8 +132,10 @@ class JournalWriter {
 // every entry ordered by index, canonically dumped. Torn tails of the inputs are ignored.
 // The output is written under a temporary name and renamed into place, so a refused or failed
 // merge leaves no output file. Returns the merged journal as it was written.
+// Unless `partial`, the inputs must be shards 1/N to N/N of one run, each once (or one unsharded
+// journal).
 Result<Journal> merge_journals(std::span<const std::filesystem::path> inputs,
-                               const std::filesystem::path& output);
+                               const std::filesystem::path& output, bool partial = false);
 
 // Appends entries to a journal in increasing index order whatever order they arrive in: runs
 // that finish matches in parallel offer each entry when its match is done, and the journal's

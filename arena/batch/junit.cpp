@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "arena/io/html_escape.h"
+#include "arena/io/replace_file.h"
 
 namespace arena {
 
@@ -40,18 +41,20 @@ std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& ca
   return xml;
 }
 
-bool write_junit(const std::filesystem::path& path, const std::string& suite,
-                 const std::vector<JunitCase>& cases) {
+std::optional<std::string> write_junit(const std::filesystem::path& path, const std::string& suite,
+                                       const std::vector<JunitCase>& cases) {
+  if (std::optional<std::string> problem = replace_problem(path)) return problem;
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << junit_xml(suite, cases);
     out.close();
-    if (!out) return false;
+    if (!out) return "cannot write " + tmp.string();
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  return !ec;
+  if (ec) return "cannot rename " + tmp.string() + " into place (" + ec.message() + ")";
+  return std::nullopt;
 }
 
 }  // namespace arena

@@ -20,8 +20,9 @@ struct JunitCase {
 };
 
 std::string junit_xml(const std::string& suite, const std::vector<JunitCase>& cases);
-// Writes the XML to `path`; false when it cannot be written.
-bool write_junit(const std::filesystem::path& path, const std::string& suite,
-                 const std::vector<JunitCase>& cases);
+// Writes the XML to `path`; why not, when it cannot be written (arena/io/replace_file.h: only a
+// regular file or nothing is replaced).
+std::optional<std::string> write_junit(const std::filesystem::path& path, const std::string& suite,
+                                       const std::vector<JunitCase>& cases);
 
 }  // namespace arena

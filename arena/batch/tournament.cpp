@@ -14,6 +14,7 @@
 
 #include "arena/batch/journal.h"
 #include "arena/batch/match_record.h"
+#include "arena/io/replace_file.h"
 #include "arena/io/shell_word.h"
 #include "arena/log/log_sink.h"
 #include "arena/run/match.h"
@@ -26,6 +27,7 @@ namespace {
 
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
 bool write_atomically(const std::filesystem::path& path, const std::string& text) {
+  if (replace_problem(path)) return false;
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -3,7 +3,9 @@
 
 #include <charconv>
 #include <map>
+#include <set>
 
+#include "arena/io/bounds.h"
 #include "arena/io/config_json.h"
 #include "arena/io/perception_config.h"
 #include "arena/io/sha256.h"
@@ -13,8 +15,6 @@
 namespace arena {
 
 namespace {
-
-constexpr std::uint64_t kMaxSeeds = 1'000'000;  // far beyond any tournament; a typo guard
 
 std::vector<SpecTeam> read_teams(JsonReader& root, const std::filesystem::path& base,
                                  const MatchConfig& match) {
@@ -105,7 +105,10 @@ std::vector<std::uint64_t> read_seeds(JsonReader& root) {
     const std::uint64_t to = seed_value(range, "to", range.raw("to"));
     range.finish();
     if (to < from) root.fail("seeds", "'to' must be at least 'from'");
-    if (to - from >= kMaxSeeds) root.fail("seeds", "more than a million seeds");
+    if (to - from >= bounds::kMaxSeeds) {
+      root.fail("seeds", "'to' - 'from' + 1 must be at most " + std::to_string(bounds::kMaxSeeds) +
+                             " seeds");
+    }
     for (std::uint64_t k = from;; ++k) {
       out.push_back(k);
       if (k == to) break;
@@ -115,11 +118,18 @@ std::vector<std::uint64_t> read_seeds(JsonReader& root) {
   if (!s.is_array() || s.empty())
     root.fail("seeds",
               "expected a list of seeds or {\"from\": A, \"to\": B}, got " + describe_json(s));
+  if (s.size() > bounds::kMaxSeeds) {
+    root.fail("seeds", "lists " + std::to_string(s.size()) + " seeds; at most " +
+                           std::to_string(bounds::kMaxSeeds) + " are allowed");
+  }
+  std::map<std::uint64_t, std::size_t> seen;  // seed -> its first position: n log n, not n^2
   for (std::size_t i = 0; i < s.size(); ++i) {
     const std::string key = "seeds[" + std::to_string(i) + "]";
     const std::uint64_t seed = seed_value(root, key, s[i]);
-    for (std::uint64_t other : out)
-      if (other == seed) root.fail(key, "seed " + std::to_string(seed) + " is listed twice");
+    if (const auto [at, fresh] = seen.emplace(seed, i); !fresh) {
+      root.fail(key, "seed " + std::to_string(seed) + " is listed twice (also seeds[" +
+                         std::to_string(at->second) + "])");
+    }
     out.push_back(seed);
   }
   return out;
@@ -136,7 +146,11 @@ MatchConfig read_match(JsonReader& root, Json& as_written) {
   read_perception(match, config.perception);
   from_json(match, config.world);  // validates, and rejects keys nobody read
   Result<MatchConfig> halved = with_half_duration(config, half_s);
-  if (!halved.ok()) match.fail("half_s", "must be greater than 0, got " + format_number(half_s));
+  if (!halved.ok()) {
+    const std::string why = halved.error().what();
+    match.fail("half_s",
+               why.substr(why.find(": ") + 2));  // without with_half_duration's "--half-s: "
+  }
   return halved.value();
 }
 
@@ -199,20 +213,29 @@ Result<std::vector<std::uint64_t>> parse_seed_list(std::string_view text) {
   if (const std::size_t dash = text.find('-'); dash != std::string_view::npos) {
     const auto from = parse_u64(text.substr(0, dash));
     const auto to = parse_u64(text.substr(dash + 1));
-    if (!from || !to || *to < *from || *to - *from >= kMaxSeeds) return bad;
+    if (!from || !to || *to < *from) return bad;
+    if (*to - *from >= bounds::kMaxSeeds) {
+      return InputError("--seeds: a range of at most " + std::to_string(bounds::kMaxSeeds) +
+                        " seeds, got '" + std::string(text) + "'");
+    }
     for (std::uint64_t k = *from;; ++k) {
       out.push_back(k);
       if (k == *to) break;
     }
     return out;
   }
+  std::set<std::uint64_t> seen;  // n log n, not n^2
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const auto seed = parse_u64(text.substr(start, comma - start));
     if (!seed) return bad;
-    for (std::uint64_t s : out)
-      if (s == *seed) return InputError("--seeds: seed " + std::to_string(s) + " is listed twice");
+    if (!seen.insert(*seed).second) {
+      return InputError("--seeds: seed " + std::to_string(*seed) + " is listed twice");
+    }
+    if (seen.size() > bounds::kMaxSeeds) {
+      return InputError("--seeds: at most " + std::to_string(bounds::kMaxSeeds) + " seeds");
+    }
     out.push_back(*seed);
     start = comma + 1;
   }

@@ -37,7 +37,7 @@
 // unknown key, a wrong type, a value out of range, a bad flag value, an output that cannot be
 // written) and for usage errors, with "arena: error: ..." on stderr naming the file and the key
 // or line:column, or the flag; 1 only for an internal error, which is caught and reported too:
-// the program never crashes.
+// the program never crashes. A failed write to standard output ends with exit code 2 too.
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -74,11 +74,20 @@ int run(int argc, char** argv) {
   return kExitBadInput;
 }
 
+// Output that could not be written (a full disk, `> /dev/full`, a closed pipe) is an error, not a
+// success: the exit code says so.
+int with_output_checked(int code) {
+  std::cout.flush();
+  if (std::cout) return code;
+  std::cerr << "arena: error: cannot write to standard output\n";
+  return code == 0 ? kExitBadInput : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    return with_output_checked(run(argc, argv));
   } catch (const std::exception& e) {
     std::cerr << "arena: internal error: " << e.what() << "\n";
   } catch (...) {

@@ -1,5 +1,5 @@
-// `arena merge DIR... --out DIR [--junit F]`: merges the shard folders of one tournament
-// (tournament_cli.h).
+// `arena merge DIR... --out DIR [--junit F] [--partial]`: merges the shard folders of one
+// tournament (tournament_cli.h); all its shards, unless --partial.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -16,6 +16,7 @@ struct MergeOptions {
   std::vector<std::string> dirs;
   std::string out;
   std::string junit;
+  bool partial = false;
 };
 
 }  // namespace
@@ -27,8 +28,11 @@ Command add_merge_command(CLI::App& app) {
   merge->add_option("--out", options->out, "Folder for the merged journal and standings")
       ->required();
   merge->add_option("--junit", options->junit, "Also write a JUnit XML summary to this file");
+  merge->add_flag("--partial", options->partial,
+                  "Merge even when shards are missing (standings over part of the matches)");
   return {merge, [options] {
-            return merge_command(options->dirs, options->out, options->junit, std::cout, std::cerr);
+            return merge_command(options->dirs, options->out, options->junit, std::cout, std::cerr,
+                                 options->partial);
           }};
 }
 

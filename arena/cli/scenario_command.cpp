@@ -33,12 +33,21 @@ std::string mm(double m) {
   return fixed(m * 1000, 2) + " mm";
 }
 
+// An RMS error, or "no samples" (a camera that drops every frame sees nothing, which must not
+// read as a perfect 0.00 mm).
+std::string mm(const ErrorStats& e) {
+  return e.count > 0 ? mm(e.rms()) : "no samples";
+}
+
+std::string degrees(const ErrorStats& e) {
+  return e.count > 0 ? fixed(e.rms() * 180.0 / 3.14159265358979323846, 2) + " deg" : "no samples";
+}
+
 std::string percent(double f) {
   return fixed(f * 100, 1) + " %";
 }
 
 void print_perception(const PerceptionReport& r) {
-  const double deg = 180.0 / 3.14159265358979323846;
   std::cout << "perception " << sim::wire::to_string(r.team) << " (" << to_string(r.mode) << ")\n";
   if (r.calibration.ran) {
     std::cout << "          calibration " << r.calibration.status << ", "
@@ -46,23 +55,21 @@ void print_perception(const PerceptionReport& r) {
               << mm(r.calibration.position_error_m) << ", field at robot tops off by up to "
               << mm(r.calibration.field_error_max_m) << "\n";
   }
-  std::cout << "          ball " << mm(r.ball_seen_m.rms()) << " RMS (median "
+  std::cout << "          ball " << mm(r.ball_seen_m) << " RMS (median "
             << mm(r.ball_seen_m.percentile(0.5)) << ", 95 % " << mm(r.ball_seen_m.percentile(0.95))
             << ") while seen (" << percent(r.ball_seen_fraction()) << " of frames), "
-            << mm(r.ball_unseen_m.rms()) << " while not\n";
-  std::cout << "          own robots " << mm(r.own_position_m.rms()) << ", "
-            << fixed(r.own_theta_rad.rms() * deg, 2) << " deg RMS, ids right in "
-            << percent(r.own_ids_correct_fraction()) << " of frames ("
+            << mm(r.ball_unseen_m) << " while not\n";
+  std::cout << "          own robots " << mm(r.own_position_m) << ", " << degrees(r.own_theta_rad)
+            << " RMS, ids right in " << percent(r.own_ids_correct_fraction()) << " of frames ("
             << percent(r.own_detection_id_fraction()) << " of detections)\n";
-  std::cout << "          own robots free " << mm(r.own_free_m.rms()) << " RMS ("
-            << r.own_free_m.count << " robot-frames), in contact " << mm(r.own_contact_m.rms())
-            << " RMS (" << r.own_contact_m.count << ")\n";
-  std::cout << "          opponents " << mm(r.opponent_position_m.rms()) << " RMS, "
+  std::cout << "          own robots free " << mm(r.own_free_m) << " RMS (" << r.own_free_m.count
+            << " robot-frames), in contact " << mm(r.own_contact_m) << " RMS ("
+            << r.own_contact_m.count << ")\n";
+  std::cout << "          opponents " << mm(r.opponent_position_m) << " RMS, "
             << r.opponents_missing << " of " << r.opponents_expected << " missing\n";
-  std::cout << "          detections (before tracking): ball " << mm(r.ball_detection_m.rms())
-            << ", own " << mm(r.own_detection_m.rms()) << " and "
-            << fixed(r.own_detection_theta_rad.rms() * deg, 2) << " deg, opponents "
-            << mm(r.opponent_detection_m.rms()) << " RMS\n";
+  std::cout << "          detections (before tracking): ball " << mm(r.ball_detection_m) << ", own "
+            << mm(r.own_detection_m) << " and " << degrees(r.own_detection_theta_rad)
+            << ", opponents " << mm(r.opponent_detection_m) << " RMS\n";
   std::cout << "          " << fixed(r.perception_s_per_frame() * 1000, 3)
             << " ms wall time per frame (" << r.timing.processed << " frames, " << r.timing.dropped
             << " dropped)\n";

@@ -10,8 +10,11 @@
 #include "arena/batch/game_quality_totals.h"
 #include "arena/batch/journal.h"
 #include "arena/batch/junit.h"
+#include "arena/batch/match_record.h"
 #include "arena/batch/regret.h"
 #include "arena/batch/tournament.h"
+#include "arena/io/bounds.h"
+#include "arena/io/replace_file.h"
 #include "arena/io/shell_word.h"
 #include "arena/log/log_sink.h"
 #include "arena/report/ab_html_report.h"
@@ -31,6 +34,29 @@ constexpr int kMismatch = 1;
 int fail(std::ostream& err, const std::string& message) {
   err << "arena: error: " << message << "\n";
   return kBadInput;
+}
+
+// --jobs: 0 for one worker per core, else a count of workers.
+std::optional<std::string> jobs_problem(int jobs) {
+  return bounds::check("--jobs", jobs, bounds::count(0, bounds::kMaxJobs));
+}
+
+// The first top-level key (in the replay's order, then the journal's) whose value differs between
+// a journal line and the line its replay gives, leaving out "wall" (the wall-clock figures, the
+// only ones that differ between identical runs).
+std::optional<std::string> first_difference(const Json& journal, const Json& replay) {
+  // Compared as unordered objects: a merged journal sorts the keys of its lines.
+  const auto same = [](const Json& a, const Json& b) {
+    return nlohmann::json::parse(a.dump()) == nlohmann::json::parse(b.dump());
+  };
+  for (const auto& [key, value] : replay.items()) {
+    if (key == "wall") continue;
+    if (!journal.contains(key) || !same(journal.at(key), value)) return key;
+  }
+  for (const auto& [key, value] : journal.items()) {
+    if (key != "wall" && !replay.contains(key)) return key;
+  }
+  return std::nullopt;
 }
 
 // The spec as written, with its team paths made absolute: what `verify` re-loads.
@@ -229,7 +255,11 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
                             : std::filesystem::path(f.out);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   o.jobs = f.jobs > 0 ? f.jobs : static_cast<int>(cores);
-  if (f.jobs < 0) return fail(err, "--jobs: expected a positive number of workers");
+  if (const auto why = jobs_problem(f.jobs)) return fail(err, *why);
+  if (!f.junit.empty()) {
+    if (const auto why = replace_problem(f.junit))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
+  }
   if (!f.shard.empty()) {
     Result<Shard> shard = parse_shard(f.shard);
     if (!shard.ok()) return fail(err, shard.error().what());
@@ -254,9 +284,9 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
   print_result(r.value(), o.out_dir, out);
   const std::string name = l.spec.name.empty() ? "tournament" : l.spec.name;
   if (!f.junit.empty()) {
-    if (!write_junit(f.junit, "tournament " + name,
-                     match_cases("tournament." + name, journal_entries(o.out_dir))))
-      return fail(err, "--junit: " + f.junit + ": cannot write");
+    if (const auto why = write_junit(f.junit, "tournament " + name,
+                                     match_cases("tournament." + name, journal_entries(o.out_dir))))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
   }
   const std::string command = "arena tournament" +
                               (f.spec.empty() ? "" : " " + shell_word(f.spec)) +
@@ -326,6 +356,11 @@ int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
   TournamentOptions o;
   o.out_dir =
       f.out.empty() ? std::filesystem::path("runs") / "regret" : std::filesystem::path(f.out);
+  if (const auto why = jobs_problem(f.jobs)) return fail(err, *why);
+  if (!f.junit.empty()) {
+    if (const auto why = replace_problem(f.junit))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
+  }
   o.jobs =
       f.jobs > 0 ? f.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   o.resume = f.resume;
@@ -342,9 +377,11 @@ int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
     return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
   out << "\n" << format_regret(report);
   out << "\nout       " << o.out_dir.string() << " (regret.json, results.jsonl, match.json)\n";
-  if (!f.junit.empty() &&
-      !write_junit(f.junit, "regret", regret_cases(report, journal_entries(o.out_dir))))
-    return fail(err, "--junit: " + f.junit + ": cannot write");
+  if (!f.junit.empty()) {
+    if (const auto why =
+            write_junit(f.junit, "regret", regret_cases(report, journal_entries(o.out_dir))))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
+  }
   const std::string command = "arena regret" + flag("--team", f.team) +
                               flag("--opponent", f.opponents) + flag("--seeds", f.seeds) +
                               flag("--rules", f.rules) + half_flag(f.half_s) +
@@ -390,6 +427,11 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
 
   TournamentOptions o;
   o.out_dir = f.out.empty() ? std::filesystem::path("runs") / "ab" : std::filesystem::path(f.out);
+  if (const auto why = jobs_problem(f.jobs)) return fail(err, *why);
+  if (!f.junit.empty()) {
+    if (const auto why = replace_problem(f.junit))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
+  }
   o.jobs =
       f.jobs > 0 ? f.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::optional<KeepLogs> logs = keep_logs_from(f.logs);
@@ -434,8 +476,8 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
     }
     std::vector<JunitCase> matches = match_cases("ab.matches", entries);
     cases.insert(cases.end(), matches.begin(), matches.end());
-    if (!write_junit(f.junit, "ab", cases))
-      return fail(err, "--junit: " + f.junit + ": cannot write");
+    if (const auto why = write_junit(f.junit, "ab", cases))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
   }
   const std::string command = "arena ab" + flag("--a", f.a) + flag("--b", f.b) +
                               flag("--opponents", f.opponents) + flag("--seeds", f.seeds) +
@@ -462,17 +504,21 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
 }
 
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
-                  const std::string& junit, std::ostream& out, std::ostream& err) {
+                  const std::string& junit, std::ostream& out, std::ostream& err, bool partial) {
   if (dirs.empty()) return fail(err, "merge: name the shard folders to merge");
   std::vector<std::filesystem::path> journals;
   for (const std::string& d : dirs) journals.push_back(journal_path(d));
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return fail(err, out_dir + ": cannot create the output folder: " + ec.message());
+  if (!junit.empty()) {
+    if (const auto why = replace_problem(junit))
+      return fail(err, "--junit: " + junit + ": " + *why);
+  }
   const std::filesystem::path merged_path = journal_path(out_dir);
   if (std::filesystem::exists(merged_path))
     return fail(err, merged_path.string() + " already exists; merge into a new folder");
-  const Result<Journal> merged = merge_journals(journals, merged_path);
+  const Result<Journal> merged = merge_journals(journals, merged_path, partial);
   if (!merged.ok()) return fail(err, merged.error().what());
   for (const char* name : {"match.json", "spec.json"}) {
     std::filesystem::copy_file(std::filesystem::path(dirs.front()) / name,
@@ -504,9 +550,11 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
   const TournamentHtmlInput in =
       html_input("Tournament " + name + " (merged)", command, spec.ok() ? &spec.value() : nullptr,
                  merged.value().header.spec_digest, standings, out_dir);
-  if (!junit.empty() &&
-      !write_junit(junit, "merge " + name, match_cases("merge." + name, journal_entries(out_dir))))
-    return fail(err, "--junit: " + junit + ": cannot write");
+  if (!junit.empty()) {
+    if (const auto why = write_junit(junit, "merge " + name,
+                                     match_cases("merge." + name, journal_entries(out_dir))))
+      return fail(err, "--junit: " + junit + ": " + *why);
+  }
   if (!write_report(out_dir, tournament_html(in), out))
     return fail(err, out_dir + "/report.html: cannot write");
   return 0;
@@ -514,7 +562,12 @@ int merge_command(const std::vector<std::string>& dirs, const std::string& out_d
 
 int verify_command(const std::string& dir, int sample, const std::string& junit, std::ostream& out,
                    std::ostream& err) {
-  if (sample < 1) return fail(err, "--sample: expected at least 1");
+  if (const auto why = bounds::check("--sample", sample, bounds::count(1, bounds::kMaxSeeds)))
+    return fail(err, *why);
+  if (!junit.empty()) {
+    if (const auto why = replace_problem(junit))
+      return fail(err, "--junit: " + junit + ": " + *why);
+  }
   const Result<Journal> journal = read_journal(journal_path(dir));
   if (!journal.ok()) return fail(err, journal.error().what());
   const std::filesystem::path spec_path = std::filesystem::path(dir) / "spec.json";
@@ -548,25 +601,31 @@ int verify_command(const std::string& dir, int sample, const std::string& junit,
     NullLogSink sink;
     const MatchSummary s = run_scenario(match_scenario(setup, job.seed), job.seed, sink);
     const std::string want = e.value.value("log_digest", "");
-    const bool same = s.log_digest == want;
+    // The whole line is checked, not only its digest: an edited score or seed must not pass.
+    const std::optional<std::string> differs =
+        first_difference(e.value, match_entry(spec.value(), job, s));
+    const bool same = !differs;
     if (!same) ++mismatches;
     JunitCase c;
     c.classname = "verify";
     c.name = e.key;
     c.time_s = s.wall_time_s;
+    const std::string why = differs ? "key '" + *differs + "' differs from the replay" : "";
     if (same) {
       c.output = "log digest " + s.log_digest;
     } else {
-      c.failure = "log digest " + s.log_digest + ", the journal's " + want;
+      c.failure = why + " (log digest " + s.log_digest + ", the journal's " + want + ")";
     }
     cases.push_back(std::move(c));
     out << (same ? "ok        " : "MISMATCH  ") << e.key << "  " << s.log_digest.substr(0, 16)
-        << (same ? "" : " (journal: " + want.substr(0, 16) + ")") << "\n";
+        << (same ? "" : " (journal line " + std::to_string(e.line) + ": " + why + ")") << "\n";
   }
   out << "verified  " << n << " of " << entries.size() << " matches, " << mismatches
       << " mismatches\n";
-  if (!junit.empty() && !write_junit(junit, "verify " + dir, cases))
-    return fail(err, "--junit: " + junit + ": cannot write");
+  if (!junit.empty()) {
+    if (const auto why = write_junit(junit, "verify " + dir, cases))
+      return fail(err, "--junit: " + junit + ": " + *why);
+  }
   return mismatches == 0 ? 0 : kMismatch;
 }
 

@@ -75,8 +75,10 @@ int ab_command(const AbFlags& flags, std::ostream& out, std::ostream& err);
 
 int tournament_command(const TournamentFlags& flags, std::ostream& out, std::ostream& err);
 // `junit`: a JUnit XML file to write (a case per merged match, per re-played match), or empty.
+// `partial`: merge an incomplete set of shards too (otherwise refused, naming the missing ones).
 int merge_command(const std::vector<std::string>& dirs, const std::string& out_dir,
-                  const std::string& junit, std::ostream& out, std::ostream& err);
+                  const std::string& junit, std::ostream& out, std::ostream& err,
+                  bool partial = false);
 int verify_command(const std::string& dir, int sample, const std::string& junit, std::ostream& out,
                    std::ostream& err);
 

@@ -3,6 +3,8 @@
 arena_room(io
   SOURCES
     json_reader.cpp
+    bounds.cpp
+    replace_file.cpp
     json_writer.cpp
     number_format.cpp
     shell_word.cpp

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "arena/io/bounds.h"
+
 namespace arena {
 
 namespace {
@@ -310,6 +312,10 @@ class Checker {
           "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
               format_number(v));
   }
+  // A value against its bound (arena/io/bounds.h), with the bound's message.
+  void in(const std::string& key, double v, const bounds::Range& range) {
+    if (const auto why = bounds::out_of_range(v, range)) check(false, key, *why);
+  }
   void check(bool ok, const std::string& key, const std::string& message) {
     if (!ok && !problem_) problem_ = ConfigProblem{key, message};
   }
@@ -340,7 +346,7 @@ void check_field(Checker& c, const sim::wire::FieldGeometry& f) {
 }
 
 void check_physics(Checker& c, const sim::PhysicsConfig& p) {
-  c.within("physics.physics_hz", p.physics_hz, 1, 100000);
+  c.within("physics.physics_hz", p.physics_hz, 1, bounds::kMaxPhysicsHz);
   c.within("physics.velocity_iterations", p.velocity_iterations, 1, 1000);
   c.within("physics.position_iterations", p.position_iterations, 1, 1000);
   c.at_least("physics.wall_friction", p.wall_friction, 0);
@@ -385,8 +391,8 @@ void check_camera(Checker& c, const sim::CameraConfig& cam, const sim::WorldConf
   c.check(cam.frame_hz > 0 && physics_hz % cam.frame_hz == 0, "camera.frame_hz",
           "must divide physics.physics_hz (" + std::to_string(physics_hz) + "), got " +
               std::to_string(cam.frame_hz));
-  c.at_least("camera.latency_s", cam.latency_s, 0);
-  c.within("camera.drop_rate", cam.drop_rate, 0, 1);
+  c.in("camera.latency_s", cam.latency_s, bounds::latency_s());
+  c.in("camera.drop_rate", cam.drop_rate, bounds::rate());
   for (const TeamColour team : sim::wire::kBothTeams) {
     const std::string name(kTeamKeys[sim::wire::index(team)]);
     check_camera_model(c, "camera.models." + name, cam.models[sim::wire::index(team)]);
@@ -397,7 +403,7 @@ void check_camera(Checker& c, const sim::CameraConfig& cam, const sim::WorldConf
   c.at_least("camera.noise_uv_sigma", cam.noise_uv_sigma, 0);
   c.within("camera.illumination_gradient", cam.illumination_gradient, 0, 1);
   c.at_least("camera.brightness_jitter_sigma", cam.brightness_jitter_sigma, 0);
-  c.at_least("camera.exposure_s", cam.exposure_s, 0);
+  c.in("camera.exposure_s", cam.exposure_s, bounds::optional_duration_s());
   for (std::size_t i = 0; i < cam.paints.size(); ++i) {
     const std::string key = "camera.paints." + std::string(sim::wire::kPaintNames[i]);
     c.within(key + ".y", cam.paints[i].y, 0, 255);
@@ -417,15 +423,15 @@ void check_robot(Checker& c, const sim::RobotConfig& r) {
   c.above("robot.max_omega_radps", r.max_omega_radps, 0);
   c.above("robot.max_alpha_radps2", r.max_alpha_radps2, 0);
   c.at_least("robot.kick_speed_max_mps", r.kick_speed_max_mps, 0);
-  c.at_least("robot.kick_recharge_s", r.kick_recharge_s, 0);
+  c.in("robot.kick_recharge_s", r.kick_recharge_s, bounds::optional_duration_s());
   c.at_least("robot.kick_reach_m", r.kick_reach_m, 0);
   c.at_least("robot.dribbler_max_force_n", r.dribbler_max_force_n, 0);
   c.at_least("robot.dribbler_reach_m", r.dribbler_reach_m, 0);
-  c.above("robot.dribbler_hold_time_s", r.dribbler_hold_time_s, 0);
+  c.in("robot.dribbler_hold_time_s", r.dribbler_hold_time_s, bounds::positive_duration_s());
   c.at_least("robot.housing_length_m", r.housing_length_m, 0);
   c.at_least("robot.housing_bottom_m", r.housing_bottom_m, 0);
   c.within("robot.housing_top_m", r.housing_top_m, r.housing_bottom_m, r.height_m);
-  c.above("robot.watchdog_s", r.watchdog_s, 0);
+  c.in("robot.watchdog_s", r.watchdog_s, bounds::positive_duration_s());
   c.at_least("robot.friction", r.friction, 0);
 }
 
@@ -442,20 +448,20 @@ void check_ball(Checker& c, const sim::BallConfig& b) {
 }
 
 void check_radio(Checker& c, const sim::RadioConfig& r) {
-  c.at_least("radio.latency_s", r.latency_s, 0);
-  c.within("radio.loss_rate", r.loss_rate, 0, 1);
+  c.in("radio.latency_s", r.latency_s, bounds::latency_s());
+  c.in("radio.loss_rate", r.loss_rate, bounds::rate());
 }
 
 void check_referee(Checker& c, const sim::RefereeConfig& r, const sim::WorldConfig& w) {
-  c.above("referee.half_duration_s", r.half_duration_s, 0);
-  c.at_least("referee.half_time_break_s", r.half_time_break_s, 0);
-  c.at_least("referee.latency_s", r.latency_s, 0);
+  c.in("referee.half_duration_s", r.half_duration_s, bounds::duration_s(w.physics.physics_hz));
+  c.in("referee.half_time_break_s", r.half_time_break_s, bounds::optional_duration_s());
+  c.in("referee.latency_s", r.latency_s, bounds::latency_s());
   c.within("referee.goalie_id_yellow", r.goalie_id_yellow, 0, w.robots_per_team - 1);
   c.within("referee.goalie_id_blue", r.goalie_id_blue, 0, w.robots_per_team - 1);
-  c.at_least("referee.restart_delay_s", r.restart_delay_s, 0);
-  c.at_least("referee.ready_timeout_s", r.ready_timeout_s, 0);
-  c.above("referee.restart_timeout_s", r.restart_timeout_s, 0);
-  c.above("referee.stuck_time_s", r.stuck_time_s, 0);
+  c.in("referee.restart_delay_s", r.restart_delay_s, bounds::optional_duration_s());
+  c.in("referee.ready_timeout_s", r.ready_timeout_s, bounds::optional_duration_s());
+  c.in("referee.restart_timeout_s", r.restart_timeout_s, bounds::positive_duration_s());
+  c.in("referee.stuck_time_s", r.stuck_time_s, bounds::positive_duration_s());
   c.at_least("referee.stuck_distance_m", r.stuck_distance_m, 0);
   c.at_least("referee.stuck_wall_margin_m", r.stuck_wall_margin_m, 0);
   c.at_least("referee.stuck_robot_distance_m", r.stuck_robot_distance_m, 0);

@@ -2,14 +2,21 @@
 #include "arena/io/json_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
 
+#include "sim/wire/input_file.h"
+
 namespace arena {
 
 namespace {
+
+// No input of the house nests deeper than a few levels; a deeper one is garbage or a probe, and
+// it would cost gigabytes (a 50 MB nested array took 4.3 GB before its error).
+constexpr std::size_t kMaxJsonDepth = 256;
 
 // Where the parser is, to name the key of a duplicate: one frame per open object or array.
 struct ParseFrame {
@@ -40,6 +47,10 @@ class DuplicateKeyFinder {
       case Event::object_start:
       case Event::array_start:
         next_element();
+        if (frames_.size() >= kMaxJsonDepth) {
+          throw InputError("objects and arrays nested deeper than " +
+                           std::to_string(kMaxJsonDepth) + " levels");
+        }
         frames_.push_back({event == Event::array_start, -1, {}, {}});
         break;
       case Event::object_end:
@@ -90,10 +101,11 @@ std::string parse_error_reason(const std::string& what) {
 }  // namespace
 
 std::string format_number(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
+  // The shortest text that reads back as the same double: a rejected 86400.0000001 must not be
+  // printed as 86400.
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
 TextPosition position_of_offset(std::string_view text, std::size_t offset) {
@@ -111,6 +123,12 @@ TextPosition position_of_offset(std::string_view text, std::size_t offset) {
 }
 
 Json parse_json_text(std::string_view text, std::string_view file) {
+  // nlohmann stops at a NUL byte as at the end of the text, and would accept what came before.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const TextPosition pos = position_of_offset(text, nul);
+    throw InputError(std::string(file) + ":" + std::to_string(pos.line) + ":" +
+                     std::to_string(pos.column) + ": a NUL byte, which JSON text cannot hold");
+  }
   DuplicateKeyFinder finder;
   Json value;
   try {
@@ -124,6 +142,8 @@ Json parse_json_text(std::string_view text, std::string_view file) {
                      std::to_string(pos.column) + ": " + parse_error_reason(e.what()));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string(file) + ": invalid JSON: " + without_exception_id(e.what()));
+  } catch (const InputError& e) {
+    throw InputError(std::string(file) + ": " + e.what());
   }
   if (finder.duplicate()) {
     throw InputError(std::string(file) + ": key '" + *finder.duplicate() + "': given twice");
@@ -133,14 +153,10 @@ Json parse_json_text(std::string_view text, std::string_view file) {
 
 Json parse_json_file(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(name + ": is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(name + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(name + ": cannot read file");
-  return parse_json_text(text.str(), name);
+  std::string text;
+  std::string error;
+  if (!sim::wire::read_input_file(path, text, error)) throw InputError(name + ": " + error);
+  return parse_json_text(text, name);
 }
 
 std::string describe_json(const Json& value) {

@@ -71,7 +71,7 @@ Json parse_json_text(std::string_view text, std::string_view file);
 // Reads and parses a file. Throws InputError when it cannot be read or is not valid JSON.
 Json parse_json_file(const std::filesystem::path& path);
 
-// A number for messages: up to 10 significant digits ("0.015", "1e+30").
+// A number for messages: the shortest text that reads back as the same value ("0.015", "1e+30").
 std::string format_number(double v);
 
 // A short description of a JSON value's type for messages: "string", "number 2.5", "array".

@@ -1,6 +1,7 @@
 // Drawing the field picture as SVG; see field_svg.h.
 #include "arena/report/field_svg.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -30,7 +31,11 @@ const char* team_name(TeamColour t) {
   return t == TeamColour::kYellow ? "yellow" : "blue";
 }
 
+// A coordinate in pixels, one decimal. A log may hold any finite number (x = 1e308 m is valid
+// JSON): a point that far off is drawn at +-1e6 px, off the picture, and never as "inf".
 std::string num(double v) {
+  constexpr double kFarPx = 1e6;
+  v = std::isnan(v) ? 0.0 : std::clamp(v, -kFarPx, kFarPx);
   char buffer[32];
   const double rounded = std::round(v * 10.0) / 10.0;
   std::snprintf(buffer, sizeof buffer, "%.1f", rounded == 0.0 ? 0.0 : rounded);  // no "-0.0"

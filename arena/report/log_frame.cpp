@@ -9,6 +9,7 @@
 #include "arena/io/config_json.h"
 #include "arena/io/perception_config.h"
 #include "arena/log/match_log.h"
+#include "sim/wire/input_file.h"
 
 namespace arena {
 
@@ -175,8 +176,10 @@ FieldPicture read_frame(const Json& json, const std::string& name, const Header&
 
 Result<FieldPicture> read_log_frame(const std::filesystem::path& log, std::int64_t frame) {
   try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(log, ec)) throw InputError(log.string() + ": is a directory");
+    // A log is read line by line, not whole: no size limit, but it must be a regular file.
+    if (const auto problem = sim::wire::input_file_problem(log, UINTMAX_MAX)) {
+      throw InputError(log.string() + ": " + *problem);
+    }
     std::ifstream in(log, std::ios::binary);
     if (!in) throw InputError(log.string() + ": cannot open file");
     std::string text;

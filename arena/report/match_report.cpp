@@ -108,13 +108,18 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
          of_text(q.ready_placed, q.ready_restarts) + " with every robot placed; in play " +
          fixed(q.in_play_s, 0) + " s of " + fixed(q.game_time_s, 0) + " s\n";
   for (const PerceptionReport& r : s.perception) {
-    out += "seeing    " + std::string(sim::wire::to_string(r.team)) + " ball " +
-           fixed(r.ball_seen_m.rms() * 1000, 1) + " mm RMS (median " +
-           fixed(r.ball_seen_m.percentile(0.5) * 1000, 1) + ", 95 % " +
-           fixed(r.ball_seen_m.percentile(0.95) * 1000, 1) + ") while seen (" +
-           fixed(r.ball_seen_fraction() * 100, 1) + " % of frames), own robots " +
-           fixed(r.own_position_m.rms() * 1000, 1) + " mm, opponents " +
-           fixed(r.opponent_position_m.rms() * 1000, 1) + " mm\n";
+    // No samples (a camera that drops every frame) must not read as a perfect 0.0 mm.
+    const auto mm = [](const ErrorStats& e) {
+      return e.count > 0 ? fixed(e.rms() * 1000, 1) + " mm" : std::string("no samples");
+    };
+    const std::string ball = r.ball_seen_m.count > 0
+                                 ? mm(r.ball_seen_m) + " RMS (median " +
+                                       fixed(r.ball_seen_m.percentile(0.5) * 1000, 1) + ", 95 % " +
+                                       fixed(r.ball_seen_m.percentile(0.95) * 1000, 1) + ")"
+                                 : mm(r.ball_seen_m);
+    out += "seeing    " + std::string(sim::wire::to_string(r.team)) + " ball " + ball +
+           " while seen (" + fixed(r.ball_seen_fraction() * 100, 1) + " % of frames), own robots " +
+           mm(r.own_position_m) + ", opponents " + mm(r.opponent_position_m) + "\n";
   }
   out += "time      " + fixed(s.rate.seconds(s.ticks), 1) + " s simulated in " +
          fixed(s.wall_time_s, 1) + " s wall: " + fixed(s.speed_factor(), 2) + "x real time\n";

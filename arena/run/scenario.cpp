@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "arena/io/bounds.h"
 #include "arena/io/config_json.h"
 
 namespace arena {
@@ -14,8 +15,6 @@ namespace {
 
 using sim::wire::TeamColour;
 using sim::wire::Vec2;
-
-constexpr double kMaxDurationS = 86400.0;  // a day of simulated time is far beyond any use
 
 std::string point(Vec2 p) {
   std::ostringstream out;
@@ -219,9 +218,8 @@ Scenario read_scenario(JsonReader& root) {
   root.read("description", s.description);
   root.read("seed", s.seed);
   root.read_required("duration_s", s.duration_s);
-  if (!(s.duration_s > 0 && s.duration_s <= kMaxDurationS)) {
-    root.fail("duration_s", "must be in (0, " + format_number(kMaxDurationS) + "], got " +
-                                format_number(s.duration_s));
+  if (const auto why = bounds::out_of_range(s.duration_s, bounds::positive_duration_s())) {
+    root.fail("duration_s", *why);
   }
   std::string start = "running";
   root.read("start", start);

@@ -8,17 +8,18 @@
 #include <map>
 #include <sstream>
 
+#include "sim/wire/input_file.h"
+
 namespace stp::plays {
 
 namespace {
 
-bool read_text(const std::filesystem::path& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  out = s.str();
-  return true;
+// The file's text, or why it cannot be read ("cannot read the file", "... is a directory").
+bool read_text(const std::filesystem::path& path, std::string& out, std::string& why) {
+  std::string error;
+  if (sim::wire::read_input_file(path, out, error)) return true;
+  why = error == "cannot open file" ? "cannot read the file" : "cannot read the file: " + error;
+  return false;
 }
 
 std::string_view trim(std::string_view s) {
@@ -73,13 +74,16 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
   PlaybookParse out;
   const std::string file = path.string();
   std::string text;
-  if (!read_text(path, text)) {
-    out.errors.push_back({file, 0, 0, "cannot read the file"});
+  std::string why;
+  if (!read_text(path, text, why)) {
+    out.errors.push_back({file, 0, 0, why});
     return out;
   }
   Playbook book;
   book.name = path.stem().string();
-  PlayFolder folder(path.parent_path());
+  // A playbook named without a folder ("x.playbook") looks for its plays in the current one.
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  PlayFolder folder(dir);
   int number = 0;
   std::size_t pos = 0;
   while (pos <= text.size() && out.errors.size() < 20) {

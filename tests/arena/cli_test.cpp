@@ -166,5 +166,59 @@ TEST(CliTest, RenderBadInputExitsTwo) {
   EXPECT_PRED2(contains, unwritable.output, "arena: error: --out: ");
 }
 
+TEST(CliTest, ADeviceOrALinkToOneIsRefusedAsAnInputBeforeReading) {
+  const TempDir dir;
+  const Outcome zero = run_arena("scenario /dev/zero");
+  EXPECT_EQ(zero.exit_code, 2) << zero.output;
+  EXPECT_PRED2(contains, zero.output,
+               "arena: error: /dev/zero: is not a regular file (a device, a pipe or a socket)");
+  const auto link = dir.path() / "match.json";
+  std::filesystem::create_symlink("/dev/zero", link);
+  const std::string teams = std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/teams/";
+  const Outcome config = run_arena(
+      "match --yellow " + quoted(std::filesystem::path(teams) / "paper.json") + " --blue " +
+      quoted(std::filesystem::path(teams) / "wall.json") + " --config " + quoted(link));
+  EXPECT_EQ(config.exit_code, 2) << config.output;
+  EXPECT_PRED2(contains, config.output, link.string() + ": is not a regular file");
+}
+
+TEST(CliTest, AHalfBeyondItsBoundExitsTwoInsteadOfPlayingNoTicks) {
+  const std::string teams = std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/teams/";
+  for (const std::string half : {"1e300", "1e17", "0.001"}) {
+    const Outcome o = run_arena(
+        "match --yellow " + quoted(std::filesystem::path(teams) / "paper.json") + " --blue " +
+        quoted(std::filesystem::path(teams) / "wall.json") + " --half-s " + half);
+    EXPECT_EQ(o.exit_code, 2) << half << ": " << o.output;
+    EXPECT_PRED2(contains, o.output, "--half-s: must be in [1/240 s (one tick), 86400], got ")
+        << half;
+  }
+}
+
+TEST(CliTest, AFailedWriteToStandardOutputExitsNonZero) {
+  const TempDir dir;
+  const auto file = dir.write("good.json", kGood);
+  const auto out = dir.path() / "out";
+  ASSERT_EQ(run_arena("scenario " + quoted(file) + " --out " + quoted(out)).exit_code, 0);
+  const Outcome full = run_arena("render " + quoted(out / "log.jsonl") + " --frame 0 >/dev/full");
+  EXPECT_EQ(full.exit_code, 2);
+}
+
+TEST(CliTest, JunitIsNeverRenamedOverALinkOrADevice) {
+  const TempDir dir;
+  const auto target = dir.write("target.xml", "keep");
+  const auto link = dir.path() / "link.xml";
+  std::filesystem::create_symlink(target, link);
+  for (const std::filesystem::path& junit : {link, std::filesystem::path("/dev/null")}) {
+    const Outcome o =
+        run_arena("verify " + quoted(dir.path() / "absent") + " --junit " + quoted(junit));
+    EXPECT_EQ(o.exit_code, 2) << o.output;
+    EXPECT_PRED2(contains, o.output, "--junit: " + junit.string() + ": ");
+    EXPECT_PRED2(contains, o.output, "must be a regular file or absent");
+  }
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(arena::testing::read_file(target), "keep");
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
 }  // namespace
 }  // namespace arena

@@ -173,7 +173,7 @@ TEST(ConfigJsonTest, InvalidValuesNameTheKey) {
   EXPECT_EQ(error_of(Json::parse(R"({"robots_per_team": 2, "referee": {"goalie_id_blue": 4}})")),
             "in.json: key 'config.referee.goalie_id_blue': must be in [0, 1], got 4");
   EXPECT_EQ(error_of(Json::parse(R"({"radio": {"latency_s": -0.01}})")),
-            "in.json: key 'config.radio.latency_s': must be at least 0, got -0.01");
+            "in.json: key 'config.radio.latency_s': must be in [0, 60], got -0.01");
 }
 
 TEST(ConfigJsonTest, DefaultsAreValid) {

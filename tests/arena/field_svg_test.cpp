@@ -191,5 +191,24 @@ TEST(LogFrameTest, AMissingFileIsNamed) {
   EXPECT_EQ(error_of(read_log_frame(absent, 0)), absent.string() + ": cannot open file");
 }
 
+TEST(LogFrameTest, ADeviceOrALinkToOneIsRefusedBeforeReading) {
+  const TempDir dir;
+  const auto link = dir.path() / "zero.jsonl";
+  std::filesystem::create_symlink("/dev/zero", link);
+  EXPECT_EQ(error_of(read_log_frame(link, 0)),
+            link.string() + ": is not a regular file (a device, a pipe or a socket)");
+  EXPECT_EQ(error_of(read_log_frame(dir.path(), 0)), dir.path().string() + ": is a directory");
+}
+
+TEST(FieldSvgTest, APointFarOffTheFieldIsDrawnOffThePictureNeverAsInf) {
+  FieldPicture p;
+  p.ball_m = sim::wire::Vec2{1e308, -1e308};
+  p.robots.push_back({TeamColour::kYellow, 0, sim::wire::Vec2{-1e308, 0}, 0.0});
+  const std::string svg = field_svg(p);
+  EXPECT_EQ(svg.find("inf"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("nan"), std::string::npos) << svg;
+  EXPECT_PRED2(contains, svg, "cx=\"1000000.0\"");
+}
+
 }  // namespace
 }  // namespace arena

@@ -323,6 +323,46 @@ TEST(JournalMergeTest, ThreeShardsMergeIntoTheSingleJournalByteForByte) {
   EXPECT_EQ(file_count(dir.path()), 5u);  // single, three shards, merged: no temporary left
 }
 
+TEST(JournalMergeTest, RefusesAnIncompleteShardSetUnlessPartial) {
+  TempDir dir;
+  const auto shard = [&](int k, int n) {
+    std::string name = std::to_string(k);  // "1/2" (GCC 12 warns falsely on "s" + string)
+    name += '/';
+    name += std::to_string(n);
+    const fs::path path = dir.path() / (std::to_string(k) + "_of_" + std::to_string(n));
+    std::vector<std::int64_t> mine;
+    for (std::int64_t i = 0; i < 6; ++i) {
+      if (i % n == k - 1) mine.push_back(i);
+    }
+    write_journal(path, make_header("abc123", Json{{"shard", name}}), mine);
+    return path;
+  };
+  const fs::path one_of_two = shard(1, 2);
+  const fs::path two_of_three = shard(2, 3);
+  const fs::path output = dir.path() / "merged.jsonl";
+
+  const std::vector<fs::path> alone{one_of_two};
+  const Result<Journal> refused = merge_journals(alone, output);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_PRED2(contains, refused.error().what(), "shards 2/2 are missing");
+  EXPECT_PRED2(contains, refused.error().what(), "--partial");
+  EXPECT_FALSE(fs::exists(output));
+
+  const std::vector<fs::path> mixed{one_of_two, two_of_three};
+  const Result<Journal> other_n = merge_journals(mixed, output);
+  ASSERT_FALSE(other_n.ok());
+  EXPECT_PRED2(
+      contains, other_n.error().what(),
+      two_of_three.string() + ": is shard 2/3, but " + one_of_two.string() + " is a shard of 2");
+
+  const std::vector<fs::path> twice{one_of_two, one_of_two};
+  EXPECT_FALSE(merge_journals(twice, output).ok());
+
+  const Result<Journal> partial = merge_journals(alone, output, /*partial=*/true);
+  ASSERT_TRUE(partial.ok()) << partial.error().what();
+  EXPECT_EQ(partial.value().entries.size(), 3u);
+}
+
 TEST(JournalMergeTest, RefusesAKeyInTwoShardsAndLeavesNoOutput) {
   TempDir dir;
   const fs::path a = dir.path() / "a.jsonl";
@@ -338,7 +378,7 @@ TEST(JournalMergeTest, RefusesAKeyInTwoShardsAndLeavesNoOutput) {
   }
   const fs::path output = dir.path() / "merged.jsonl";
   const std::vector<fs::path> inputs{a, b};
-  const Result<Journal> merged = merge_journals(inputs, output);
+  const Result<Journal> merged = merge_journals(inputs, output, /*partial=*/true);
   ASSERT_FALSE(merged.ok());
   EXPECT_PRED2(contains, merged.error().what(),
                "key 'cmdragons|wall|yellow|seed=1' is in both " + a.string() + " (line 3) and " +

@@ -22,6 +22,26 @@ std::string error_of_parse(std::string_view text) {
   return "";
 }
 
+TEST(JsonReaderTest, ANulByteIsAnErrorAtItsLineAndColumn) {
+  EXPECT_EQ(error_of_parse(std::string("{\"a\": 1}\n\0{\"b\"", 12)),
+            "in.json:2:1: a NUL byte, which JSON text cannot hold");
+  EXPECT_EQ(error_of_parse(std::string("{\"a\": \"x\0y\"}", 13)),
+            "in.json:1:9: a NUL byte, which JSON text cannot hold");
+}
+
+TEST(JsonReaderTest, NestingDeeperThanTheLimitIsRefusedEarly) {
+  EXPECT_EQ(error_of_parse(std::string(200, '[') + std::string(200, ']')), "");
+  const std::string deep = std::string(5'000'000, '[');  // would take gigabytes to parse whole
+  EXPECT_EQ(error_of_parse(deep), "in.json: objects and arrays nested deeper than 256 levels");
+}
+
+TEST(JsonReaderTest, NumbersInMessagesAreExact) {
+  EXPECT_EQ(format_number(86400.0000001), "86400.0000001");
+  EXPECT_EQ(format_number(600), "600");
+  EXPECT_EQ(format_number(0.015), "0.015");
+  EXPECT_EQ(format_number(1e30), "1e+30");
+}
+
 TEST(JsonReaderTest, OffsetBecomesLineAndColumn) {
   const std::string text = "ab\ncde\n\nf";
   EXPECT_EQ(position_of_offset(text, 0).line, 1);

@@ -147,7 +147,8 @@ TEST(MatchCommandTest, BadTeamsAndHalvesAreNamedAndExitTwo) {
   const auto half = testing::run_arena("match --yellow " + good + " --blue " + good +
                                        " --half-s -3 --out " + testing::quoted(dir.path() / "o"));
   EXPECT_EQ(half.exit_code, 2);
-  EXPECT_NE(half.output.find("--half-s: must be greater than 0, got -3"), std::string::npos)
+  EXPECT_NE(half.output.find("--half-s: must be in [1/240 s (one tick), 86400], got -3"),
+            std::string::npos)
       << half.output;
 
   const std::filesystem::path config = dir.write("m.json", R"({"radio": {"los_rate": 0}})");

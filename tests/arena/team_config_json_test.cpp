@@ -97,6 +97,8 @@ TEST(TeamConfigJsonTest, PlaybookAndAdaptationRule) {
             "team.json: key 'adaptation.eta': unk");
   EXPECT_EQ(error_of(R"({"playbook": "missing.playbook"})"),
             "team.json: key 'playbook': missing.playbook: cannot read the file");
+  EXPECT_EQ(error_of(R"({"playbook": "."})"),
+            "team.json: key 'playbook': .: cannot read the file: is a directory");
 }
 
 TEST(TeamConfigJsonTest, RobotIdKeysMustBeIdsOfTheMatch) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -97,10 +98,10 @@ TEST(TournamentSpecTest, BadSpecsNameTheKey) {
                       "got string"),
             std::string::npos);
   EXPECT_EQ(error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1, 1]})"),
-            "t.json: key 'seeds[1]': seed 1 is listed twice");
+            "t.json: key 'seeds[1]': seed 1 is listed twice (also seeds[0])");
   EXPECT_EQ(
       error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1], "match": {"half_s": 0}})"),
-      "t.json: key 'match.half_s': must be greater than 0, got 0");
+      "t.json: key 'match.half_s': must be in [1/240 s (one tick), 86400], got 0");
   EXPECT_NE(error_of("{" + two + R"(, "pairings": "round_robin", "seeds": [1], "mach": {}})")
                 .find("t.json: key 'mach': unknown key"),
             std::string::npos);
@@ -112,6 +113,17 @@ TEST(TournamentSpecTest, BadSpecsNameTheKey) {
   EXPECT_FALSE(parse_shard("4/3").ok());
   EXPECT_FALSE(parse_shard("1-3").ok());
   EXPECT_EQ(parse_shard("2/3").value(), (Shard{2, 3}));
+}
+
+TEST(TournamentSpecTest, ADuplicateAmongManySeedsIsFoundInNLogNAndNamesBothPlaces) {
+  const std::string two =
+      R"("teams": [")" + kTeams + R"(paper.json", ")" + kTeams + R"(wall.json"])";
+  std::string seeds = "[";
+  for (int i = 0; i < 200'000; ++i) seeds += std::to_string(i) + ",";
+  seeds += "17]";
+  // Quadratic, this took 5.9 s; the test's time says if it comes back.
+  EXPECT_EQ(error_of("{" + two + R"(, "pairings": "round_robin", "seeds": )" + seeds + "}"),
+            "t.json: key 'seeds[200000]': seed 17 is listed twice (also seeds[17])");
 }
 
 TEST(TournamentSpecTest, TheBuiltInDefaultIsTheShippedTeamAgainstTheThreeOpponentStyles) {
@@ -250,16 +262,23 @@ TEST(TournamentVerifyTest, VerifyReplaysLinesAndCatchesAWrongDigest) {
   std::string text = read_text(journal_path(out));
   const std::size_t at = text.find("\"log_digest\":\"") + 14;
   text[at] = text[at] == '0' ? '1' : '0';
+  // And the score of the last line, whose digest stays right: the whole line is checked.
+  const std::size_t score = text.rfind("\"score\":{\"blue\":") + 16;
+  ASSERT_TRUE(std::isdigit(static_cast<unsigned char>(text[score]))) << text.substr(score - 16, 40);
+  text[score] = text[score] == '7' ? '8' : '7';
   std::ofstream(journal_path(out), std::ios::binary | std::ios::trunc) << text;
   const std::filesystem::path verify_junit = dir.path() / "v.xml";
   const auto bad = testing::run_arena("verify " + testing::quoted(out) + " --sample 2 --junit " +
                                       testing::quoted(verify_junit));
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
   EXPECT_NE(bad.output.find("MISMATCH"), std::string::npos) << bad.output;
-  // One case per re-played match; the tampered one fails and names both digests.
+  // One case per re-played match; each tampered one fails and names the key that differs.
   const std::string verified = read_text(verify_junit);
   EXPECT_EQ(count_of(verified, "<testcase "), 2) << verified;
-  EXPECT_EQ(count_of(verified, "<failure message=\"log digest "), 1) << verified;
+  EXPECT_EQ(count_of(verified, "<failure message=\"key &apos;log_digest&apos; differs"), 1)
+      << verified;
+  EXPECT_EQ(count_of(verified, "<failure message=\"key &apos;score&apos; differs"), 1) << verified;
+  EXPECT_EQ(count_of(bad.output, "MISMATCH"), 2) << bad.output;
 }
 
 TEST(TournamentMergeTest, MergeRefusesShardsOfDifferentSpecs) {

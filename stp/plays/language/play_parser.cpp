@@ -18,6 +18,8 @@
 #include <sstream>
 #include <variant>
 
+#include "sim/wire/input_file.h"
+
 namespace stp::plays {
 
 namespace {
@@ -532,15 +534,16 @@ PlayParse parse_play(std::string_view text, std::string_view file) {
 }
 
 PlayParse load_play(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  std::string error;
+  if (!sim::wire::read_input_file(path, text, error)) {
     PlayParse p;
-    p.errors.push_back({path.string(), 0, 0, "cannot read the file"});
+    p.errors.push_back({path.string(), 0, 0,
+                        error == "cannot open file" ? std::string("cannot read the file")
+                                                    : "cannot read the file: " + error});
     return p;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_play(text.str(), path.string());
+  return parse_play(text, path.string());
 }
 
 std::string to_text(const Literal& literal) {

@@ -61,6 +61,29 @@ TEST_F(PlaybookTest, PlaysByFileAndByNameWithTheirWeights) {
   EXPECT_EQ(p.playbook->entries[1].play.name, "Beta Two");
 }
 
+TEST_F(PlaybookTest, APlayByNameIsFoundWhenThePlaybookIsNamedWithoutAFolder) {
+  write("byname.playbook", "1 Beta Two\n");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir_);
+  const PlaybookParse p = load_playbook("byname.playbook");
+  fs::current_path(before);
+  ASSERT_TRUE(p.playbook.has_value()) << p.errors.at(0).what();
+  EXPECT_EQ(p.playbook->entries.at(0).play.name, "Beta Two");
+}
+
+TEST_F(PlaybookTest, AFolderOrADeviceIsNotReadAsAPlaybookOrAPlay) {
+  fs::create_directories(dir_ / "sub.playbook");
+  const PlaybookParse folder = load_playbook(dir_ / "sub.playbook");
+  ASSERT_FALSE(folder.errors.empty());
+  EXPECT_EQ(folder.errors[0].message, "cannot read the file: is a directory");
+  fs::create_symlink("/dev/zero", dir_ / "zero.play");
+  const PlayParse zero = load_play(dir_ / "zero.play");
+  ASSERT_FALSE(zero.errors.empty());
+  EXPECT_EQ(zero.errors[0].message,
+            "cannot read the file: is not a regular file (a device, a pipe or a socket)");
+  EXPECT_EQ(first_error("1 zero.play\n"), "t.playbook:1:3: cannot read play file 'zero.play'");
+}
+
 TEST_F(PlaybookTest, ErrorsNameLineAndColumn) {
   EXPECT_EQ(first_error("1 a.play\n  0 b.play\n"),
             "t.playbook:2:3: expected a positive weight, found '0'");
