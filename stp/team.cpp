@@ -42,6 +42,7 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
       colour_(colour),
       field_(field),
       decisions_(decisions),
+      streams_(decisions, config.robots),
       frame_(world::TeamFrame::first_half(colour)),
       vision_(config.vision, colour, setup_guess(config.camera_guess)),
       tracker_(config.tracking, rate),
@@ -129,7 +130,7 @@ std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
     RobotControl& robot = controls_[i];
     RobotReport r;
     if (robot.tactic) {
-      const tactics::TacticContext ctx{belief, robot.id, roles_, decisions_};
+      const tactics::TacticContext ctx{belief, robot.id, roles_, streams_.tactic(robot.id)};
       packets.push_back(control(robot, belief, robot.tactic->run(ctx), robot.tactic_line, -1, r));
     } else if (task_of[i] != nullptr) {
       const plays::RobotTask& t = *task_of[i];
@@ -153,7 +154,7 @@ std::vector<const plays::RobotTask*> Team::play_tasks(const world::Belief& belie
   std::vector<int> free;
   for (const RobotControl& c : controls_)
     if (!c.tactic && belief.robot(c.id) != nullptr) free.push_back(c.id);
-  plays::EngineFrame frame = engine_->step(belief, predicates_, free, decisions_);
+  plays::EngineFrame frame = engine_->step(belief, predicates_, free, streams_);
   storage = std::move(frame.tasks);
   for (const plays::RobotTask& t : storage) {
     for (std::size_t i = 0; i < controls_.size(); ++i)

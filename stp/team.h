@@ -191,7 +191,8 @@ class Team {
   TeamConfig config_;
   sim::wire::TeamColour colour_;
   sim::wire::FieldGeometry field_;
-  sim::wire::RandomStream decisions_;
+  sim::wire::RandomStream decisions_;  // the parent of every stream below (ERRT's too)
+  plays::DecisionStreams streams_;     // play selection and each robot's tactic
   world::TeamFrame frame_;
   vision::Vision vision_;
   tracking::Tracker tracker_;

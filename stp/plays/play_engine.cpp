@@ -126,10 +126,10 @@ void PlayEngine::credit_late(PlayResult result, PlayEndCause cause, double now_s
 }
 
 bool PlayEngine::start(const world::Belief& belief, const world::Predicates& predicates,
-                       sim::wire::RandomStream& decisions) {
+                       sim::wire::RandomStream& selection) {
   std::vector<bool> ok;
   for (const PlaybookEntry& e : playbook_.entries) ok.push_back(applicable(e.play, predicates));
-  const std::optional<PlaySelection> pick = rule_.select(ok, decisions);
+  const std::optional<PlaySelection> pick = rule_.select(ok, selection);
   if (!pick) return false;
   running_.emplace(playbook_.entries[pick->play].play, belief, config_.executor);
   std::vector<std::size_t> choice;
@@ -150,7 +150,7 @@ bool PlayEngine::start(const world::Belief& belief, const world::Predicates& pre
 }
 
 EngineFrame PlayEngine::step(const world::Belief& belief, const world::Predicates& predicates,
-                             std::span<const int> robots, sim::wire::RandomStream& decisions) {
+                             std::span<const int> robots, DecisionStreams& streams) {
   EngineFrame out;
   const double now = belief.time_s();
   if (const auto award = referee_outcome(belief.game)) {
@@ -173,14 +173,14 @@ EngineFrame PlayEngine::step(const world::Belief& belief, const world::Predicate
     return out;
   }
   if (!running_) {
-    if (start(belief, predicates, decisions)) {
+    if (start(belief, predicates, streams.selection())) {
       out.started = history_.size() - 1;
     } else {
       ++diagnostics_.frames_without_play;
       return out;
     }
   }
-  ExecutionFrame frame = running_->step(belief, predicates, robots, decisions);
+  ExecutionFrame frame = running_->step(belief, predicates, robots, streams);
   out.tasks = std::move(frame.tasks);
   if (frame.ended) {
     finish(frame.ended->result, cause_of(frame.ended->cause), now);

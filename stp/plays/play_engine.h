@@ -29,6 +29,7 @@
 
 #include "sim/wire/random_stream.h"
 #include "stp/plays/adaptation_rule.h"
+#include "stp/plays/decision_streams.h"
 #include "stp/plays/play_executor.h"
 #include "stp/plays/playbook.h"
 #include "stp/world/belief.h"
@@ -108,8 +109,9 @@ class PlayEngine {
  public:
   PlayEngine(const Playbook& playbook, const PlayEngineConfig& config);
 
+  // Selection draws from streams.selection(), each robot's tactic from streams.tactic(id).
   EngineFrame step(const world::Belief& belief, const world::Predicates& predicates,
-                   std::span<const int> robots, sim::wire::RandomStream& decisions);
+                   std::span<const int> robots, DecisionStreams& streams);
 
   const Playbook& playbook() const { return playbook_; }
   const std::vector<PlayRecord>& history() const { return history_; }
@@ -124,7 +126,7 @@ class PlayEngine {
   void credit_late(PlayResult result, PlayEndCause cause, double now_s);
   void update_rule(PlayRecord& record, PlayResult result);
   bool start(const world::Belief& belief, const world::Predicates& predicates,
-             sim::wire::RandomStream& decisions);
+             sim::wire::RandomStream& selection);
 
   Playbook playbook_;
   PlayEngineConfig config_;

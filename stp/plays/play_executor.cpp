@@ -201,7 +201,7 @@ std::optional<std::size_t> PlayExecutor::active_role() const {
 }
 
 ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Predicates& predicates,
-                                  std::span<const int> robots, sim::wire::RandomStream& decisions) {
+                                  std::span<const int> robots, DecisionStreams& streams) {
   ExecutionFrame out;
   if (!ended_) ended_ = check_done(predicates, belief);
   bind_opponents(belief);
@@ -210,7 +210,7 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
   std::vector<std::vector<double>> cost(roles_.size(), std::vector<double>(robots.size()));
   for (std::size_t r = 0; r < roles_.size(); ++r) {
     for (std::size_t k = 0; k < robots.size(); ++k) {
-      const tactics::TacticContext ctx{belief, robots[k], bindings_, decisions};
+      const tactics::TacticContext ctx{belief, robots[k], bindings_, streams.tactic(robots[k])};
       cost[r][k] = roles_[r].tactic->estimated_time_s(ctx);
     }
   }
@@ -234,7 +234,7 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
   for (std::size_t r = 0; r < roles_.size(); ++r) {
     if (!assignment_[r]) continue;
     const int robot = *assignment_[r];
-    const tactics::TacticContext ctx{belief, robot, bindings_, decisions};
+    const tactics::TacticContext ctx{belief, robot, bindings_, streams.tactic(robot)};
     RobotTask task{robot, play_.roles[r].number, roles_[r].line, {}, false};
     if (chance_ && chance_->robot_id == robot && opportunist_ &&
         !already_taking(*roles_[r].tactic, chance_->action)) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/wire/random_stream.h"
+#include "stp/plays/decision_streams.h"
 #include "stp/plays/opportunism.h"
 #include "stp/plays/play.h"
 #include "stp/plays/role_assignment.h"
@@ -68,8 +69,9 @@ class PlayExecutor {
   PlayExecutor(const Play& play, const world::Belief& start, const PlayExecutorConfig& config);
 
   // `robots`: the field robots available (the goalie excluded), by id.
+  // Each robot's tactic draws from streams.tactic(its id).
   ExecutionFrame step(const world::Belief& belief, const world::Predicates& predicates,
-                      std::span<const int> robots, sim::wire::RandomStream& decisions);
+                      std::span<const int> robots, DecisionStreams& streams);
 
   const Play& play() const { return play_; }
   double started_s() const { return started_s_; }

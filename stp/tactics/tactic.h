@@ -54,7 +54,8 @@ struct TacticContext {
   const world::Belief& belief;
   int robot_id = 0;  // the robot running (or, for estimates, considered for) it
   const RoleBindings& roles;
-  sim::wire::RandomStream& decisions;  // the team's decision stream (sample-based evaluations)
+  // The robot's own decision stream (sample-based evaluations; stp/plays/decision_streams.h).
+  sim::wire::RandomStream& decisions;
 };
 
 // What the tactic shows in the log and the overlay (the paper's Fig. 5).

@@ -66,7 +66,7 @@ class PlayEngineTest : public ::testing::Test {
   world::Predicates predicates_;
   PlayEngine engine_;
   std::vector<int> robots_ = {1};
-  sim::wire::RandomStream rng_{5, "test/engine"};
+  DecisionStreams rng_{sim::wire::RandomStream{5, "test/engine"}, 6};
 };
 
 TEST_F(PlayEngineTest, SelectsOnlyAnApplicablePlayAndRunsItsRoles) {

@@ -47,7 +47,7 @@ Vec2 unit(double theta) {
 struct Frames {
   world::Belief belief;
   world::Predicates predicates;
-  sim::wire::RandomStream rng{11, "test/play-executor"};
+  DecisionStreams rng{sim::wire::RandomStream{11, "test/play-executor"}, 6};
   std::vector<int> robots;  // the field robots offered to the play, in id order
   int frame = 0;
 
