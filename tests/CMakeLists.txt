@@ -39,6 +39,16 @@ add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
 set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
 
+# Two whole short matches between acting playbook teams (pixels, detections), pinned with their
+# score, plays and line digests in tests/golden/matches/ (scripts/update-golden re-pins them and
+# says what changed); each is played in two processes at once, address-space randomisation on,
+# which must give one digest.
+add_test(NAME GoldenMatches.PixelsAndDetectionsAsPinnedAcrossProcesses
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/update-golden --check
+          --arena $<TARGET_FILE:arena_cli>)
+set_tests_properties(GoldenMatches.PixelsAndDetectionsAsPinnedAcrossProcesses PROPERTIES
+  TIMEOUT 300)
+
 # scripts/tables-9-10's own tests (Python standard library only), given the built arena.
 add_test(NAME Scripts.tables_9_10_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tables_9_10_test.py
