@@ -14,7 +14,7 @@ if [ "${1:-}" = "--" ]; then shift; fi
 arena="${STP_ARENA:-build/arena}"
 command -v parallel >/dev/null || { echo "GNU parallel is not installed (apt install parallel)" >&2; exit 2; }
 mkdir -p "$root"
-seq 1 "$n" | parallel "$@" --halt now,fail=1 \
+seq 1 "$n" | parallel --will-cite "$@" --halt now,fail=1 \
   "if [ -f '$root/shard-{}/results.jsonl' ]; then r=--resume; else r=; fi; \
    '$arena' tournament '$spec' --shard {}/$n --jobs 1 --out '$root/shard-{}' \$r > '$root/shard-{}.txt'"
 shards=()

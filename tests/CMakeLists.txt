@@ -54,6 +54,12 @@ add_test(NAME Scripts.tables_9_10_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tables_9_10_test.py
           $<TARGET_FILE:arena_cli>)
 
+# scripts/parallel_tournament.sh for real: 3 shards with GNU parallel (scripts/setup installs it),
+# merged, equal to a single-process run but for "wall".
+add_test(NAME Scripts.parallel_tournament_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/parallel_tournament_test.py
+          $<TARGET_FILE:arena_cli>)
+
 # The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
 # the same check before compiling them; the test says so in the suite's results too.
 add_test(NAME ArenaRooms.NoFileIncludesARoomAboveIts
