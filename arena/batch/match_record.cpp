@@ -148,6 +148,15 @@ Json failed_match_entry(const TournamentSpec& spec, const MatchJob& job, const s
   return j;
 }
 
+std::optional<std::string> identity_mismatch(const TournamentSpec& spec, const MatchJob& job,
+                                             const Json& entry) {
+  const Json expected = base_entry(spec, job);  // a local: items() of a temporary would dangle
+  for (const auto& [key, value] : expected.items()) {
+    if (!entry.contains(key) || entry.at(key) != value) return key;
+  }
+  return std::nullopt;
+}
+
 std::optional<MatchOutcome> outcome_of(const Json& e) {
   if (e.contains("error") || !e.contains("score")) return std::nullopt;
   MatchOutcome o;

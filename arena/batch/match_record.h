@@ -25,6 +25,12 @@ Json match_entry(const TournamentSpec& spec, const MatchJob& job, const MatchSum
 // resumed run does not retry it forever and nothing is silently missing.
 Json failed_match_entry(const TournamentSpec& spec, const MatchJob& job, const std::string& error);
 
+// The first key of a journal line that says who played (index, key, pairing, yellow, blue, seed)
+// and differs from the spec's match `job`, or none: a line edited by hand is caught on resume,
+// merge's standings and the report before it is counted (verify replays the rest of the line).
+std::optional<std::string> identity_mismatch(const TournamentSpec& spec, const MatchJob& job,
+                                             const Json& entry);
+
 // The outcome of a journal line for the standings; nothing for a failed match.
 std::optional<MatchOutcome> outcome_of(const Json& entry);
 

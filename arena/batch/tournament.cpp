@@ -305,6 +305,13 @@ Result<TournamentResult> run_tournament(const TournamentSpec& spec, const Tourna
   if (!journal.ok()) return journal.error();
   std::vector<Json> entries;
   for (const JournalEntry& e : journal.value().entries) {
+    const bool known = e.index >= 0 && e.index < static_cast<std::int64_t>(all.size());
+    const MatchJob* job = known ? &all[static_cast<std::size_t>(e.index)] : nullptr;
+    if (const auto key = job ? identity_mismatch(spec, *job, e.value) : std::string("index")) {
+      return InputError(writer.path().string() + ":" + std::to_string(e.line) + ": key '" + *key +
+                        "' is not that of match " + std::to_string(e.index) +
+                        " of the spec (the line was edited; arena verify replays lines)");
+    }
     if (e.value.contains("error")) ++result.failed;
     entries.push_back(e.value);
   }

@@ -202,6 +202,28 @@ TEST_F(TournamentRunTest, AnExistingJournalNeedsResumeAndResumeSkipsWhatIsDone) 
   EXPECT_EQ(resumed.value().skipped, 4);
 }
 
+TEST(TournamentResumeTest, AnEditedSeedInTheJournalIsRefusedOnResume) {
+  testing::TempDir dir;
+  const std::filesystem::path spec =
+      dir.write("s.json", R"({"name": "s", "teams": [")" + kTeams + R"(paper.json", ")" + kTeams +
+                              R"(wall.json"], "pairings": "round_robin", "seeds": [3],
+                    "match": {"half_s": 1, "perception": "detections"}})");
+  const std::filesystem::path out = dir.path() / "t";
+  const std::string run =
+      "tournament " + testing::quoted(spec) + " --jobs 1 --out " + testing::quoted(out);
+  ASSERT_EQ(testing::run_arena(run).exit_code, 0);
+  std::string text = read_text(journal_path(out));
+  const std::size_t at = text.find("\"seed\":3");
+  ASSERT_NE(at, std::string::npos) << text;
+  text[at + 7] = '7';
+  std::ofstream(journal_path(out), std::ios::binary | std::ios::trunc) << text;
+  const auto resumed = testing::run_arena(run + " --resume");
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find(":2: key 'seed' is not that of match 0 of the spec"),
+            std::string::npos)
+      << resumed.output;
+}
+
 // The contract under a real kill: the CLI is killed with SIGKILL mid-tournament, resumed, and its
 // journal equals that of an uninterrupted run.
 TEST(TournamentKillTest, KilledAtAnyMomentAndResumedGivesTheUninterruptedJournal) {
