@@ -40,6 +40,16 @@ add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
 set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
 
+# Two whole short matches between acting playbook teams (pixels, detections), pinned with their
+# score, plays and line digests in tests/golden/matches/ (scripts/update-golden re-pins them and
+# says what changed); each is played in two processes at once, address-space randomisation on,
+# which must give one digest.
+add_test(NAME GoldenMatches.PixelsAndDetectionsAsPinnedAcrossProcesses
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/update-golden --check
+          --arena $<TARGET_FILE:arena_cli>)
+set_tests_properties(GoldenMatches.PixelsAndDetectionsAsPinnedAcrossProcesses PROPERTIES
+  TIMEOUT 300)
+
 # scripts/tables-9-10's own tests (Python standard library only), given the built arena.
 add_test(NAME Scripts.tables_9_10_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tables_9_10_test.py
@@ -52,6 +62,12 @@ add_test(NAME ReplayPage.InChromium
   COMMAND ${STP_ARENA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/arena/replay_page_test.py
           --arena $<TARGET_FILE:arena_cli>)
 set_tests_properties(ReplayPage.InChromium PROPERTIES TIMEOUT 180)
+
+# scripts/parallel_tournament.sh for real: 3 shards with GNU parallel (scripts/setup installs it),
+# merged, equal to a single-process run but for "wall".
+add_test(NAME Scripts.parallel_tournament_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/parallel_tournament_test.py
+          $<TARGET_FILE:arena_cli>)
 
 # The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
 # the same check before compiling them; the test says so in the suite's results too.

@@ -14,6 +14,7 @@
 
 #include "arena/batch/journal.h"
 #include "arena/batch/match_record.h"
+#include "arena/io/replace_file.h"
 #include "arena/io/shell_word.h"
 #include "arena/log/log_sink.h"
 #include "arena/run/match.h"
@@ -26,6 +27,7 @@ namespace {
 
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
 bool write_atomically(const std::filesystem::path& path, const std::string& text) {
+  if (replace_problem(path)) return false;
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -310,6 +312,13 @@ Result<TournamentResult> run_tournament(const TournamentSpec& spec, const Tourna
   if (!journal.ok()) return journal.error();
   std::vector<Json> entries;
   for (const JournalEntry& e : journal.value().entries) {
+    const bool known = e.index >= 0 && e.index < static_cast<std::int64_t>(all.size());
+    const MatchJob* job = known ? &all[static_cast<std::size_t>(e.index)] : nullptr;
+    if (const auto key = job ? identity_mismatch(spec, *job, e.value) : std::string("index")) {
+      return InputError(writer.path().string() + ":" + std::to_string(e.line) + ": key '" + *key +
+                        "' is not that of match " + std::to_string(e.index) +
+                        " of the spec (the line was edited; arena verify replays lines)");
+    }
     if (e.value.contains("error")) ++result.failed;
     entries.push_back(e.value);
   }

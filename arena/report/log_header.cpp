@@ -1,6 +1,10 @@
 // Reading a match log's header line; see log_header.h.
 #include "arena/report/log_header.h"
 
+#include <cstdint>
+
+#include "sim/wire/input_file.h"
+
 #include "arena/io/config_json.h"
 #include "arena/io/perception_config.h"
 #include "arena/log/match_log.h"
@@ -33,8 +37,9 @@ Json parse_log_line(const std::string& text, const std::filesystem::path& log, s
 }
 
 OpenLog open_log(const std::filesystem::path& log) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(log, ec)) throw InputError(log.string() + ": is a directory");
+  // A log is read line by line, not whole: no size limit, but it must be a regular file.
+  if (const auto problem = sim::wire::input_file_problem(log, UINTMAX_MAX))
+    throw InputError(log.string() + ": " + *problem);
   OpenLog open{std::ifstream(log, std::ios::binary), {}};
   if (!open.in) throw InputError(log.string() + ": cannot open file");
   std::string text;
