@@ -501,12 +501,21 @@ Json to_json(const sim::RefereeConfig& referee) {
 Json to_json(const sim::WorldConfig& config) {
   return write(config);
 }
+Json to_json(const sim::wire::CameraModel& model) {
+  return write(model);
+}
 
 void from_json(JsonReader& reader, sim::WorldConfig& config) {
   ReadVisitor visitor{reader};
   fields(visitor, config);
   reader.finish();
   if (const auto problem = validate(config)) reader.fail(problem->key, problem->message);
+}
+
+void from_json(JsonReader& reader, sim::wire::CameraModel& model) {
+  ReadVisitor visitor{reader};
+  fields(visitor, model);
+  reader.finish();
 }
 
 std::optional<ConfigProblem> validate(const sim::WorldConfig& config) {

@@ -34,12 +34,16 @@ Json to_json(const sim::RobotConfig& robot);
 Json to_json(const sim::BallConfig& ball);
 Json to_json(const sim::RadioConfig& radio);
 Json to_json(const sim::RefereeConfig& referee);
+// A camera model alone (a team's estimated calibration in the log header).
+Json to_json(const sim::wire::CameraModel& model);
 // Every field of the resolved config, for the match log header.
 Json to_json(const sim::WorldConfig& config);
 
 // Overrides the fields of `config` that the reader's object names, then validates the result;
 // throws InputError naming the file and key.
 void from_json(JsonReader& reader, sim::WorldConfig& config);
+// Overrides the fields of `model` that the reader's object names; unknown keys are errors.
+void from_json(JsonReader& reader, sim::wire::CameraModel& model);
 
 // The first value of a resolved config that is not allowed, if any.
 std::optional<ConfigProblem> validate(const sim::WorldConfig& config);

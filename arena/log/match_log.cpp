@@ -103,6 +103,60 @@ void write_counts(JsonWriter& out, const stp::vision::VisionCounts& c) {
   out.end_object();
 }
 
+// Detections are written to 0.1 mm, 0.1 mrad and 0.001 of confidence, coarser than the rest of a
+// frame line: they are a tenth of the camera noise's sigma, and they are the largest added part
+// of a line (docs/log-format.md).
+double round_detection(double v) {
+  const double r = std::round(v * 1e4) / 1e4;
+  return r == 0.0 ? 0.0 : r;
+}
+double round_confidence(double v) {
+  const double r = std::round(v * 1e3) / 1e3;
+  return r == 0.0 ? 0.0 : r;
+}
+
+void write_optional(JsonWriter& out, const std::optional<double>& v) {
+  if (v) {
+    out.value(round_detection(wrap_angle(*v)));
+  } else {
+    out.null();
+  }
+}
+
+// One camera frame's detections: its frame number (capture tick / camera period), the balls as
+// [x, y, confidence], own robots as [id, x, y, theta, confidence] (id and theta null when
+// vision gave none) and opponents as [x, y, confidence].
+void write_detections(JsonWriter& out, const sim::wire::DetectionFrame& d) {
+  out.begin_object();
+  out.member("frame", d.sequence);
+  out.key("balls").begin_array();
+  for (const sim::wire::BallDetection& b : d.balls) {
+    out.begin_array().value(round_detection(b.pos_m.x)).value(round_detection(b.pos_m.y));
+    out.value(round_confidence(b.confidence)).end_array();
+  }
+  out.end_array();
+  out.key("own").begin_array();
+  for (const sim::wire::RobotDetection& r : d.own) {
+    out.begin_array();
+    if (r.id) {
+      out.value(*r.id);
+    } else {
+      out.null();
+    }
+    out.value(round_detection(r.pos_m.x)).value(round_detection(r.pos_m.y));
+    write_optional(out, r.theta_rad);
+    out.value(round_confidence(r.confidence)).end_array();
+  }
+  out.end_array();
+  out.key("opponents").begin_array();
+  for (const sim::wire::RobotDetection& r : d.opponents) {
+    out.begin_array().value(round_detection(r.pos_m.x)).value(round_detection(r.pos_m.y));
+    out.value(round_confidence(r.confidence)).end_array();
+  }
+  out.end_array();
+  out.end_object();
+}
+
 // [x, y], rounded like every float of a frame line.
 void write_point(JsonWriter& out, sim::wire::Vec2 p) {
   out.begin_array().value(round_for_log(p.x)).value(round_for_log(p.y)).end_array();
@@ -150,6 +204,11 @@ void write_json(JsonWriter& out, const TeamBelief& b) {
   out.end_array();
   out.end_object();
   write_counts(out.key("vision"), b.counts);
+  if (!b.detections.empty()) {
+    out.key("detections").begin_array();
+    for (const sim::wire::DetectionFrame& d : b.detections) write_detections(out, d);
+    out.end_array();
+  }
   if (!b.robots.empty()) {
     out.key("robots").begin_array();
     for (const stp::RobotReport& r : b.robots) write_json(out, r);
@@ -239,7 +298,7 @@ Json to_json(const stp::RobotReport& r) {
 
 void MatchLog::write_header(std::uint64_t seed, std::string_view scenario,
                             const sim::WorldConfig& config, const PerceptionConfig& perception,
-                            const TeamSetups& teams) {
+                            const TeamSetups& teams, const TeamCalibrations& calibrations) {
   Json header = Json::object();
   header["type"] = "header";
   header["format"] = kLogFormat;
@@ -247,6 +306,10 @@ void MatchLog::write_header(std::uint64_t seed, std::string_view scenario,
   header["seed"] = seed;
   header["scenario"] = scenario;
   header["teams"] = to_json(teams);
+  for (TeamColour team : sim::wire::kBothTeams) {
+    if (const auto& model = calibrations[sim::wire::index(team)])
+      header["calibration"][std::string(sim::wire::to_string(team))] = to_json(*model);
+  }
   header["config"] = to_json(config, perception);
   write_line(header);
 }

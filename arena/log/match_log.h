@@ -13,6 +13,7 @@
 // the wall time of a run lives only in the summary.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,23 +44,32 @@ inline constexpr std::string_view kLogFormat = "stp-arena-log";
 inline constexpr int kLogVersion = 4;
 
 // A perceiving team's belief at a frame line's time (world frame), its vision's raw counts of
-// the last frame it processed, and what its robots did on that frame (empty unless it acts).
+// the last frame it processed, what its robots did on that frame (empty unless it acts), and
+// the detections of every frame it was given since the previous frame line (what its camera
+// saw through its vision, before tracking: the SSL export's vision frames).
 struct TeamBelief {
   sim::wire::TeamColour team = sim::wire::TeamColour::kYellow;
   stp::tracking::TrackedWorld belief;
   stp::vision::VisionCounts counts;
   std::vector<stp::RobotReport> robots;
   std::optional<PlayLine> plays;  // a team with a playbook
+  std::vector<sim::wire::DetectionFrame> detections;
 };
+
+// The camera models the teams estimated at setup, by sim::wire::index (none in the detections
+// mode, or for a team that does not perceive).
+using TeamCalibrations = std::array<std::optional<sim::wire::CameraModel>, 2>;
 
 class MatchLog {
  public:
   explicit MatchLog(LogSink& sink);
 
-  // The first line: format, version, seed, scenario name, who drives each team and the full
-  // resolved config (the perception config as its "perception" key).
+  // The first line: format, version, seed, scenario name, who drives each team, the camera
+  // models the teams estimated ("calibration", only when one did) and the full resolved config
+  // (the perception config as its "perception" key).
   void write_header(std::uint64_t seed, std::string_view scenario, const sim::WorldConfig& config,
-                    const PerceptionConfig& perception, const TeamSetups& teams);
+                    const PerceptionConfig& perception, const TeamSetups& teams,
+                    const TeamCalibrations& calibrations = {});
   // Remembers what a tick delivered, for the next frame line.
   void add_tick(const sim::TickEvents& events);
   // A RefBox character the arena gave the teams itself (the force start of a scenario that
@@ -85,7 +95,8 @@ class MatchLog {
   std::int64_t frames_ = 0;
 };
 
-// "belief", "vision", and "robots" only when there are robot reports (an acting team).
+// "belief", "vision", "detections" only when some frames were given, and "robots" only when
+// there are robot reports (an acting team).
 Json to_json(const TeamBelief& belief);
 // One robot of an acting team: id, tactic, machine, skill, status, aim and target when present,
 // note, path and plan when navigating, and the packet sent (docs/log-format.md).

@@ -80,6 +80,7 @@ std::vector<sim::wire::RadioPacket> PerceivingTeam::deliver(const sim::CameraDel
   }
   timing_.tracking_s += watch.lap_s();
   scorer_.add_detections(result.detections, delivery.truth);
+  delivered_.push_back(std::move(result.detections));
   ++timing_.processed;
   return std::move(result.packets);
 }
@@ -90,8 +91,10 @@ TeamBelief PerceivingTeam::observe(const sim::WorldTruth& truth, sim::wire::Time
   std::optional<PlayLine> plays;
   if (const stp::plays::PlayEngine* engine = probe.plays())
     plays = plays_logged_.next(*engine, team_.report().play);
-  TeamBelief b{colour_, probe.belief(now), team_.report().vision, team_.report().robots,
-               std::move(plays)};
+  TeamBelief b{
+      colour_, probe.belief(now), team_.report().vision, team_.report().robots, std::move(plays),
+      {}};
+  b.detections.swap(delivered_);
   timing_.tracking_s += watch.lap_s();
   scorer_.add_frame_line(truth, b.belief);
   return b;
@@ -106,6 +109,11 @@ std::optional<TeamPlaySummary> PerceivingTeam::play_summary() const {
   const stp::plays::PlayEngine* engine = stp::TeamProbe(team_).plays();
   if (engine == nullptr) return std::nullopt;
   return plays_logged_.summary(*engine, colour_, rule_);
+}
+
+std::optional<sim::wire::CameraModel> PerceivingTeam::calibration() const {
+  if (!team_.report().calibration) return std::nullopt;
+  return team_.report().calibration->model;
 }
 
 PerceptionReport PerceivingTeam::report() const {

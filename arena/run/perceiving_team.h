@@ -67,6 +67,8 @@ class PerceivingTeam {
   }
 
   const stp::Team& team() const { return team_; }
+  // The camera model the team estimated at setup (pixels mode, once set up).
+  std::optional<sim::wire::CameraModel> calibration() const;
   // Keeps the play usage now as the half-time Tables 9 and 10 (a team with a playbook).
   void snapshot_half_time();
   // The team's plays over the run so far, for a team with a playbook.
@@ -88,6 +90,7 @@ class PerceivingTeam {
   sim::WorldConfig world_;
   std::string rule_;  // the adaptation rule, for the play summary
   stp::Team team_;
+  std::vector<sim::wire::DetectionFrame> delivered_;  // since the last observe(), for the log
   PerceptionScorer scorer_;
   PerceptionTiming timing_;
   PlayLogCursor plays_logged_;

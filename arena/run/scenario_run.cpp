@@ -104,7 +104,9 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
     for (auto& t : teams_) t->on_referee(sim::wire::RefereeCommand::kForceStart);
     log_.add_delivered(sim::wire::RefereeCommand::kForceStart);
   }
-  log_.write_header(seed, s.name, s.config, s.perception, setups_of(s.teams));
+  TeamCalibrations calibrations;
+  for (auto& t : teams_) calibrations[sim::wire::index(t->colour())] = t->calibration();
+  log_.write_header(seed, s.name, s.config, s.perception, setups_of(s.teams), calibrations);
 }
 
 PerceivingTeam* ScenarioRun::team(TeamColour colour) {
