@@ -4,6 +4,7 @@ arena_room(io
   SOURCES
     json_reader.cpp
     json_writer.cpp
+    json_spans.cpp
     number_format.cpp
     shell_word.cpp
     html_escape.cpp

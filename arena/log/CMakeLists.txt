@@ -4,4 +4,5 @@ arena_room(log
     log_sink.cpp
     play_log.cpp
     match_log.cpp
+    log_stream.cpp
   LINKS arena_io)
