@@ -24,6 +24,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(ZLIB REQUIRED)
+find_package(Protobuf REQUIRED)  # the SSL formats (arena/ssl)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)  # scripts/check-layers, scripts/house-digests
 
 # Include roots that expose one folder each (sim/wire alone, one per stp layer): symbolic links

@@ -3,7 +3,8 @@
 # check_rooms.cmake fails the build when a file includes a room above its own.
 #
 #   io      strict JSON input and output, configs, team setups, SHA-256, PNG, number text
-#   log     the match log: sinks, frame lines, the play part of a line
+#   log     the match log: sinks, frame lines, the play part of a line, reading it back
+#   ssl     the SSL formats: vision and referee messages, the SSL log file, the export to it
 #   run     a scenario or match: perceiving and acting teams, their scores, the summary
 #   batch   many matches: tournaments, journals, standings, statistics, A/B, regret, bandits
 #   report  pictures and pages: HTML reports, SVG plots and fields, camera views
@@ -24,6 +25,7 @@ endfunction()
 
 add_subdirectory(io)
 add_subdirectory(log)
+add_subdirectory(ssl)
 add_subdirectory(run)
 add_subdirectory(batch)
 add_subdirectory(report)

@@ -2,7 +2,7 @@
 # the rooms below it, never one above. Run as `cmake -DARENA_DIR=<arena> -P check_rooms.cmake`
 # before the rooms are compiled (arena/CMakeLists.txt), so that a reach-up fails the build with
 # the file, the line and the two rooms named; the rooms' targets link in the same order.
-set(rooms io log run batch report cli)
+set(rooms io log ssl run batch report cli)
 
 set(problems "")
 foreach(room IN LISTS rooms)

@@ -11,7 +11,8 @@ function(stp_arena_test_suite part)
   target_link_libraries(${part}_tests PRIVATE ${ARGN} GTest::gtest_main)
   target_compile_definitions(${part}_tests PRIVATE
     STP_ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STP_ARENA_BINARY="$<TARGET_FILE:arena_cli>")
+    STP_ARENA_BINARY="$<TARGET_FILE:arena_cli>"
+    STP_ARENA_PROTOC="$<TARGET_FILE:protobuf::protoc>")
   gtest_discover_tests(${part}_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
@@ -27,6 +28,7 @@ if(STP_ARENA_BENCHMARKS)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE sim stp arena benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE STP_ARENA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
 

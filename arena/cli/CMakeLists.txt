@@ -16,7 +16,8 @@ arena_room(commands
     render_command.cpp
     bandit_command.cpp
     playbook_command.cpp
-  LINKS arena_report CLI11::CLI11)
+    export_ssl_command.cpp
+  LINKS arena_report arena_ssl CLI11::CLI11)
 target_compile_definitions(arena_commands PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 # The `arena` executable, at the top of the build directory (build/arena).

@@ -19,5 +19,6 @@ Command add_frame_command(CLI::App& app);       // frame_command.cpp
 Command add_render_command(CLI::App& app);      // render_command.cpp
 Command add_bandit_command(CLI::App& app);      // bandit_command.cpp
 Command add_playbook_command(CLI::App& app);    // playbook_command.cpp
+Command add_export_ssl_command(CLI::App& app);  // export_ssl_command.cpp
 
 }  // namespace arena::cli

@@ -14,17 +14,16 @@ std::size_t skip_space(std::string_view text, std::size_t pos) {
   return pos;
 }
 
-// The offset just after the string whose opening quote is at `pos`, or npos: the next quote
-// that no odd run of backslashes escapes.
+// The offset just after the string whose opening quote is at `pos`, or npos.
 std::size_t skip_string(std::string_view text, std::size_t pos) {
-  while (true) {
-    const std::size_t quote = text.find('"', pos + 1);
-    if (quote == std::string_view::npos) return quote;
-    std::size_t backslashes = 0;
-    while (text[quote - 1 - backslashes] == '\\') ++backslashes;
-    if (backslashes % 2 == 0) return quote + 1;
-    pos = quote;
+  for (++pos; pos < text.size(); ++pos) {
+    if (text[pos] == '\\') {
+      ++pos;
+    } else if (text[pos] == '"') {
+      return pos + 1;
+    }
   }
+  return std::string_view::npos;
 }
 
 // The bytes a scan of a nested value stops at; the rest are skipped by one table look-up each.
@@ -46,20 +45,22 @@ std::size_t skip_value(std::string_view text, std::size_t pos) {
       ++pos;
     return pos;
   }
+  // One pass over the bytes: strings are walked inline (keys and names are short), everything
+  // else by a table look-up.
   int depth = 0;
-  const std::size_t size = text.size();
-  for (; pos < size; ++pos) {
-    while (pos < size && !kStops.stop[static_cast<unsigned char>(text[pos])]) ++pos;
-    if (pos == size) break;
-    const char c = text[pos];
+  const char* p = text.data() + pos;
+  const char* const end = text.data() + text.size();
+  while (p != end) {
+    const unsigned char c = static_cast<unsigned char>(*p++);
+    if (!kStops.stop[c]) continue;
     if (c == '"') {
-      pos = skip_string(text, pos);
-      if (pos == std::string_view::npos) return pos;
-      --pos;
+      while (p < end && *p != '"') p += *p == '\\' ? 2 : 1;
+      if (p >= end) return std::string_view::npos;
+      ++p;
     } else if (c == '{' || c == '[') {
       ++depth;
-    } else if (c == '}' || c == ']') {
-      if (--depth == 0) return pos + 1;
+    } else if (--depth == 0) {
+      return static_cast<std::size_t>(p - text.data());
     }
   }
   return std::string_view::npos;

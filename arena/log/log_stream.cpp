@@ -160,9 +160,12 @@ LogStream::LogStream(const std::filesystem::path& path) : path_(path), in_(path)
   try {
     json = parse_json_text(text_, "");
   } catch (const InputError& e) {
+    // "NAME:1:COL: what" of the line alone becomes "LOG:1:COL: not a match log header: what".
     const std::string message = e.what();
-    throw InputError(line_name(path, 1) +
-                     (message.rfind(":1:", 0) == 0 ? message.substr(2) : ": " + message));
+    const std::size_t colon = message.rfind(":1:", 0) == 0 ? message.find(": ", 3) : 0;
+    const std::string column = colon > 0 ? message.substr(2, colon - 2) : "";
+    const std::string what = colon > 0 ? message.substr(colon + 2) : message;
+    throw InputError(line_name(path, 1) + column + ": not a match log header: " + what);
   }
   JsonReader reader(json, line_name(path, 1));
   if (!json.is_object() || !reader.has("type") || reader.raw("type") != "header" ||
