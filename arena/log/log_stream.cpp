@@ -76,17 +76,48 @@ TeamColour team_of(const LineReader& reader, const Value& v, const std::string& 
   reader.fail(key, "expected \"yellow\" or \"blue\", got " + v.dump());
 }
 
-double element(const LineReader& reader, const Value& row, std::size_t i, const std::string& key) {
-  if (!row[i].is_number()) reader.fail(key, "expected a number at [" + std::to_string(i) + "]");
-  return row[i].get<double>();
-}
+// One row of numbers of a camera frame ([x, y, confidence] and the like): `name`[`index`] of the
+// frame at `at`. Its key is spelled only for a message, so a good row costs no string.
+class Row {
+ public:
+  Row(const LineReader& reader, const Value& value, const std::string& at, const char* name,
+      std::size_t index, std::size_t size)
+      : reader_(reader), value_(value), at_(at), name_(name), index_(index) {
+    if (!value.is_array() || value.size() != size) {
+      fail("expected a list of " + std::to_string(size) + " values, got " + value.dump());
+    }
+  }
+  double number(std::size_t i) const {
+    if (!value_[i].is_number()) fail("expected a number at [" + std::to_string(i) + "]");
+    return value_[i].get<double>();
+  }
+  std::optional<double> optional_number(std::size_t i) const {
+    if (value_[i].is_null()) return std::nullopt;
+    return number(i);
+  }
+  std::optional<int> optional_id(std::size_t i) const {
+    if (value_[i].is_null()) return std::nullopt;
+    if (!value_[i].is_number_integer())
+      fail("expected an id or null at [" + std::to_string(i) + "]");
+    return value_[i].get<int>();
+  }
 
-// A row of numbers of one of the given sizes ([x, y, confidence] and the like).
-const Value& row_of(const LineReader& reader, const Value& v, std::size_t size,
-                    const std::string& key) {
-  if (!v.is_array() || v.size() != size)
-    reader.fail(key, "expected a list of " + std::to_string(size) + " values, got " + v.dump());
-  return v;
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    reader_.fail(at_ + "." + name_ + "[" + std::to_string(index_) + "]", message);
+  }
+  const LineReader& reader_;
+  const Value& value_;
+  const std::string& at_;
+  const char* name_;
+  std::size_t index_;
+};
+
+const Value& list_member(const LineReader& reader, const Value& frame, const char* key,
+                         const std::string& at) {
+  const Value& list = reader.member(frame, key, at);
+  if (!list.is_array()) reader.fail(at + "." + key, "expected a list");
+  return list;
 }
 
 void read_detections(const LineReader& reader, const Value& list, const std::string& key,
@@ -97,37 +128,22 @@ void read_detections(const LineReader& reader, const Value& list, const std::str
     const Value& frame = list[f];
     sim::wire::DetectionFrame d;
     d.sequence = reader.integer(frame, "frame", at);
-    const Value& balls = reader.member(frame, "balls", at);
-    const Value& own = reader.member(frame, "own", at);
-    const Value& opponents = reader.member(frame, "opponents", at);
-    if (!balls.is_array() || !own.is_array() || !opponents.is_array())
-      reader.fail(at, "expected lists 'balls', 'own' and 'opponents'");
+    const Value& balls = list_member(reader, frame, "balls", at);
+    const Value& own = list_member(reader, frame, "own", at);
+    const Value& opponents = list_member(reader, frame, "opponents", at);
     for (std::size_t i = 0; i < balls.size(); ++i) {
-      const std::string k = at + ".balls[" + std::to_string(i) + "]";
-      const Value& b = row_of(reader, balls[i], 3, k);
-      d.balls.push_back(
-          {{element(reader, b, 0, k), element(reader, b, 1, k)}, element(reader, b, 2, k)});
+      const Row b(reader, balls[i], at, "balls", i, 3);
+      d.balls.push_back({{b.number(0), b.number(1)}, b.number(2)});
     }
     for (std::size_t i = 0; i < own.size(); ++i) {
-      const std::string k = at + ".own[" + std::to_string(i) + "]";
-      const Value& r = row_of(reader, own[i], 5, k);
-      sim::wire::RobotDetection robot;
-      if (!r[0].is_null()) {
-        if (!r[0].is_number_integer()) reader.fail(k, "expected an id or null at [0]");
-        robot.id = r[0].get<int>();
-      }
-      robot.pos_m = {element(reader, r, 1, k), element(reader, r, 2, k)};
-      if (!r[3].is_null()) robot.theta_rad = element(reader, r, 3, k);
-      robot.confidence = element(reader, r, 4, k);
-      d.own.push_back(robot);
+      const Row r(reader, own[i], at, "own", i, 5);
+      d.own.push_back(
+          {r.optional_id(0), {r.number(1), r.number(2)}, r.optional_number(3), r.number(4), 0.0});
     }
     for (std::size_t i = 0; i < opponents.size(); ++i) {
-      const std::string k = at + ".opponents[" + std::to_string(i) + "]";
-      const Value& r = row_of(reader, opponents[i], 3, k);
-      sim::wire::RobotDetection robot;
-      robot.pos_m = {element(reader, r, 0, k), element(reader, r, 1, k)};
-      robot.confidence = element(reader, r, 2, k);
-      d.opponents.push_back(robot);
+      const Row r(reader, opponents[i], at, "opponents", i, 3);
+      d.opponents.push_back(
+          {std::nullopt, {r.number(0), r.number(1)}, std::nullopt, r.number(2), 0.0});
     }
     out.push_back(std::move(d));
   }

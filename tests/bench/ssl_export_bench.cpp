@@ -5,9 +5,10 @@
 // iteration exports the whole log: to a plain file with the vision source and with the truth,
 // and gzip-compressed. The counters say how many frame lines and records a second.
 //
-// Measured on the 2-core development machine (one core, others busy; CPU time, median of 3):
-//   vision 1.17 s, truth 1.31 s, vision to .gz 1.55 s (target: under 2 s), 15 MB peak memory
-//   for the whole program (/usr/bin/time; it is the same for a 2-minute log).
+// Measured on the 2-core development machine, pinned to one core while other work loaded both
+// (taskset -c 0, --benchmark_repetitions=3, median CPU time; wall time was twice that under the
+// load): vision 1.04 s, truth 1.14 s, vision to .gz 1.42 s (target: under 2 s); the program's
+// peak memory is 15 MB (/usr/bin/time), the same as for a 2-minute log.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
