@@ -286,6 +286,11 @@ TEST_F(SslExportTest, TruncatedOrCorruptLogIsAnErrorWithItsLine) {
                                     " --out " + quoted(out.path() / "m.log"));
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_PRED2(contains, none.output, "missing.jsonl: cannot read the file");
+  const testing::Outcome summary =
+      run("export-ssl " + quoted(dir_->path() / "match" / "summary.json") + " --out " +
+          quoted(out.path() / "s.log"));
+  EXPECT_EQ(summary.exit_code, 2);
+  EXPECT_PRED2(contains, summary.output, "summary.json:1:2: not a match log header");
   const testing::Outcome source = run("export-ssl " + quoted(match_log()) + " --out " +
                                       quoted(out.path() / "m.log") + " --source pixels");
   EXPECT_EQ(source.exit_code, 2);
