@@ -2,12 +2,10 @@
 // match log as an SSL log file for the SSL community's log players and viewers
 // (arena/ssl/ssl_export.h, docs/ssl-export.md). Prints what it wrote; a log that cannot be read
 // (truncated, corrupt, not a match log) is reported with its file and line, exit code 2.
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
-#include <system_error>
 
 #include "arena/cli/commands.h"
 #include "arena/io/json_reader.h"
@@ -38,8 +36,6 @@ int run_export_ssl_command(const ExportSslOptions& options) {
   try {
     counts = ssl::export_ssl(export_options);
   } catch (const InputError& e) {
-    std::error_code ignored;
-    std::filesystem::remove(options.out, ignored);  // no half-written file is left behind
     return bad_input(e.what());
   }
   std::cout << "export-ssl " << options.log << " (" << counts.frame_lines << " frame lines, "

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "arena/log/log_stream.h"
@@ -70,6 +71,15 @@ struct Pending {
   std::string bytes;
 };
 
+// The file is written under this name beside the output and renamed when complete, so that a
+// failed export leaves no half-written file and an existing file of that name as it was.
+std::filesystem::path partial_name(const std::filesystem::path& out) {
+  std::string name(1, '.');  // not "." + std::string: GCC 12 warns falsely (-Wrestrict)
+  name += out.filename().string();
+  name += ".part";
+  return out.parent_path() / name;
+}
+
 class Exporter {
  public:
   Exporter(const ExportOptions& options, LogStream& log)
@@ -81,7 +91,7 @@ class Exporter {
         period_ticks_(config_.physics.physics_hz / config_.camera.frame_hz),
         rate_{config_.physics.physics_hz},
         latency_ticks_(rate_.ticks(config_.camera.latency_s)),
-        writer_(options.out) {}
+        writer_(partial_name(options.out), options.out.extension() == ".gz") {}
 
   ExportCounts run() {
     LogFrameLine line;
@@ -90,18 +100,28 @@ class Exporter {
     parts.detections = {false, false};
     for (const Camera& camera : cameras_)
       parts.detections[sim::wire::index(camera.team)] = options_.source == Source::kVision;
-    while (log_.next(line, parts)) {
-      add_line(line);
-      flush();
+    try {
+      while (log_.next(line, parts)) {
+        add_line(line);
+        flush();
+      }
+      writer_.close();
+      if (options_.source == Source::kVision && counts_.frame_lines > 0 &&
+          counts_.detection_frames[0] + counts_.detection_frames[1] == 0) {
+        throw InputError(options_.log.string() +
+                         ": the log holds no team's camera frames (\"detections\"; a log written "
+                         "before it carried them?); use --source truth");
+      }
+    } catch (const InputError&) {
+      std::error_code ignored;
+      std::filesystem::remove(partial_name(options_.out), ignored);
+      throw;
     }
-    writer_.close();
+    std::error_code error;
+    std::filesystem::rename(partial_name(options_.out), options_.out, error);
+    if (error)
+      throw InputError(options_.out.string() + ": cannot write the file: " + error.message());
     counts_.records = writer_.records();
-    if (options_.source == Source::kVision && counts_.frame_lines > 0 &&
-        counts_.detection_frames[0] + counts_.detection_frames[1] == 0) {
-      throw InputError(options_.log.string() +
-                       ": the log holds no team's camera frames (\"detections\"; a log written "
-                       "before it carried them?); use --source truth");
-    }
     return counts_;
   }
 

@@ -46,8 +46,9 @@ struct ExportCounts {
   double duration_s = 0.0;  // of the match: the last frame line's time
 };
 
-// Writes the file; throws InputError naming the file (and line) for a log that cannot be read
-// or exported, or an output that cannot be written.
+// Writes the file (as .NAME.part beside it, renamed when complete: a failed export leaves an
+// existing file of that name as it was); throws InputError naming the file (and line) for a log
+// that cannot be read or exported, or an output that cannot be written.
 ExportCounts export_ssl(const ExportOptions& options);
 
 }  // namespace arena::ssl

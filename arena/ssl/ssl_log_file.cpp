@@ -38,8 +38,8 @@ constexpr std::int32_t kMaxMessageBytes = 64 << 20;
 
 }  // namespace
 
-SslLogWriter::SslLogWriter(const std::filesystem::path& path)
-    : path_(path), gzip_(ends_with_gz(path)) {
+SslLogWriter::SslLogWriter(const std::filesystem::path& path, std::optional<bool> gzip)
+    : path_(path), gzip_(gzip.value_or(ends_with_gz(path))) {
   file_ = gzip_ ? static_cast<void*>(gzopen(path.c_str(), "wb1"))
                 : static_cast<void*>(std::fopen(path.c_str(), "wb"));
   if (file_ == nullptr) throw InputError(path.string() + ": cannot create the file");

@@ -42,9 +42,9 @@ struct LogRecord {
 
 class SslLogWriter {
  public:
-  // Opens `path` for writing (gzip when it ends in ".gz") and writes the file header; throws
-  // InputError when the file cannot be created.
-  explicit SslLogWriter(const std::filesystem::path& path);
+  // Opens `path` for writing and writes the file header; gzip when `gzip` says so, or else when
+  // the name ends in ".gz". Throws InputError when the file cannot be created.
+  explicit SslLogWriter(const std::filesystem::path& path, std::optional<bool> gzip = {});
   ~SslLogWriter();
   SslLogWriter(const SslLogWriter&) = delete;
   SslLogWriter& operator=(const SslLogWriter&) = delete;

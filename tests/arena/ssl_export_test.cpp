@@ -271,6 +271,13 @@ TEST_F(SslExportTest, TruncatedOrCorruptLogIsAnErrorWithItsLine) {
   EXPECT_PRED2(contains, t.output, "truncated.jsonl:" + std::to_string(line) + ":");
   EXPECT_PRED2(contains, t.output, "(the log is truncated or corrupt)");
   EXPECT_FALSE(std::filesystem::exists(out.path() / "t.log"));  // no half-written file
+  EXPECT_FALSE(std::filesystem::exists(out.path() / ".t.log.part"));
+  // A file of the output's name is left as it was.
+  out.write("keep.log", "keep");
+  EXPECT_EQ(run("export-ssl " + quoted(truncated) + " --out " + quoted(out.path() / "keep.log"))
+                .exit_code,
+            2);
+  EXPECT_EQ(testing::read_file(out.path() / "keep.log"), "keep");
 
   std::string corrupt = text;
   const std::size_t third = corrupt.find('\n', corrupt.find('\n', corrupt.find('\n') + 1) + 1);
