@@ -14,8 +14,10 @@ arena_room(commands
     verify_command.cpp
     frame_command.cpp
     render_command.cpp
+    view_command.cpp
     bandit_command.cpp
     playbook_command.cpp
+    coverage_command.cpp
     export_ssl_command.cpp
   LINKS arena_report arena_ssl CLI11::CLI11)
 target_compile_definitions(arena_commands PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
