@@ -163,7 +163,7 @@ std::string team_name(const Json& value) {
   if (value.is_string()) return value.get<std::string>();
   if (value.is_object() && value.contains("playbook") && value["playbook"].is_string())
     return value["playbook"].get<std::string>();
-  return "stp";
+  return "tactics";
 }
 
 }  // namespace

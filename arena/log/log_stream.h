@@ -27,14 +27,16 @@
 
 namespace arena {
 
-struct LogHeader {
+// The header as this stream reads it: beyond report/log_header.h's (which `arena render` and
+// `arena view` read), the perception config and the camera models the teams estimated.
+struct LogStreamHeader {
   int version = 0;
   std::uint64_t seed = 0;
   std::string scenario;
   sim::WorldConfig config;
   PerceptionConfig perception;
   // Per team (sim::wire::index): "none", "idle", or for a team that acts its playbook's name
-  // ("stp" when it plays pinned tactics).
+  // ("tactics" when it plays pinned tactics, as report/log_header.h names it).
   std::array<std::string, 2> teams;
   std::array<bool, 2> perceives{};  // "idle" or acting
   TeamCalibrations calibrations;
@@ -74,7 +76,7 @@ class LogStream {
   // Opens the log and reads its header; throws InputError.
   explicit LogStream(const std::filesystem::path& path);
 
-  const LogHeader& header() const { return header_; }
+  const LogStreamHeader& header() const { return header_; }
   // Reads the next frame line into `frame` (reusing its buffers); false at the end of the log.
   // Throws InputError for a line that is not a frame line of the format.
   bool next(LogFrameLine& frame, const LogParts& parts = {});
@@ -87,7 +89,7 @@ class LogStream {
   std::vector<JsonSpan> spans_;  // of the line, of its "teams", of one team's entry
   std::vector<JsonSpan> team_spans_;
   std::vector<JsonSpan> part_spans_;
-  LogHeader header_;
+  LogStreamHeader header_;
 };
 
 }  // namespace arena

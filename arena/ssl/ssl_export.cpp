@@ -42,7 +42,7 @@ struct Camera {
 // The cameras to export and their models: with the vision source the perceiving teams' (the
 // model each estimated; the true one in the detections mode, where nothing is estimated), with
 // the truth source every selected team's camera with its true model.
-std::vector<Camera> cameras_of(const LogHeader& header, const ExportOptions& options) {
+std::vector<Camera> cameras_of(const LogStreamHeader& header, const ExportOptions& options) {
   std::vector<Camera> cameras;
   for (TeamColour team : sim::wire::kBothTeams) {
     if (options.team && *options.team != team) continue;

@@ -79,7 +79,7 @@ std::optional<Referee::Command> command_of(char refbox) {
   }
 }
 
-RefereeTranslator::RefereeTranslator(const LogHeader& header)
+RefereeTranslator::RefereeTranslator(const LogStreamHeader& header)
     : half_duration_s_(header.config.referee.half_duration_s),
       break_s_(header.config.referee.half_time_break_s) {
   message_.set_packet_timestamp(0);

@@ -22,7 +22,7 @@ std::optional<Referee::Command> command_of(char refbox);
 
 class RefereeTranslator {
  public:
-  explicit RefereeTranslator(const LogHeader& header);
+  explicit RefereeTranslator(const LogStreamHeader& header);
 
   // A frame line's state: the stage clock runs from the previous line while the referee's
   // clock ran (sim::Referee::clock_runs: stopped, kickoff, penalty, restart ready, running), the

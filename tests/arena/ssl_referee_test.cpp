@@ -39,7 +39,7 @@ LogFrameLine line_at(double t_s, const char* phase, int yellow = 0, int blue = 0
 }
 
 TEST(SslRefereeTest, StagesFollowTheHalvesAndTheClock) {
-  LogHeader header;
+  LogStreamHeader header;
   header.teams = {"cmdragons", "wall"};
   header.config.referee.half_duration_s = 60.0;
   header.config.referee.goalie_id_blue = 3;
@@ -78,7 +78,7 @@ TEST(SslRefereeTest, StagesFollowTheHalvesAndTheClock) {
 }
 
 TEST(SslRefereeTest, CardsAndTimeoutsCountPerTeam) {
-  LogHeader header;
+  LogStreamHeader header;
   RefereeTranslator referee(header);
   referee.advance(line_at(0.0, "stopped"));
   EXPECT_TRUE(referee.deliver('Y', 0));
