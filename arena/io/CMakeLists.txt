@@ -6,6 +6,7 @@ arena_room(io
     bounds.cpp
     replace_file.cpp
     json_writer.cpp
+    json_spans.cpp
     number_format.cpp
     shell_word.cpp
     html_escape.cpp
