@@ -46,6 +46,13 @@ const sim::RobotTruth* nearest_robot(const sim::WorldTruth& truth, sim::wire::Te
 
 Json stats_json(const ErrorStats& s, const char* unit) {
   Json j = Json::object();
+  if (s.count == 0) {
+    // No sample, no error: null reads as unknown, where 0 would read as perfect.
+    for (const char* figure : {"rms_", "max_", "median_", "p95_"})
+      j[figure + std::string(unit)] = nullptr;
+    j["samples"] = 0;
+    return j;
+  }
   j[std::string("rms_") + unit] = round_for_log(s.rms());
   j[std::string("max_") + unit] = round_for_log(s.max);
   j[std::string("median_") + unit] = round_for_log(s.percentile(0.5));

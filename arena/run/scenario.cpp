@@ -218,9 +218,6 @@ Scenario read_scenario(JsonReader& root) {
   root.read("description", s.description);
   root.read("seed", s.seed);
   root.read_required("duration_s", s.duration_s);
-  if (const auto why = bounds::out_of_range(s.duration_s, bounds::positive_duration_s())) {
-    root.fail("duration_s", *why);
-  }
   std::string start = "running";
   root.read("start", start);
   if (start == "match") {
@@ -231,6 +228,11 @@ Scenario read_scenario(JsonReader& root) {
   JsonReader config = root.object("config");
   read_perception(config, s.perception);  // first: from_json rejects keys not yet read
   from_json(config, s.config);
+  // At least one tick of the scenario's own physics rate, which the config has just given.
+  if (const auto why =
+          bounds::out_of_range(s.duration_s, bounds::duration_s(s.config.physics.physics_hz))) {
+    root.fail("duration_s", *why);
+  }
   s.ball = read_ball(root.object("ball"), s.config);
   s.robots = read_robots(root, s.config);
   s.teams = read_teams(root.object("teams"), s.config);

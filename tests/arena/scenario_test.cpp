@@ -127,6 +127,9 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
             "duration_s, start, config, ball, robots, teams, events)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": [1]})"),
             "test.json: key 'duration_s': expected a number, got array");
+  // Shorter than one tick of the scenario's own physics rate (here 240 Hz) is no scenario.
+  EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 0.001})"),
+            "test.json: key 'duration_s': must be in [1/240 s (one tick), 86400], got 0.001");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "config": {"radio": {"loss_rate": 2}}})"),
             "test.json: key 'config.radio.loss_rate': must be in [0, 1], got 2");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1,
