@@ -13,6 +13,7 @@ endif()
 
 option(STP_ARENA_TESTS "Build the GoogleTest suites" ON)
 option(STP_ARENA_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STP_ARENA_FUZZ "Build the libFuzzer targets of fuzz/ (scripts/fuzz; needs clang)" OFF)
 
 # Determinism (DESIGN.md section 4): no fast-math flags, no contraction of a*b+c into FMAs that
 # would make results depend on the instruction selection.
@@ -34,6 +35,9 @@ set(STP_INCLUDE_ROOTS ${PROJECT_BINARY_DIR}/include_roots)
 add_subdirectory(sim)
 add_subdirectory(stp)
 add_subdirectory(arena arena_lib)  # build/arena is the executable
+if(STP_ARENA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(STP_ARENA_TESTS)
   enable_testing()

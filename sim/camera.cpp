@@ -78,7 +78,6 @@ Camera::Camera(const CameraConfig& config, const wire::FieldGeometry& field,
       field_(field),
       robot_(robot),
       ball_(ball),
-      team_(team),
       model_(config.models[wire::index(team)]),
       stream_(stream) {
   if (const auto centre = local_map(model_, {0.0, 0.0}, robot.height_m)) {

@@ -87,7 +87,6 @@ class Camera {
   wire::FieldGeometry field_;
   RobotConfig robot_;
   BallConfig ball_;
-  wire::TeamColour team_;
   wire::CameraModel model_;
   wire::RandomStream stream_;
   std::vector<std::uint8_t> background_;  // clean UYVY of the static scene

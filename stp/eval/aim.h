@@ -40,6 +40,7 @@ struct AimConfig {
   double kick_direction_std_rad = 0.03;
   // Gaps narrower than this are not open (they are rounding, not a way through).
   double min_open_width_rad = 1e-9;
+  bool operator==(const AimConfig&) const = default;
 };
 
 // An interval of directions, counter-clockwise from lo_rad to hi_rad. lo_rad is in (-pi, pi];

@@ -126,8 +126,11 @@ PlaybookParse load_playbook(const std::filesystem::path& path) {
     // for x.ply beside the playbook), or a play by its PLAY name.
     std::string file_ref(ref);
     const bool names_file = ref.ends_with(".play") || ref.ends_with(".ply");
+    // The error_code form: a name the file system refuses (too long, say) is no play file, and
+    // must not throw.
+    std::error_code fs_error;
     if (!names_file && is_play_stem(ref) &&
-        std::filesystem::is_regular_file(path.parent_path() / (file_ref + ".ply")))
+        std::filesystem::is_regular_file(path.parent_path() / (file_ref + ".ply"), fs_error))
       file_ref += ".ply";
     if (names_file || file_ref.ends_with(".ply")) {
       const std::filesystem::path play_path = path.parent_path() / file_ref;

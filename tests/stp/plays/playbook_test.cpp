@@ -98,6 +98,14 @@ TEST_F(PlaybookTest, ErrorsNameLineAndColumn) {
   EXPECT_EQ(unknown.substr(0, 40), "t.playbook:1:3: no play named 'Gamma' in");
 }
 
+// Found by scripts/fuzz (playbook target): a name longer than the file system allows made the
+// look-up for a CMDragons'02 play file throw std::filesystem_error out of the loader.
+TEST_F(PlaybookTest, ANameTheFileSystemRefusesIsAnErrorNotAThrow) {
+  const std::string name(5000, 'a');
+  const std::string error = first_error("1 " + name + "\n");
+  EXPECT_EQ(error.substr(0, 30), "t.playbook:1:3: no play named ") << error.substr(0, 80);
+}
+
 TEST_F(PlaybookTest, AnErrorInAPlayFileNamesThatFile) {
   write("bad.play", "PLAY Bad\nAPPLICABLE offens\nROLE 1\n shoot A\n none\n");
   write("t.playbook", "1 bad.play\n");
