@@ -63,20 +63,11 @@ stp::world::Belief side_belief(const Json& line, Side& side, const sim::wire::Fi
   for (const Json& r : line.at("robots")) {
     const Vec2 pos = side.frame.to_team({r.at("x").get<double>(), r.at("y").get<double>()});
     const Vec2 vel = side.frame.to_team({r.at("vx").get<double>(), r.at("vy").get<double>()});
+    const int id = r.at("id").get<int>();
     if (r.at("team").get<std::string>() == sim::wire::to_string(side.colour)) {
-      stp::world::OwnRobot o;
-      o.id = r.at("id").get<int>();
-      o.pos_m = pos;
-      o.vel_mps = vel;
-      o.seen = true;
-      b.own.push_back(o);
+      b.own.push_back(seen_own_robot(id, pos, vel));
     } else {
-      stp::world::Opponent o;
-      o.track_id = r.at("id").get<int>();
-      o.pos_m = pos;
-      o.vel_mps = vel;
-      o.seen = true;
-      b.opponents.push_back(o);
+      b.opponents.push_back(seen_opponent(id, pos, vel));
     }
   }
   side.game.on_ball(b.ball.pos_m, now);

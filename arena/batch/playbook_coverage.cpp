@@ -80,22 +80,6 @@ std::vector<Vec2> spots(const sim::wire::FieldGeometry& field, double sign, Vec2
   return out;
 }
 
-stp::world::OwnRobot own_robot(int id, Vec2 pos) {
-  stp::world::OwnRobot r;
-  r.id = id;
-  r.pos_m = pos;
-  r.seen = true;
-  return r;
-}
-
-stp::world::Opponent opponent(int track, Vec2 pos) {
-  stp::world::Opponent o;
-  o.track_id = track;
-  o.pos_m = pos;
-  o.seen = true;
-  return o;
-}
-
 struct StateSpec {
   GameState game;
   BallOwner owner;
@@ -115,14 +99,14 @@ std::optional<Belief> state_belief(const StateSpec& s, Vec2 ball, const Coverage
   if (s.game.run == RunState::kRestartReady) b.game.ready_ball_m = ball;
   std::vector<Vec2> ours = spots(c.field, -1, ball), theirs = spots(c.field, +1, ball);
   // Our ball is on robot 1 (robot 0 is the goalie); every other robot takes a spot.
-  if (s.owner == BallOwner::kOurs) b.own.push_back(own_robot(1, ball - Vec2{kHolderM, 0}));
+  if (s.owner == BallOwner::kOurs) b.own.push_back(seen_own_robot(1, ball - Vec2{kHolderM, 0}));
   std::vector<Vec2> own_spots = ours;
   own_spots.insert(own_spots.end(), theirs.begin(), theirs.end());
   std::size_t next_spot = 0;
   for (int id = 0; id < s.robots; ++id) {
     if (s.owner == BallOwner::kOurs && id == 1) continue;
     if (next_spot >= own_spots.size()) return std::nullopt;
-    b.own.push_back(own_robot(id, own_spots[next_spot++]));
+    b.own.push_back(seen_own_robot(id, own_spots[next_spot++]));
   }
   std::sort(
       b.own.begin(), b.own.end(),
@@ -131,17 +115,17 @@ std::optional<Belief> state_belief(const StateSpec& s, Vec2 ball, const Coverage
   if (s.owner == BallOwner::kTheirs) {
     const Vec2 holder = ball + Vec2{kHolderM, 0};
     (holder.x < 0 ? need_ours : need_theirs) -= 1;
-    b.opponents.push_back(opponent(0, holder));
+    b.opponents.push_back(seen_opponent(0, holder));
   }
   if (need_ours < 0 || need_theirs < 0) return std::nullopt;
   if (need_ours > static_cast<int>(ours.size()) || need_theirs > static_cast<int>(theirs.size()))
     return std::nullopt;
   for (int i = 0; i < need_ours; ++i)
     b.opponents.push_back(
-        opponent(static_cast<int>(b.opponents.size()), ours[static_cast<std::size_t>(i)]));
+        seen_opponent(static_cast<int>(b.opponents.size()), ours[static_cast<std::size_t>(i)]));
   for (int i = 0; i < need_theirs; ++i)
     b.opponents.push_back(
-        opponent(static_cast<int>(b.opponents.size()), theirs[static_cast<std::size_t>(i)]));
+        seen_opponent(static_cast<int>(b.opponents.size()), theirs[static_cast<std::size_t>(i)]));
   b.proximity = stp::world::ball_proximity(b);
   return b;
 }
@@ -155,6 +139,24 @@ std::vector<double> centres(double extent_m, double cell_m) {
 }
 
 }  // namespace
+
+stp::world::OwnRobot seen_own_robot(int id, Vec2 pos_m, Vec2 vel_mps) {
+  stp::world::OwnRobot r;
+  r.id = id;
+  r.pos_m = pos_m;
+  r.vel_mps = vel_mps;
+  r.seen = true;
+  return r;
+}
+
+stp::world::Opponent seen_opponent(int track, Vec2 pos_m, Vec2 vel_mps) {
+  stp::world::Opponent o;
+  o.track_id = track;
+  o.pos_m = pos_m;
+  o.vel_mps = vel_mps;
+  o.seen = true;
+  return o;
+}
 
 const char* to_string(RefereeSituation r) {
   switch (r) {

@@ -23,6 +23,7 @@
 #include "arena/io/json_reader.h"
 #include "sim/wire/field_geometry.h"
 #include "stp/plays/playbook.h"
+#include "stp/world/belief.h"
 #include "stp/world/predicates.h"
 
 namespace arena {
@@ -81,6 +82,11 @@ struct CoverageResult {
   // Per play: the possible states where it applies.
   std::vector<std::int64_t> states_per_play() const;
 };
+
+// A robot of a coverage state, seen in the frame (both the grid and the logs build beliefs of
+// them).
+stp::world::OwnRobot seen_own_robot(int id, sim::wire::Vec2 pos_m, sim::wire::Vec2 vel_mps = {});
+stp::world::Opponent seen_opponent(int track, sim::wire::Vec2 pos_m, sim::wire::Vec2 vel_mps = {});
 
 // coverage.json: the grid, the totals, each play's share of the possible states, the plays that
 // never apply, and per situation its counts (row-major; -1 where impossible) and hole count.
