@@ -42,6 +42,14 @@ Range count(double lo, double hi) {
   return Range{lo, hi, false, ""};
 }
 
+Range positive_up_to(double hi) {
+  return Range{0.0, hi, true, ""};
+}
+
+Range up_to(double hi) {
+  return Range{0.0, hi, false, ""};
+}
+
 std::optional<std::string> out_of_range(double value, const Range& range) {
   if (std::isfinite(value) && range.contains(value)) return std::nullopt;
   return "must be in " + to_string(range) + ", got " + format_number(value);

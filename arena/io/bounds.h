@@ -22,6 +22,21 @@ inline constexpr double kMaxLatencyS = 60.0;  // a minute: far beyond any camera
 inline constexpr std::uint64_t kMaxSeeds = 1'000'000;  // seeds of one run; a typo guard
 inline constexpr int kMaxJobs = 4096;                  // worker threads of one run
 
+// The physical constants of the world (field, robots, ball, physics, camera image), each far
+// beyond any Small-Size value but small enough that Box2D's bodies, the camera's projection and
+// every product of two of them stay finite and well inside a double's exact range. Without them a
+// 1e300 m/s top speed made the first tick's velocity infinite and the log's numbers "inf".
+inline constexpr double kMaxLengthM =
+    100.0;  // a field, a robot or a reach; the 2004 field is 2.8 m
+inline constexpr double kMaxMassKg = 1000.0;         // a robot is 2.5 kg, the ball 46 g
+inline constexpr double kMaxSpeedMps = 100.0;        // a robot drives 2 m/s, kicks reach 4 m/s
+inline constexpr double kMaxAccelMps2 = 10000.0;     // a robot accelerates 3 m/s^2
+inline constexpr double kMaxOmegaRadps = 1000.0;     // a robot turns 10 rad/s
+inline constexpr double kMaxAlphaRadps2 = 100000.0;  // 40 rad/s^2
+inline constexpr double kMaxForceN = 10000.0;        // the dribbler holds with 0.25 N
+inline constexpr double kMaxFriction = 100.0;        // Coulomb coefficients are 0 to about 1
+inline constexpr double kMaxGreyLevels = 255.0;  // a noise or jitter sigma in 8-bit image levels
+
 // A closed or half-open interval of allowed values.
 struct Range {
   double lo = 0.0;
@@ -49,6 +64,10 @@ Range latency_s();
 Range rate();
 // A count of things from `lo` to `hi`.
 Range count(double lo, double hi);
+// A physical quantity that must be positive (a length, a mass, a top speed): (0, hi].
+Range positive_up_to(double hi);
+// One that may be zero (a reach, a deceleration, a friction coefficient): [0, hi].
+Range up_to(double hi);
 
 // The message for a value outside its range ("must be in (0, 86400], got 1e+300"); none when the
 // value is allowed. Not-a-number and infinities are never allowed.

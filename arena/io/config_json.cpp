@@ -328,7 +328,8 @@ class Checker {
 void check_field(Checker& c, const sim::wire::FieldGeometry& f) {
   const Json lengths = to_json(f);  // every length of the field must be positive
   for (const auto& item : lengths.items())
-    c.above("field." + item.key(), item.value().get<double>(), 0);
+    c.in("field." + item.key(), item.value().get<double>(),
+         bounds::positive_up_to(bounds::kMaxLengthM));
   c.check(f.goal_width_m < f.width_m, "field.goal_width_m",
           "must be less than field.width_m (" + format_number(f.width_m) + "), got " +
               format_number(f.goal_width_m));
@@ -349,26 +350,38 @@ void check_physics(Checker& c, const sim::PhysicsConfig& p) {
   c.within("physics.physics_hz", p.physics_hz, 1, bounds::kMaxPhysicsHz);
   c.within("physics.velocity_iterations", p.velocity_iterations, 1, 1000);
   c.within("physics.position_iterations", p.position_iterations, 1, 1000);
-  c.at_least("physics.wall_friction", p.wall_friction, 0);
+  c.in("physics.wall_friction", p.wall_friction, bounds::up_to(bounds::kMaxFriction));
 }
+
+// The camera model's bounds: an image and focal length far beyond any camera, a radial distortion
+// far beyond any lens (the default wide lens has k1 = -0.06).
+constexpr double kMaxPixels = 1e6;
+constexpr double kMaxRotationRad = 10.0;  // more than a turn and a half either way
+constexpr double kMaxDistortion = 100.0;
 
 void check_camera_model(Checker& c, const std::string& key, const sim::wire::CameraModel& m) {
   c.within(key + ".width_px", m.width_px, 2, 10000);
   c.within(key + ".height_px", m.height_px, 2, 10000);
-  c.above(key + ".position_m.z", m.position_m.z, 0);
-  c.above(key + ".focal_px", m.focal_px, 0);
-  for (const double v :
-       {m.position_m.x, m.position_m.y, m.rx_rad, m.ry_rad, m.rz_rad, m.cx_px, m.cy_px, m.k1}) {
-    c.check(std::isfinite(v), key, "values must be finite");
-  }
+  c.in(key + ".position_m.z", m.position_m.z, bounds::positive_up_to(bounds::kMaxLengthM));
+  c.in(key + ".focal_px", m.focal_px, bounds::positive_up_to(kMaxPixels));
+  c.within(key + ".position_m.x", m.position_m.x, -bounds::kMaxLengthM, bounds::kMaxLengthM);
+  c.within(key + ".position_m.y", m.position_m.y, -bounds::kMaxLengthM, bounds::kMaxLengthM);
+  // A rotation beyond that is a unit mistake (degrees for radians).
+  c.within(key + ".rx_rad", m.rx_rad, -kMaxRotationRad, kMaxRotationRad);
+  c.within(key + ".ry_rad", m.ry_rad, -kMaxRotationRad, kMaxRotationRad);
+  c.within(key + ".rz_rad", m.rz_rad, -kMaxRotationRad, kMaxRotationRad);
+  c.within(key + ".cx_px", m.cx_px, -kMaxPixels, kMaxPixels);
+  c.within(key + ".cy_px", m.cy_px, -kMaxPixels, kMaxPixels);
+  c.within(key + ".k1", m.k1, -kMaxDistortion, kMaxDistortion);
 }
 
 // Every robot of a team needs a pattern with one paint per slot, and no two alike.
 void check_patterns(Checker& c, const std::string& key, const sim::wire::PatternSet& p,
                     int robots_per_team) {
-  c.above(key + ".centre_radius_m", p.centre_radius_m, 0);
+  c.in(key + ".centre_radius_m", p.centre_radius_m, bounds::positive_up_to(bounds::kMaxLengthM));
   for (std::size_t i = 0; i < p.slots.size(); ++i) {
-    c.above(key + ".slots[" + std::to_string(i) + "].radius_m", p.slots[i].radius_m, 0);
+    c.in(key + ".slots[" + std::to_string(i) + "].radius_m", p.slots[i].radius_m,
+         bounds::positive_up_to(bounds::kMaxLengthM));
   }
   c.check(p.robots.size() >= static_cast<std::size_t>(robots_per_team), key + ".robots",
           "needs a pattern for each of the robots_per_team = " + std::to_string(robots_per_team) +
@@ -399,10 +412,11 @@ void check_camera(Checker& c, const sim::CameraConfig& cam, const sim::WorldConf
     check_patterns(c, "camera.patterns." + name, cam.patterns[sim::wire::index(team)],
                    w.robots_per_team);
   }
-  c.at_least("camera.noise_y_sigma", cam.noise_y_sigma, 0);
-  c.at_least("camera.noise_uv_sigma", cam.noise_uv_sigma, 0);
+  c.in("camera.noise_y_sigma", cam.noise_y_sigma, bounds::up_to(bounds::kMaxGreyLevels));
+  c.in("camera.noise_uv_sigma", cam.noise_uv_sigma, bounds::up_to(bounds::kMaxGreyLevels));
   c.within("camera.illumination_gradient", cam.illumination_gradient, 0, 1);
-  c.at_least("camera.brightness_jitter_sigma", cam.brightness_jitter_sigma, 0);
+  c.in("camera.brightness_jitter_sigma", cam.brightness_jitter_sigma,
+       bounds::up_to(bounds::kMaxGreyLevels));
   c.in("camera.exposure_s", cam.exposure_s, bounds::optional_duration_s());
   for (std::size_t i = 0; i < cam.paints.size(); ++i) {
     const std::string key = "camera.paints." + std::string(sim::wire::kPaintNames[i]);
@@ -413,38 +427,40 @@ void check_camera(Checker& c, const sim::CameraConfig& cam, const sim::WorldConf
 }
 
 void check_robot(Checker& c, const sim::RobotConfig& r) {
-  c.above("robot.radius_m", r.radius_m, 0);
-  c.above("robot.height_m", r.height_m, 0);
+  c.in("robot.radius_m", r.radius_m, bounds::positive_up_to(bounds::kMaxLengthM));
+  c.in("robot.height_m", r.height_m, bounds::positive_up_to(bounds::kMaxLengthM));
   c.within("robot.front_distance_m", r.front_distance_m, 0, r.radius_m);
   c.above("robot.front_distance_m", r.front_distance_m, 0);
-  c.above("robot.mass_kg", r.mass_kg, 0);
-  c.above("robot.max_speed_mps", r.max_speed_mps, 0);
-  c.above("robot.max_accel_mps2", r.max_accel_mps2, 0);
-  c.above("robot.max_omega_radps", r.max_omega_radps, 0);
-  c.above("robot.max_alpha_radps2", r.max_alpha_radps2, 0);
-  c.at_least("robot.kick_speed_max_mps", r.kick_speed_max_mps, 0);
+  c.in("robot.mass_kg", r.mass_kg, bounds::positive_up_to(bounds::kMaxMassKg));
+  c.in("robot.max_speed_mps", r.max_speed_mps, bounds::positive_up_to(bounds::kMaxSpeedMps));
+  c.in("robot.max_accel_mps2", r.max_accel_mps2, bounds::positive_up_to(bounds::kMaxAccelMps2));
+  c.in("robot.max_omega_radps", r.max_omega_radps, bounds::positive_up_to(bounds::kMaxOmegaRadps));
+  c.in("robot.max_alpha_radps2", r.max_alpha_radps2,
+       bounds::positive_up_to(bounds::kMaxAlphaRadps2));
+  c.in("robot.kick_speed_max_mps", r.kick_speed_max_mps, bounds::up_to(bounds::kMaxSpeedMps));
   c.in("robot.kick_recharge_s", r.kick_recharge_s, bounds::optional_duration_s());
-  c.at_least("robot.kick_reach_m", r.kick_reach_m, 0);
-  c.at_least("robot.dribbler_max_force_n", r.dribbler_max_force_n, 0);
-  c.at_least("robot.dribbler_reach_m", r.dribbler_reach_m, 0);
+  c.in("robot.kick_reach_m", r.kick_reach_m, bounds::up_to(bounds::kMaxLengthM));
+  c.in("robot.dribbler_max_force_n", r.dribbler_max_force_n, bounds::up_to(bounds::kMaxForceN));
+  c.in("robot.dribbler_reach_m", r.dribbler_reach_m, bounds::up_to(bounds::kMaxLengthM));
   c.in("robot.dribbler_hold_time_s", r.dribbler_hold_time_s, bounds::positive_duration_s());
-  c.at_least("robot.housing_length_m", r.housing_length_m, 0);
-  c.at_least("robot.housing_bottom_m", r.housing_bottom_m, 0);
+  c.in("robot.housing_length_m", r.housing_length_m, bounds::up_to(bounds::kMaxLengthM));
+  c.in("robot.housing_bottom_m", r.housing_bottom_m, bounds::up_to(bounds::kMaxLengthM));
   c.within("robot.housing_top_m", r.housing_top_m, r.housing_bottom_m, r.height_m);
   c.in("robot.watchdog_s", r.watchdog_s, bounds::positive_duration_s());
-  c.at_least("robot.friction", r.friction, 0);
+  c.in("robot.friction", r.friction, bounds::up_to(bounds::kMaxFriction));
 }
 
 void check_ball(Checker& c, const sim::BallConfig& b) {
-  c.above("ball.mass_kg", b.mass_kg, 0);
-  c.above("ball.radius_m", b.radius_m, 0);
-  c.at_least("ball.slide_decel_mps2", b.slide_decel_mps2, 0);
-  c.at_least("ball.roll_decel_mps2", b.roll_decel_mps2, 0);
+  c.in("ball.mass_kg", b.mass_kg, bounds::positive_up_to(bounds::kMaxMassKg));
+  c.in("ball.radius_m", b.radius_m, bounds::positive_up_to(bounds::kMaxLengthM));
+  c.in("ball.slide_decel_mps2", b.slide_decel_mps2, bounds::up_to(bounds::kMaxAccelMps2));
+  c.in("ball.roll_decel_mps2", b.roll_decel_mps2, bounds::up_to(bounds::kMaxAccelMps2));
   c.within("ball.roll_ratio", b.roll_ratio, 0, 1);
   c.above("ball.roll_ratio", b.roll_ratio, 0);
   c.within("ball.restitution", b.restitution, 0, 1);
-  c.at_least("ball.restitution_threshold_mps", b.restitution_threshold_mps, 0);
-  c.at_least("ball.friction", b.friction, 0);
+  c.in("ball.restitution_threshold_mps", b.restitution_threshold_mps,
+       bounds::up_to(bounds::kMaxSpeedMps));
+  c.in("ball.friction", b.friction, bounds::up_to(bounds::kMaxFriction));
 }
 
 void check_radio(Checker& c, const sim::RadioConfig& r) {
@@ -462,17 +478,19 @@ void check_referee(Checker& c, const sim::RefereeConfig& r, const sim::WorldConf
   c.in("referee.ready_timeout_s", r.ready_timeout_s, bounds::optional_duration_s());
   c.in("referee.restart_timeout_s", r.restart_timeout_s, bounds::positive_duration_s());
   c.in("referee.stuck_time_s", r.stuck_time_s, bounds::positive_duration_s());
-  c.at_least("referee.stuck_distance_m", r.stuck_distance_m, 0);
-  c.at_least("referee.stuck_wall_margin_m", r.stuck_wall_margin_m, 0);
-  c.at_least("referee.stuck_robot_distance_m", r.stuck_robot_distance_m, 0);
-  c.above("referee.ball_in_play_distance_m", r.ball_in_play_distance_m, 0);
+  c.in("referee.stuck_distance_m", r.stuck_distance_m, bounds::up_to(bounds::kMaxLengthM));
+  c.in("referee.stuck_wall_margin_m", r.stuck_wall_margin_m, bounds::up_to(bounds::kMaxLengthM));
+  c.in("referee.stuck_robot_distance_m", r.stuck_robot_distance_m,
+       bounds::up_to(bounds::kMaxLengthM));
+  c.in("referee.ball_in_play_distance_m", r.ball_in_play_distance_m,
+       bounds::positive_up_to(bounds::kMaxLengthM));
   c.within("referee.placement_wall_margin_m", r.placement_wall_margin_m, 0,
            std::min(w.field.half_length(), w.field.half_width()));
   c.within("referee.placement_defense_margin_m", r.placement_defense_margin_m, 0,
            w.field.half_length() - w.field.defense_area_depth_m);
-  c.at_least("referee.stop_distance_m", r.stop_distance_m, 0);
-  c.at_least("referee.placed_speed_mps", r.placed_speed_mps, 0);
-  c.at_least("referee.penalty_clearance_m", r.penalty_clearance_m, 0);
+  c.in("referee.stop_distance_m", r.stop_distance_m, bounds::up_to(bounds::kMaxLengthM));
+  c.in("referee.placed_speed_mps", r.placed_speed_mps, bounds::up_to(bounds::kMaxSpeedMps));
+  c.in("referee.penalty_clearance_m", r.penalty_clearance_m, bounds::up_to(bounds::kMaxLengthM));
 }
 
 }  // namespace

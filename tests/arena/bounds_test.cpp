@@ -81,5 +81,24 @@ TEST(BoundsTest, AHalfShorterThanOneTickIsRefused) {
   EXPECT_TRUE(with_half_duration(MatchConfig{}, 1.0 / 240).ok());
 }
 
+TEST(BoundsTest, PhysicalConstantsHaveUpperBounds) {
+  EXPECT_EQ(problem_of(R"({"robot": {"max_speed_mps": 1e300}})"),
+            "in.json: key 'config.robot.max_speed_mps': must be in (0, 100], got 1e+300");
+  EXPECT_EQ(problem_of(R"({"robot": {"mass_kg": 0}})"),
+            "in.json: key 'config.robot.mass_kg': must be in (0, 1000], got 0");
+  EXPECT_EQ(problem_of(R"({"ball": {"friction": 101}})"),
+            "in.json: key 'config.ball.friction': must be in [0, 100], got 101");
+  EXPECT_EQ(problem_of(R"({"field": {"length_m": 1e9}})"),
+            "in.json: key 'config.field.length_m': must be in (0, 100], got 1e+09");
+  EXPECT_EQ(problem_of(R"({"camera": {"noise_y_sigma": 300}})"),
+            "in.json: key 'config.camera.noise_y_sigma': must be in [0, 255], got 300");
+  EXPECT_EQ(problem_of(R"({"camera": {"models": {"blue": {"rz_rad": 90}}}})"),
+            "in.json: key 'config.camera.models.blue.rz_rad': must be in [-10, 10], got 90");
+  // Each bound is far beyond a real Small-Size value: the defaults sit well inside them.
+  EXPECT_EQ(problem_of(R"({"robot": {"max_speed_mps": 100, "max_accel_mps2": 10000,
+                           "kick_speed_max_mps": 100, "mass_kg": 1000}})"),
+            "");
+}
+
 }  // namespace
 }  // namespace arena

@@ -166,7 +166,7 @@ TEST(ConfigJsonTest, InvalidValuesNameTheKey) {
   EXPECT_EQ(error_of(Json::parse(R"({"physics": {"physics_hz": 100}})")),
             "in.json: key 'config.camera.frame_hz': must divide physics.physics_hz (100), got 30");
   EXPECT_EQ(error_of(Json::parse(R"({"ball": {"mass_kg": 0}})")),
-            "in.json: key 'config.ball.mass_kg': must be greater than 0, got 0");
+            "in.json: key 'config.ball.mass_kg': must be in (0, 1000], got 0");
   EXPECT_EQ(
       error_of(Json::parse(R"({"field": {"goal_width_m": 3}})")),
       "in.json: key 'config.field.goal_width_m': must be less than field.width_m (2.3), got 3");
