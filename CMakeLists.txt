@@ -14,10 +14,25 @@ endif()
 option(STP_ARENA_TESTS "Build the GoogleTest suites" ON)
 option(STP_ARENA_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STP_ARENA_FUZZ "Build the libFuzzer targets of fuzz/ (scripts/fuzz; needs clang)" OFF)
+set(STP_ARENA_SANITIZE "" CACHE STRING
+    "Sanitizers for every target: address,undefined or thread (scripts/test --sanitize)")
 
 # Determinism (DESIGN.md section 4): no fast-math flags, no contraction of a*b+c into FMAs that
 # would make results depend on the instruction selection.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+# A sanitizer build (scripts/test --sanitize, scripts/fuzz): every report ends the program, so a
+# test sees it as a failure instead of a line in a log nobody reads.
+if(STP_ARENA_SANITIZE)
+  add_compile_options(-fsanitize=${STP_ARENA_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${STP_ARENA_SANITIZE})
+endif()
+# The fuzz targets need the libraries' edges counted (libFuzzer's coverage); the same build serves
+# the sanitized test suite, whose programs link the coverage hooks' default no-op versions.
+if(STP_ARENA_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(box2d REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,10 +1,35 @@
 // The Box2D world and the field's static geometry; see physics.h.
 #include "sim/physics.h"
 
+#include <mutex>
+
 namespace sim {
+namespace {
+
+// Box2D 2.4 fills its process-wide table of contact kinds the first time any world creates a
+// contact, guarded by a plain flag (b2Contact::s_initialized): two matches on two threads doing
+// it at once would race. Two overlapping bodies stepped once here, under std::call_once before any
+// match's world exists, fill it. The table holds only function pointers, so no result changes.
+void fill_box2d_contact_table() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World world(b2Vec2(0.0f, 0.0f));
+    b2CircleShape circle;
+    circle.m_radius = 1.0f;
+    for (int i = 0; i < 2; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
+    }
+    world.Step(0.01f, 1, 1);
+  });
+}
+
+}  // namespace
 
 Physics::Physics(const PhysicsConfig& config, const wire::FieldGeometry& field)
     : config_(config), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  fill_box2d_contact_table();
   world_->SetAllowSleeping(false);
   world_->SetContinuousPhysics(true);
   build_walls(field);

@@ -39,7 +39,14 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME HouseDigests.ShippedScenariosAndDefaultTournament
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/house-digests
           --arena $<TARGET_FILE:arena_cli> --jobs 2)
-set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES TIMEOUT 600)
+# A sanitized build (scripts/test --sanitize) runs the same matches about five times slower.
+if(STP_ARENA_SANITIZE)
+  set(house_digests_timeout 3600)
+else()
+  set(house_digests_timeout 600)
+endif()
+set_tests_properties(HouseDigests.ShippedScenariosAndDefaultTournament PROPERTIES
+  TIMEOUT ${house_digests_timeout})
 
 # Two whole short matches between acting playbook teams (pixels, detections), pinned with their
 # score, plays and line digests in tests/golden/matches/ (scripts/update-golden re-pins them and
@@ -94,11 +101,11 @@ stp_layer_probe(stp_probe_wire wire_probe.cpp stp)
 add_test(NAME StpLayers.NavCannotIncludeSkills
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_reach_up)
 set_tests_properties(StpLayers.NavCannotIncludeSkills PROPERTIES
-  PASS_REGULAR_EXPRESSION "stp/skills/skill\\.h: No such file or directory")
+  PASS_REGULAR_EXPRESSION "stp/skills/skill\\.h(: No such file or directory|' file not found)")
 add_test(NAME StpLayers.BrainCannotIncludeGroundTruth
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_truth)
 set_tests_properties(StpLayers.BrainCannotIncludeGroundTruth PROPERTIES
-  PASS_REGULAR_EXPRESSION "sim/truth\\.h: No such file or directory")
+  PASS_REGULAR_EXPRESSION "sim/truth\\.h(: No such file or directory|' file not found)")
 add_test(NAME StpLayers.BrainSeesTheWireAndItsLayers
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target stp_probe_wire)
 set_tests_properties(StpLayers.NavCannotIncludeSkills StpLayers.BrainCannotIncludeGroundTruth

@@ -85,16 +85,27 @@ void SslLogWriter::close() {
 SslLogReader::SslLogReader(const std::filesystem::path& path) : path_(path) {
   file_ = gzopen(path.c_str(), "rb");
   if (file_ == nullptr) throw InputError(path.string() + ": cannot open the file");
+  // A constructor that throws runs no destructor: close the file here, or zlib's buffers leak.
+  try {
+    check_header();
+  } catch (...) {
+    gzclose(static_cast<gzFile>(file_));
+    file_ = nullptr;
+    throw;
+  }
+}
+
+void SslLogReader::check_header() {
   std::array<unsigned char, 16> header{};
   if (get(header.data(), header.size()) != header.size() ||
       std::string_view(reinterpret_cast<const char*>(header.data()), kLogFileMagic.size()) !=
           kLogFileMagic) {
-    throw InputError(path.string() + ": not an SSL log file (it does not start with \"" +
+    throw InputError(path_.string() + ": not an SSL log file (it does not start with \"" +
                      std::string(kLogFileMagic) + "\" and a version)");
   }
   const auto version = from_big_endian<std::int32_t>(header.data() + kLogFileMagic.size());
   if (version != kLogFileVersion) {
-    throw InputError(path.string() + ": SSL log file version " + std::to_string(version) +
+    throw InputError(path_.string() + ": SSL log file version " + std::to_string(version) +
                      ", this reader reads version 1");
   }
 }

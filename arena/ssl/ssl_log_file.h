@@ -78,6 +78,7 @@ class SslLogReader {
 
  private:
   std::size_t get(void* data, std::size_t size);
+  void check_header();
 
   std::filesystem::path path_;
   void* file_ = nullptr;  // a zlib gzFile: it reads plain files too

@@ -174,9 +174,10 @@ TEST(PlayParserTest, ArbitraryBytesNeverCrash) {
     std::string text;
     const int n = static_cast<int>(rng.uniform(0, 300));
     for (int k = 0; k < n; ++k) {
-      text += rng.uniform() < 0.8 ? alphabet[static_cast<std::size_t>(
-                                        rng.uniform(0, static_cast<double>(alphabet.size())))]
-                                  : static_cast<char>(rng.uniform(0, 256));
+      text += rng.uniform() < 0.8
+                  ? alphabet[static_cast<std::size_t>(
+                        rng.uniform(0, static_cast<double>(alphabet.size())))]
+                  : static_cast<char>(static_cast<unsigned char>(rng.uniform(0, 256)));
     }
     const PlayParse p = parse_play(text, "fuzz");
     EXPECT_NE(p.play.has_value(), !p.errors.empty());
