@@ -26,6 +26,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(ZLIB REQUIRED)
 find_package(Protobuf REQUIRED)  # the SSL formats (arena/ssl)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # compressed match logs (arena/log)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)  # scripts/check-layers, scripts/house-digests
 
 # Include roots that expose one folder each (sim/wire alone, one per stp layer): symbolic links

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <optional>
 
 #include "arena/io/config_json.h"
+#include "arena/log/log_input.h"
 #include "sim/wire/referee_command.h"
 #include "stp/plays/play_executor.h"
 #include "stp/world/game_state.h"
@@ -85,7 +85,7 @@ BallOwner owner_of(const stp::world::Predicates& p) {
 
 void add_log(const std::filesystem::path& path, const stp::plays::Playbook& playbook,
              const CoverageConfig& config, LogCoverage& out) {
-  std::ifstream in(path, std::ios::binary);
+  LogInput in(path);
   if (!in) throw InputError(path.string() + ": cannot be read");
   std::string text;
   int line_no = 0;
@@ -161,9 +161,11 @@ std::vector<std::filesystem::path> log_files(const std::filesystem::path& p) {
   if (!std::filesystem::is_directory(p)) return {p};
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(p))
-    if (e.is_regular_file() && e.path().filename() == "log.jsonl") out.push_back(e.path());
+    if (e.is_regular_file() &&
+        (e.path().filename() == "log.jsonl" || e.path().filename() == "log.jsonl.zst"))
+      out.push_back(e.path());
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw InputError(p.string() + ": no log.jsonl in this folder");
+  if (out.empty()) throw InputError(p.string() + ": no log.jsonl or log.jsonl.zst in this folder");
   return out;
 }
 

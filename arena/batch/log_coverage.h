@@ -32,8 +32,8 @@ struct LogCoverage {
   std::vector<std::int64_t> situation_frames, situation_holes;
 };
 
-// Every log.jsonl under each folder (or each file given); a log that cannot be read is an error
-// naming the file and the line.
+// Every log.jsonl (or log.jsonl.zst) under each folder (or each file given); a log that cannot be
+// read is an error naming the file and the line.
 Result<LogCoverage> log_coverage(const stp::plays::Playbook& playbook,
                                  const std::vector<std::filesystem::path>& logs,
                                  const CoverageConfig& config = {});

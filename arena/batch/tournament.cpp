@@ -80,8 +80,9 @@ Finished play_one(const TournamentSpec& spec, const MatchJob& job, const Tournam
       NullLogSink sink;
       summary = run_scenario(scenario, job.seed, sink);
     } else {
-      const std::filesystem::path path = log_path(o.out_dir, job, spec);
-      FileLogSink sink(path);
+      const std::filesystem::path path =
+          log_file_path(log_path(o.out_dir, job, spec), o.log_compression);
+      FileLogSink sink(path, o.log_compression);
       summary = run_scenario(scenario, job.seed, sink);
       const bool written = sink.close();
       if (!written) throw std::runtime_error(path.string() + ": write failed");

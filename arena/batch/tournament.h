@@ -28,6 +28,7 @@
 #include "arena/batch/standings.h"
 #include "arena/batch/tournament_spec.h"
 #include "arena/io/json_reader.h"
+#include "arena/log/log_compression.h"
 
 namespace arena {
 
@@ -40,6 +41,7 @@ struct TournamentOptions {
   std::optional<Shard> shard;
   bool resume = false;
   KeepLogs logs = KeepLogs::kNone;
+  LogCompression log_compression = LogCompression::kNone;  // of the kept logs
   // Where progress goes (nothing when null); a terminal gets a redrawn bar, anything else lines.
   std::ostream* progress = nullptr;
   bool progress_is_terminal = false;

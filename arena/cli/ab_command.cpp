@@ -43,6 +43,9 @@ Command add_ab_command(CLI::App& app) {
                "worse than A against some opponent (for CI)");
   ab->add_option("--junit", flags.junit, "Also write a JUnit XML summary to this file");
   ab->add_option("--logs", flags.logs, "Per-match logs: none (default), all, failures");
+  ab->add_option("--log-compress", flags.log_compress,
+                 "Kept logs as none (.jsonl) or zstd (.jsonl.zst); default: zstd for --logs all, "
+                 "none for --logs failures");
   return {ab, [options] {
             options->flags.terminal = ::isatty(STDOUT_FILENO) == 1;
             if (options->half->count() > 0) options->flags.half_s = options->half_s;

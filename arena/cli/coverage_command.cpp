@@ -38,9 +38,10 @@ Command add_coverage_command(CLI::App& app) {
                        "Ball grid spacing in metres, in (0, 0.1] (default 0.1)");
   coverage->add_option("--many", options->many,
                        "A state where more plays apply is crowded (default 0: half the playbook)");
-  coverage->add_option("--logs", options->logs,
-                       "Match logs (log.jsonl, or folders searched for them): also report the "
-                       "game states they show, weighted by time");
+  coverage->add_option(
+      "--logs", options->logs,
+      "Match logs (log.jsonl or log.jsonl.zst, or folders searched for them): also report the "
+      "game states they show, weighted by time");
   return {coverage, [options] {
             std::filesystem::path out = options->out;
             if (out.empty())

@@ -1,7 +1,7 @@
 // `arena match --yellow TEAM.json --blue TEAM.json [--config MATCH.json] [--seed N]
-// [--half-s SECONDS] [--out DIR]`: plays a whole match (arena/run/match.h) into DIR (default:
-// runs/matches/<yellow>-vs-<blue>-seed<N>; arena/report/match_folder.h), then prints the
-// one-screen result (arena/report/match_report.h).
+// [--half-s SECONDS] [--out DIR] [--log-compress none|zstd]`: plays a whole match
+// (arena/run/match.h) into DIR (default: runs/matches/<yellow>-vs-<blue>-seed<N>;
+// arena/report/match_folder.h), then prints the one-screen result (arena/report/match_report.h).
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "arena/cli/commands.h"
+#include "arena/log/log_compression.h"
 #include "arena/report/match_folder.h"
 #include "arena/report/match_report.h"
 #include "arena/run/match.h"
@@ -28,10 +29,14 @@ struct MatchOptions {
   double half_s = 0.0;
   CLI::Option* half = nullptr;  // given: half_s overrides the config's half length
   std::string out;
+  std::string log_compress = "none";
 };
 
 int run_match_command(MatchOptions& options) {
   if (!options.seed_option->read(options.seed)) return kExitBadInput;
+  const std::optional<LogCompression> compression = log_compression_from(options.log_compress);
+  if (!compression)
+    return bad_input("--log-compress: expected none or zstd, got '" + options.log_compress + "'");
   std::optional<std::filesystem::path> config_path;
   if (!options.config.empty()) config_path = options.config;
   Result<MatchConfig> config = load_match_config(config_path);
@@ -57,7 +62,7 @@ int run_match_command(MatchOptions& options) {
           ? std::filesystem::path("runs") / "matches" /
                 (setup.yellow.name + "-vs-" + setup.blue.name + "-seed" + std::to_string(seed))
           : std::filesystem::path(options.out);
-  const Result<MatchSummary> run = run_match_to_dir(setup, seed, out_dir);
+  const Result<MatchSummary> run = run_match_to_dir(setup, seed, out_dir, *compression);
   if (!run.ok()) return bad_input(run.error().what());
   std::cout << match_result_text(setup, run.value(), out_dir);
   return 0;
@@ -81,6 +86,8 @@ Command add_match_command(CLI::App& app) {
                                     "config's referee.half_duration_s, 600)");
   match->add_option("--out", options->out,
                     "Output folder (default: runs/matches/<yellow>-vs-<blue>-seed<N>)");
+  match->add_option("--log-compress", options->log_compress,
+                    "The log as none (DIR/log.jsonl, default) or zstd (DIR/log.jsonl.zst)");
   return {match, [options] { return run_match_command(*options); }};
 }
 

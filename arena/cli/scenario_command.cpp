@@ -1,6 +1,6 @@
-// `arena scenario FILE.json [--seed N] [--out DIR]`: runs a scenario (arena/run/scenario.h) and
-// writes DIR/log.jsonl, DIR/summary.json and DIR/view.html, the replay page of the log
-// (arena/report/replay_page.h; default DIR: runs/scenarios/<scenario name>), then
+// `arena scenario FILE.json [--seed N] [--out DIR] [--log-compress none|zstd]`: runs a scenario
+// (arena/run/scenario.h) and writes DIR/log.jsonl, DIR/summary.json and DIR/view.html, the replay
+// page of the log (arena/report/replay_page.h; default DIR: runs/scenarios/<scenario name>), then
 // prints a short summary: score, referee events, digest, for each perceiving team a line of its
 // perception error report (arena/run/perception_report.h), and the speed of the run with the
 // wall time of its parts.
@@ -13,6 +13,7 @@
 
 #include "arena/cli/commands.h"
 #include "arena/io/number_format.h"
+#include "arena/log/log_compression.h"
 #include "arena/report/replay_page.h"
 #include "arena/run/scenario.h"
 
@@ -25,6 +26,7 @@ struct ScenarioOptions {
   std::optional<std::uint64_t> seed;  // default: the scenario's own seed
   std::string out;
   std::optional<SeedOption> seed_option;
+  std::string log_compress = "none";
 };
 
 std::string seconds(double s) {
@@ -114,11 +116,15 @@ void print_summary(const MatchSummary& s, const std::filesystem::path& out_dir) 
   for (const PerceptionReport& r : s.perception) print_perception(r);
   std::cout << "digest    " << s.log_digest << "\n";
   print_profile(s);
-  std::cout << "out       " << out_dir.string() << " (log.jsonl, summary.json, view.html)\n";
+  std::cout << "out       " << out_dir.string() << " (" << s.log_file
+            << ", summary.json, view.html)\n";
 }
 
 int run_scenario_command(ScenarioOptions& options) {
   if (!options.seed_option->read(options.seed)) return kExitBadInput;
+  const std::optional<LogCompression> compression = log_compression_from(options.log_compress);
+  if (!compression)
+    return bad_input("--log-compress: expected none or zstd, got '" + options.log_compress + "'");
   const Result<Scenario> loaded = load_scenario(options.file);
   if (!loaded.ok()) return bad_input(loaded.error().what());
   const Scenario& scenario = loaded.value();
@@ -126,10 +132,10 @@ int run_scenario_command(ScenarioOptions& options) {
   const std::filesystem::path out_dir =
       options.out.empty() ? std::filesystem::path("runs") / "scenarios" / scenario.name
                           : std::filesystem::path(options.out);
-  const Result<MatchSummary> run = run_scenario_to_dir(scenario, seed, out_dir);
+  const Result<MatchSummary> run = run_scenario_to_dir(scenario, seed, out_dir, *compression);
   if (!run.ok()) return bad_input(run.error().what());
-  const Result<std::size_t> view =
-      write_replay_page_file(out_dir / "log.jsonl", replay_page_path(out_dir / "log.jsonl"));
+  const std::filesystem::path log = out_dir / run.value().log_file;
+  const Result<std::size_t> view = write_replay_page_file(log, replay_page_path(log));
   if (!view.ok()) return bad_input(view.error().what());
   print_summary(run.value(), out_dir);
   return 0;
@@ -146,6 +152,8 @@ Command add_scenario_command(CLI::App& app) {
                                "Match seed, 0 to 2^64-1 (default: the scenario's \"seed\")");
   scenario->add_option("--out", options->out,
                        "Output folder (default: runs/scenarios/<scenario name>)");
+  scenario->add_option("--log-compress", options->log_compress,
+                       "The log as none (DIR/log.jsonl, default) or zstd (DIR/log.jsonl.zst)");
   return {scenario, [options] { return run_scenario_command(*options); }};
 }
 

@@ -16,6 +16,7 @@
 #include "arena/io/bounds.h"
 #include "arena/io/replace_file.h"
 #include "arena/io/shell_word.h"
+#include "arena/log/log_compression.h"
 #include "arena/log/log_sink.h"
 #include "arena/report/ab_html_report.h"
 #include "arena/report/match_report.h"
@@ -184,6 +185,14 @@ std::string half_flag(std::optional<double> half_s) {
   return half_s ? " --half-s " + format_number(*half_s) : "";
 }
 
+// The compression of a tournament's kept logs: --log-compress when given, else zstd for
+// --logs all (a whole tournament's logs are big) and plain for --logs failures (a few logs,
+// read soon). Empty for a name that is neither none nor zstd.
+std::optional<LogCompression> kept_log_compression(const std::string& flag, KeepLogs logs) {
+  if (flag.empty()) return logs == KeepLogs::kAll ? LogCompression::kZstd : LogCompression::kNone;
+  return log_compression_from(flag);
+}
+
 // The replay page of a journal line's match, relative to DIR, when DIR/logs keeps its log: the
 // page is written beside the log (replay_page.h) unless it is already there and newer. Empty
 // when the log was not kept, or when its page cannot be written (the report says "–").
@@ -192,11 +201,12 @@ std::string match_view(const std::filesystem::path& dir, const Json& e) {
       !e.at("index").is_number_integer() || !e.at("yellow").is_string() ||
       !e.at("blue").is_string() || !e.at("seed").is_number_unsigned())
     return "";
-  const std::filesystem::path log =
+  const std::optional<std::filesystem::path> kept = find_log_file(
       match_log_path(dir, e.at("index").get<std::int64_t>(), e.at("yellow").get<std::string>(),
-                     e.at("blue").get<std::string>(), e.at("seed").get<std::uint64_t>());
+                     e.at("blue").get<std::string>(), e.at("seed").get<std::uint64_t>()));
+  if (!kept) return "";
+  const std::filesystem::path& log = *kept;
   std::error_code ec;
-  if (!std::filesystem::exists(log, ec)) return "";
   const std::filesystem::path page = replay_page_path(log);
   const bool fresh =
       std::filesystem::exists(page, ec) &&
@@ -291,6 +301,10 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
   const std::optional<KeepLogs> logs = keep_logs_from(f.logs);
   if (!logs) return fail(err, "--logs: expected none, all or failures, got '" + f.logs + "'");
   o.logs = *logs;
+  const std::optional<LogCompression> compression = kept_log_compression(f.log_compress, *logs);
+  if (!compression)
+    return fail(err, "--log-compress: expected none or zstd, got '" + f.log_compress + "'");
+  o.log_compression = *compression;
   o.resume = f.resume;
   o.progress = &out;
   o.progress_is_terminal = f.terminal;
@@ -311,10 +325,10 @@ int tournament_command(const TournamentFlags& f, std::ostream& out, std::ostream
                                      match_cases("tournament." + name, journal_entries(o.out_dir))))
       return fail(err, "--junit: " + f.junit + ": " + *why);
   }
-  const std::string command = "arena tournament" +
-                              (f.spec.empty() ? "" : " " + shell_word(f.spec)) +
-                              flag("--out", o.out_dir.string()) + flag("--shard", f.shard) +
-                              (f.logs != "none" ? flag("--logs", f.logs) : "");
+  const std::string command =
+      "arena tournament" + (f.spec.empty() ? "" : " " + shell_word(f.spec)) +
+      flag("--out", o.out_dir.string()) + flag("--shard", f.shard) +
+      (f.logs != "none" ? flag("--logs", f.logs) : "") + flag("--log-compress", f.log_compress);
   if (!write_quality(o.out_dir, journal_entries(o.out_dir), r.value().standings, out))
     return fail(err, (o.out_dir / "quality.txt").string() + ": cannot write");
   const TournamentHtmlInput in = html_input("Tournament " + name, command, &l.spec, l.spec.digest,
@@ -460,6 +474,10 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
   const std::optional<KeepLogs> logs = keep_logs_from(f.logs);
   if (!logs) return fail(err, "--logs: expected none, all or failures, got '" + f.logs + "'");
   o.logs = *logs;
+  const std::optional<LogCompression> compression = kept_log_compression(f.log_compress, *logs);
+  if (!compression)
+    return fail(err, "--log-compress: expected none or zstd, got '" + f.log_compress + "'");
+  o.log_compression = *compression;
   o.resume = f.resume;
   o.progress = &out;
   o.progress_is_terminal = f.terminal;
@@ -502,11 +520,11 @@ int ab_command(const AbFlags& f, std::ostream& out, std::ostream& err) {
     if (const auto why = write_junit(f.junit, "ab", cases))
       return fail(err, "--junit: " + f.junit + ": " + *why);
   }
-  const std::string command = "arena ab" + flag("--a", f.a) + flag("--b", f.b) +
-                              flag("--opponents", f.opponents) + flag("--seeds", f.seeds) +
-                              half_flag(f.half_s) + flag("--config", f.config) +
-                              (f.logs != "none" ? flag("--logs", f.logs) : "") +
-                              (f.gate ? " --gate" : "") + flag("--out", o.out_dir.string());
+  const std::string command =
+      "arena ab" + flag("--a", f.a) + flag("--b", f.b) + flag("--opponents", f.opponents) +
+      flag("--seeds", f.seeds) + half_flag(f.half_s) + flag("--config", f.config) +
+      (f.logs != "none" ? flag("--logs", f.logs) : "") + flag("--log-compress", f.log_compress) +
+      (f.gate ? " --gate" : "") + flag("--out", o.out_dir.string());
   TournamentHtmlInput in =
       html_input("A/B comparison: B " + f.b + " against A " + f.a, command, &spec.value(),
                  spec.value().digest, r.value().standings, o.out_dir);

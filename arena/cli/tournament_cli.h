@@ -44,6 +44,7 @@ struct TournamentFlags {
   std::string shard;
   bool resume = false;
   std::string logs = "none";
+  std::string log_compress;            // none or zstd; empty: zstd for --logs all, else none
   std::filesystem::path default_root;  // where playbooks/ is, for the built-in default
   bool terminal = false;               // stdout is a terminal: redraw a progress bar
   std::string junit;                   // --junit FILE, or empty
@@ -51,6 +52,7 @@ struct TournamentFlags {
 
 struct AbFlags {
   std::string a, b, opponents, seeds, out, config, junit, logs = "none";
+  std::string log_compress;  // as TournamentFlags' log_compress
   int jobs = 0;
   std::optional<double> half_s;
   bool resume = false;

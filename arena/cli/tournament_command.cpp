@@ -39,6 +39,9 @@ Command add_tournament_command(CLI::App& app) {
                        "Continue the journal in --out, skipping the matches already in it");
   tournament->add_option("--logs", flags->logs,
                          "Per-match logs in DIR/logs: none (default), all, failures");
+  tournament->add_option("--log-compress", flags->log_compress,
+                         "Kept logs as none (.jsonl) or zstd (.jsonl.zst); default: zstd for "
+                         "--logs all, none for --logs failures");
   tournament->add_option("--junit", flags->junit,
                          "Also write a JUnit XML summary (a case per match) to this file");
   return {tournament, [flags] {

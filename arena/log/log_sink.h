@@ -1,11 +1,16 @@
-// Where the lines of a match log go (match_log.h): a file, a string (tests, digests without
-// files), or nowhere. The digest is computed by MatchLog whichever sink is used.
+// Where the lines of a match log go (match_log.h): a file, plain or zstd-compressed
+// (log_compression.h), a string (tests, digests without files), or nowhere. The digest is
+// computed by MatchLog over the plain bytes whichever sink is used.
 #pragma once
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <string_view>
+
+#include "arena/log/log_compression.h"
+#include "arena/log/zstd_compressor.h"
 
 namespace arena {
 
@@ -26,11 +31,12 @@ class StringLogSink : public LogSink {
   std::string text_;
 };
 
-// Writes the log to a file; ok() tells whether every write so far succeeded (the file opened,
-// and no batch handed to it failed).
+// Writes the log to a file, compressed or not; ok() tells whether every write so far succeeded
+// (the file opened, and no batch handed to it failed).
 class FileLogSink : public LogSink {
  public:
-  explicit FileLogSink(const std::filesystem::path& path);
+  explicit FileLogSink(const std::filesystem::path& path,
+                       LogCompression compression = LogCompression::kNone);
   ~FileLogSink() override;  // writes what is still pending when close() was not called
   FileLogSink(const FileLogSink&) = delete;
   FileLogSink& operator=(const FileLogSink&) = delete;
@@ -40,12 +46,16 @@ class FileLogSink : public LogSink {
   bool close();
 
  private:
+  void write_bytes(std::string_view bytes);
   void write_pending();
+  void write_end();  // closes the zstd frame of a compressed log
 
   // Lines not yet handed to the stream, written in batches of about 256 kB: std::ofstream
   // passes every write of 1 kB or more straight to the system, so a frame line of acting teams
   // was a writev(2) of its own.
   std::string pending_;
+  std::unique_ptr<ZstdCompressor> compressor_;  // null for a plain log
+  std::string compressed_;                      // a batch's compressed bytes
   std::ofstream out_;
 };
 

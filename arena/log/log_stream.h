@@ -14,13 +14,13 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "arena/io/json_spans.h"
 #include "arena/io/perception_config.h"
+#include "arena/log/log_input.h"
 #include "arena/log/match_log.h"
 #include "sim/wire/detection_frame.h"
 #include "sim/world.h"
@@ -73,7 +73,7 @@ struct LogParts {
 
 class LogStream {
  public:
-  // Opens the log and reads its header; throws InputError.
+  // Opens the log, plain or compressed (log_input.h), and reads its header; throws InputError.
   explicit LogStream(const std::filesystem::path& path);
 
   const LogStreamHeader& header() const { return header_; }
@@ -83,7 +83,7 @@ class LogStream {
 
  private:
   std::filesystem::path path_;
-  std::ifstream in_;
+  LogInput in_;  // plain or compressed
   std::int64_t line_ = 0;
   std::string text_;
   std::vector<JsonSpan> spans_;  // of the line, of its "teams", of one team's entry

@@ -1,8 +1,8 @@
 // Reading a frame of a match log back; see log_frame.h.
 #include "arena/report/log_frame.h"
 
-#include <fstream>
 #include <iomanip>
+#include <istream>
 #include <sstream>
 #include <string>
 
@@ -134,7 +134,7 @@ FieldPicture read_frame(const Json& json, const std::string& name, const LogHead
 Result<FieldPicture> read_log_frame(const std::filesystem::path& log, std::int64_t frame) {
   try {
     OpenLog open = open_log(log);
-    std::ifstream& in = open.in;
+    std::istream& in = open.in;
     const LogHeader& header = open.header;
     std::string text;
     // Frame k is line k + 2: every line after the header is a frame line.

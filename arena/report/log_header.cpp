@@ -40,7 +40,7 @@ OpenLog open_log(const std::filesystem::path& log) {
   // A log is read line by line, not whole: no size limit, but it must be a regular file.
   if (const auto problem = sim::wire::input_file_problem(log, UINTMAX_MAX))
     throw InputError(log.string() + ": " + *problem);
-  OpenLog open{std::ifstream(log, std::ios::binary), {}};
+  OpenLog open{LogInput(log), {}};
   if (!open.in) throw InputError(log.string() + ": cannot open file");
   std::string text;
   if (!std::getline(open.in, text))

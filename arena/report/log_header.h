@@ -6,10 +6,10 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "arena/io/json_reader.h"
+#include "arena/log/log_input.h"
 #include "sim/world.h"
 
 namespace arena {
@@ -30,9 +30,10 @@ Json parse_log_line(const std::string& text, const std::filesystem::path& log, s
 // Throws InputError naming `name` (the file and line, "LOG:1") and the key.
 LogHeader read_log_header(const Json& line, const std::string& name);
 
-// A log opened for reading line by line, its header line read.
+// A log opened for reading line by line, its header line read; plain or compressed
+// (log_input.h), and a corrupt or truncated compressed log throws InputError from a read.
 struct OpenLog {
-  std::ifstream in;  // at line 2, the first frame line
+  LogInput in;  // at line 2, the first frame line
   LogHeader header;
 };
 // Throws InputError for a folder, a file that cannot be opened, an empty file and a bad header.

@@ -124,8 +124,8 @@ std::string match_result_text(const MatchSetup& setup, const MatchSummary& s,
   out += "time      " + fixed(s.rate.seconds(s.ticks), 1) + " s simulated in " +
          fixed(s.wall_time_s, 1) + " s wall: " + fixed(s.speed_factor(), 2) + "x real time\n";
   out += "digest    " + s.log_digest + "\n";
-  out += "out       " + out_dir.string() +
-         " (log.jsonl; summary.json with Tables 9 and 10 under \"plays\")\n";
+  out += "out       " + out_dir.string() + " (" + s.log_file +
+         "; summary.json with Tables 9 and 10 under \"plays\")\n";
   out += "report    " + (out_dir / "report.html").string() + "\n";
   out += "view      " + (out_dir / "view.html").string() + " (the replay page)\n";
   return out;

@@ -4,7 +4,7 @@
 #include <simdjson.h>
 
 #include <cmath>
-#include <fstream>
+#include <istream>
 #include <string>
 
 namespace arena {
@@ -288,7 +288,7 @@ void clear(ReplayColumns& c) {
 std::size_t read_replay_log(const std::filesystem::path& log, std::size_t chunk_frames,
                             ReplayStrings& strings, const ReplayLogHandlers& handlers) {
   OpenLog open = open_log(log);
-  std::ifstream& in = open.in;
+  std::istream& in = open.in;
   handlers.header(open.header);
   std::string text;
   simdjson::dom::parser parser;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "arena/io/html_escape.h"
+#include "arena/log/log_compression.h"
 #include "arena/report/replay_assets.h"
 #include "arena/report/replay_log_reader.h"
 
@@ -166,8 +167,9 @@ Result<std::size_t> write_replay_page_file(const std::filesystem::path& log,
 }
 
 std::filesystem::path replay_page_path(const std::filesystem::path& log) {
-  if (log.filename() == "log.jsonl") return log.parent_path() / "view.html";
-  std::filesystem::path page = log;
+  if (log.filename() == "log.jsonl" || log.filename() == "log.jsonl.zst")
+    return log.parent_path() / "view.html";
+  std::filesystem::path page = plain_log_path(log);
   page.replace_extension(".html");
   return page;
 }

@@ -91,7 +91,7 @@ Json to_json(const MatchSummary& s) {
     j["plays"] = std::move(plays);
   }
   j["quality"] = to_json(s.quality);
-  j["log"] = "log.jsonl";
+  j["log"] = s.log_file;
   j["log_digest"] = s.log_digest;
   j["wall_time_s"] = round_for_log(s.wall_time_s);
   j["speed_factor"] = round_for_log(s.speed_factor());

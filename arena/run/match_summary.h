@@ -44,7 +44,8 @@ struct MatchSummary {
   sim::Score score;
   std::vector<sim::RefereeEvent> referee_events;
   std::array<sim::RadioStats, 2> radio;  // by wire::index(team)
-  std::string log_digest;
+  std::string log_digest;                // SHA-256 of the log's plain bytes, however it is stored
+  std::string log_file = "log.jsonl";    // its name in the match's folder (log_compression.h)
   TeamSetups teams;
   std::vector<PerceptionReport> perception;  // one per perceiving team, yellow first
   // Skill transition statistics (Table 11) and loops, per robot, for each acting team.

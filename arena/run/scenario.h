@@ -116,9 +116,11 @@ std::int64_t last_frame_tick(const sim::WorldConfig& config, double duration_s);
 // perception reports' timing), never into the log.
 MatchSummary run_scenario(const Scenario& scenario, std::uint64_t seed, LogSink& log);
 
-// Runs a scenario into a folder (created if needed): DIR/log.jsonl and DIR/summary.json.
-// The error names the file that failed.
+// Runs a scenario into a folder (created if needed): DIR/log.jsonl (DIR/log.jsonl.zst when
+// compressed; the summary's log_file names it) and DIR/summary.json. The error names the file
+// that failed.
 Result<MatchSummary> run_scenario_to_dir(const Scenario& scenario, std::uint64_t seed,
-                                         const std::filesystem::path& out_dir);
+                                         const std::filesystem::path& out_dir,
+                                         LogCompression compression = LogCompression::kNone);
 
 }  // namespace arena

@@ -259,17 +259,19 @@ MatchSummary run_scenario(const Scenario& s, std::uint64_t seed, LogSink& sink) 
 }
 
 Result<MatchSummary> run_scenario_to_dir(const Scenario& s, std::uint64_t seed,
-                                         const std::filesystem::path& out_dir) {
+                                         const std::filesystem::path& out_dir,
+                                         LogCompression compression) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec)
     return InputError(out_dir.string() + ": cannot create the output folder: " + ec.message());
-  const std::filesystem::path log_path = out_dir / "log.jsonl";
-  FileLogSink sink(log_path);
+  const std::filesystem::path log_path = log_file_path(out_dir / "log.jsonl", compression);
+  FileLogSink sink(log_path, compression);
   if (!sink.ok()) return InputError(log_path.string() + ": cannot open for writing");
 
   MatchSummary summary = run_scenario(s, seed, sink);
   if (!sink.close()) return InputError(log_path.string() + ": write failed");
+  summary.log_file = log_path.filename().string();
 
   const std::filesystem::path summary_path = out_dir / "summary.json";
   std::ofstream out(summary_path, std::ios::binary | std::ios::trunc);

@@ -315,9 +315,10 @@ TEST(TournamentViewTest, KeptLogsGetReplayPagesThatTheReportLinks) {
   const std::string report = read_text(out / "report.html");
   int pages = 0;
   for (const auto& entry : std::filesystem::directory_iterator(out / "logs")) {
-    if (entry.path().extension() != ".jsonl") continue;
+    // --logs all compresses by default: 3-a-vs-b-seed3.jsonl.zst, its page 3-a-vs-b-seed3.html.
+    if (entry.path().extension() != ".zst") continue;
     const std::filesystem::path page =
-        std::filesystem::path(entry.path()).replace_extension(".html");
+        std::filesystem::path(entry.path()).replace_extension().replace_extension(".html");
     EXPECT_TRUE(std::filesystem::exists(page)) << page;
     EXPECT_NE(report.find("<a href=\"logs/" + page.filename().string() + "\">view</a>"),
               std::string::npos)
