@@ -1,6 +1,8 @@
 // Log sinks; see log_sink.h.
 #include "arena/log/log_sink.h"
 
+#include "arena/log/zstd_compressor.h"
+
 namespace arena {
 
 namespace {

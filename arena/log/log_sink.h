@@ -10,9 +10,10 @@
 #include <string_view>
 
 #include "arena/log/log_compression.h"
-#include "arena/log/zstd_compressor.h"
 
 namespace arena {
+
+class ZstdCompressor;  // zstd_compressor.h
 
 // Where the lines of a log go.
 class LogSink {

@@ -11,8 +11,10 @@ namespace arena {
 
 class ZstdCompressor {
  public:
-  // Level 3 is zstd's default: about 6 to 10 times smaller for match logs at some 200 MB/s.
-  explicit ZstdCompressor(int level = 3);
+  // Level 7, measured on the log of a 2 x 60 s pixel match (26.8 MB): 4.55 MB, against 5.33 MB
+  // at zstd's default level 3 and 4.34 MB at level 9, for 0.38 s of CPU against 0.16 s and
+  // 0.57 s (the match itself takes about 5 s): the 5 MB for under a tenth of the match.
+  explicit ZstdCompressor(int level = 7);
   ~ZstdCompressor();
   ZstdCompressor(const ZstdCompressor&) = delete;
   ZstdCompressor& operator=(const ZstdCompressor&) = delete;

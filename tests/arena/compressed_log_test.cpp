@@ -104,7 +104,7 @@ TEST_F(CompressedLogTest, EveryReaderGivesTheSameFromBothForms) {
   ASSERT_EQ(ssl.exit_code, 0) << ssl.output;
   EXPECT_EQ(testing::read_file(out.path() / "b.log"), testing::read_file(out.path() / "a.log"));
 
-  const std::string playbook =
+  const std::filesystem::path playbook =
       std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/cmdragons/cmdragons.playbook";
   for (const char* form : {"plain", "zst"}) {
     const Outcome coverage =
@@ -119,7 +119,7 @@ TEST_F(CompressedLogTest, EveryReaderGivesTheSameFromBothForms) {
 
 TEST_F(CompressedLogTest, ADamagedCompressedLogIsAnErrorNamingTheFileForEveryReader) {
   const TempDir dir;
-  const std::string playbook =
+  const std::filesystem::path playbook =
       std::string(STP_ARENA_SOURCE_DIR) + "/playbooks/cmdragons/cmdragons.playbook";
   for (const bool truncate : {true, false}) {
     const std::filesystem::path log = damaged(dir, truncate);
