@@ -2,9 +2,13 @@
 // realistic 640 x 480 UYVY frame: threshold + run-length encoding, region merging and
 // statistics, and the two together, each reported in frames per second. A bare pass of the
 // colour table over every pixel is measured beside them as the floor any thresholder pays.
-// Targets (perception issue, section 7): the whole vision chain at 4000 frames/s or more on
-// one core; ssl-vision's threshold + runs + regions run at about 1900 frames/s and its bare 64K
-// table pass at about 8600 frames/s on this kind of machine.
+// Target (perception issue, section 7): the whole vision chain at 4000 frames/s or more on
+// one core. Against another implementation, the figure to quote is a ratio measured on the
+// same frame and machine: vision_side_by_side_bench times this low level against a plain
+// classic CMVision chain written in the project (tests/stp/vision/reference_cmvision.h, which
+// finds the same regions), and found it 8.0 times faster (58 us against 465 us of CPU per
+// rendered 640 x 480 frame, median of 3, on the shared 2-core development machine at a load
+// average of 6.6).
 //
 // The frame is drawn here, deterministically: green carpet inside a grey floor border, white
 // field lines, ten black robot discs (18 px) with a yellow or blue centre dot (9 px) and three
