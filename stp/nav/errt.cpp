@@ -1,5 +1,5 @@
-// The ERRT loop on OMPL's state space, validity checking, sampling and nearest-neighbour
-// interfaces (see errt.h).
+// The ERRT loop on OMPL's state space, validity checking and sampling interfaces, with its own
+// linear nearest-neighbour search (see errt.h).
 #include "stp/nav/errt.h"
 
 #include "stp/nav/detour.h"
@@ -9,7 +9,6 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
@@ -145,9 +144,8 @@ struct ErrtPlanner::Impl {
   std::shared_ptr<ob::RealVectorStateSpace> space;
   ob::SpaceInformationPtr si;
   ob::StateSamplerPtr sampler;
-  ompl::NearestNeighborsLinear<Node*> nn;
-  std::vector<Node> nodes;  // preallocated states: no allocation per query
-  Node query;               // scratch node for nearest-neighbour queries and samples
+  std::vector<Node> nodes;  // preallocated states: no allocation per query; the tree is a prefix
+  Node query;               // scratch node for samples
   Node goal_node;           // the goal, for connection checks
   std::vector<Vec2> cache;
   std::vector<Vec2> kept;  // the last planned (not direct) path from its root, for keep_path
@@ -171,9 +169,6 @@ struct ErrtPlanner::Impl {
     for (Node& n : nodes) n.state = si->allocState();
     query.state = si->allocState();
     goal_node.state = si->allocState();
-    nn.setDistanceFunction([](Node* const& a, Node* const& b) {
-      return (a->p - b->p).squared_norm();  // monotone in distance: enough for linear search
-    });
   }
   ~Impl() {
     for (Node& n : nodes) si->freeState(n.state);
@@ -204,8 +199,23 @@ struct ErrtPlanner::Impl {
     n.p = p;
     n.parent = parent;
     set_state(n.state, p);
-    nn.add(&n);
     return count;
+  }
+
+  // The tree node nearest to `p` among the first `count`: the first of the nearest in the order
+  // they were added, by squared distance (monotone in distance), as OMPL's
+  // NearestNeighborsLinear picks it, without its std::function call per node.
+  const Node& nearest(Vec2 p, int count) const {
+    std::size_t best = 0;
+    double best_d2 = (nodes[0].p - p).squared_norm();
+    for (std::size_t i = 1; i < static_cast<std::size_t>(count); ++i) {
+      const double d2 = (nodes[i].p - p).squared_norm();
+      if (best_d2 > d2) {
+        best = i;
+        best_d2 = d2;
+      }
+    }
+    return nodes[best];
   }
 
   // The point to grow toward: goal, a cached way-point or a uniform sample (errt.h).
@@ -250,7 +260,6 @@ struct ErrtPlanner::Impl {
   };
 
   Growth grow(Vec2 root, Vec2 goal) {
-    nn.clear();
     int count = 1;
     add_node(0, root, -1);
     goal_node.p = goal;
@@ -260,8 +269,7 @@ struct ErrtPlanner::Impl {
     Growth g;
     for (; g.iterations < config.max_iterations && count < config.max_nodes; ++g.iterations) {
       const Vec2 target = choose_target(goal);
-      query.p = target;
-      const Node& near = *nn.nearest(&query);
+      const Node& near = nearest(target, count);
       const Vec2 d = target - near.p;
       const double len = d.norm();
       if (len < 1e-9) continue;

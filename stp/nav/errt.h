@@ -24,11 +24,13 @@
 //
 // What OMPL provides: the 2-D state space and its bounds (the field walls),
 // SpaceInformation, a StateValidityChecker and an exact MotionValidator over the obstacle set
-// (obstacles.h), the StateSampler, and NearestNeighborsLinear (linear search is fastest for a
-// few hundred nodes). The loop is written here rather than using ompl::geometric::RRT so that
-// every random draw (samples, goal bias, cache choice) comes from the planner's own seeded
-// sim::wire::RandomStream: ompl::RNG can be seeded only once per process, and RRT draws from
-// it. Termination is by iteration count only; no clock is read.
+// (obstacles.h) and the StateSampler. The nearest-neighbour search is a plain linear scan over
+// the tree's nodes (fastest for a few hundred nodes), written here because OMPL's
+// NearestNeighborsLinear calls its distance through std::function, which was about half of a
+// plan's time; it picks the same node (the first of the nearest). The loop is written here rather
+// than using ompl::geometric::RRT so that every random draw (samples, goal bias, cache choice)
+// comes from the planner's own seeded sim::wire::RandomStream: ompl::RNG can be seeded only once
+// per process, and RRT draws from it. Termination is by iteration count only; no clock is read.
 //
 // Invalid inputs are handled before planning. A start inside an obstacle (a robot pushed into
 // another, or inflation larger than the real gap) is moved to the nearest free point within
