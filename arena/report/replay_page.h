@@ -27,9 +27,9 @@ std::size_t write_replay_page(const std::filesystem::path& log, std::ostream& ou
 Result<std::size_t> write_replay_page_file(const std::filesystem::path& log,
                                            const std::filesystem::path& page);
 
-// Where `arena view` writes the page of `log` by default: DIR/view.html for DIR/log.jsonl (a
-// match or scenario folder), else the log's name with .html for .jsonl (a tournament's
-// logs/3-a-vs-b-seed1.jsonl gives logs/3-a-vs-b-seed1.html).
+// Where `arena view` writes the page of `log` by default: DIR/view.html for DIR/log.jsonl or
+// DIR/log.jsonl.zst (a match or scenario folder), else the log's name with .html for .jsonl or
+// .jsonl.zst (a tournament's logs/3-a-vs-b-seed1.jsonl.zst gives logs/3-a-vs-b-seed1.html).
 std::filesystem::path replay_page_path(const std::filesystem::path& log);
 
 }  // namespace arena
