@@ -52,6 +52,15 @@ void Ball::place(wire::Vec2 pos_m, wire::Vec2 vel_mps) {
   restart_sliding();
 }
 
+void Ball::resume(wire::Vec2 pos_m, wire::Vec2 vel_mps, BallPhase phase,
+                  double slide_start_speed_mps) {
+  body_->SetTransform(to_b2(pos_m), 0.0f);
+  set_velocity(vel_mps);
+  phase_ = phase;
+  slide_start_speed_ = slide_start_speed_mps;
+  was_held_ = false;
+}
+
 void Ball::restart_sliding() {
   slide_start_speed_ = velocity().norm();
   phase_ = slide_start_speed_ > 0.0 ? BallPhase::kSliding : BallPhase::kStopped;

@@ -43,6 +43,9 @@ class Ball {
 
   // Puts the ball at rest or, with a velocity, sliding as if just kicked.
   void place(wire::Vec2 pos_m, wire::Vec2 vel_mps);
+  // Puts the ball on the field in a given phase of its friction model, as it was at a moment of
+  // a match (world_state.h).
+  void resume(wire::Vec2 pos_m, wire::Vec2 vel_mps, BallPhase phase, double slide_start_speed_mps);
   // A kick or a contact changed the ball's velocity: sliding starts again from its speed.
   void restart_sliding();
   // Remembers the velocity before the physics step, to see afterwards whether a contact changed it.

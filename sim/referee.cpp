@@ -170,6 +170,27 @@ RefereeOutput Referee::update(const WorldTruth& truth) {
   return out;
 }
 
+void Referee::restore(const RefereeState& s) {
+  phase_ = s.phase;
+  score_ = s.score;
+  half_ = s.half;
+  yellow_defends_negative_x_ = s.yellow_defends_negative_x;
+  half_ticks_ = s.half_ticks;
+  last_command_ = s.last_command;
+  last_toucher_ = s.last_toucher;
+  last_touch_.reset();
+  if (s.last_toucher) last_touch_ = s.last_toucher->team;
+  pending_ = s.pending;
+  restart_team_ = s.restart_team;
+  restart_spot_m_ = s.restart_spot_m;
+  phase_since_ = s.phase_since;
+  last_update_ = s.now;
+  ball_m_ = s.ball_m;
+  stuck_ref_m_.reset();
+  stuck_since_ = s.now;
+  events_.clear();
+}
+
 // ---------------------------------------------------------------------------------------
 // Output and log.
 

@@ -142,6 +142,37 @@ struct RefereeEvent {
   RefereeCause cause = RefereeCause::kNone;  // not in the log: the detail says it in words
 };
 
+// What the referee restarts the game with once the stop after a decision is over.
+enum class RestartKind { kKickoff, kDirectFreeKick, kPenalty };
+struct PendingRestart {
+  RestartKind kind = RestartKind::kKickoff;
+  wire::TeamColour team = wire::TeamColour::kYellow;  // the team that takes it
+  wire::Vec2 spot_m;                                  // where the ball waits
+  wire::Time at;                                      // when the command is issued
+  std::string reason;                                 // for the event detail
+  bool operator==(const PendingRestart&) const = default;
+};
+
+// Everything the referee keeps from one tick to the next but its record of events and the
+// stuck-ball timer: a world started from a moment of a logged match (`arena branch`,
+// docs/branch.md) gives it to restore(). Times are ticks of the match clock.
+struct RefereeState {
+  wire::Time now;  // the tick the state is of (the referee's last update)
+  GamePhase phase = GamePhase::kRunning;
+  Score score;
+  int half = 1;
+  bool yellow_defends_negative_x = true;
+  std::int64_t half_ticks = 0;  // game time of the current half
+  std::optional<wire::RefereeCommand> last_command;
+  std::optional<BallTouch> last_toucher;  // its team is the last touch
+  std::optional<PendingRestart> pending;
+  wire::TeamColour restart_team = wire::TeamColour::kYellow;  // of the restart in progress
+  std::optional<wire::Vec2> restart_spot_m;
+  wire::Time phase_since;  // start of a preparation, ready wait or break
+  wire::Vec2 ball_m;       // the ball now
+  bool operator==(const RefereeState&) const = default;
+};
+
 class Referee {
  public:
   // `ball_radius_m` is the simulated ball's (BallConfig): a goal needs the whole ball over the
@@ -159,6 +190,9 @@ class Referee {
   RefereeOutput inject(wire::RefereeCommand command, wire::Time now);
   // Once per tick, after the physics step.
   RefereeOutput update(const WorldTruth& truth);
+  // Takes up a state given from outside (a logged match's moment), with no events recorded
+  // and the stuck-ball timer starting afresh.
+  void restore(const RefereeState& state);
 
   GamePhase phase() const { return phase_; }
   const Score& score() const { return score_; }
@@ -178,15 +212,6 @@ class Referee {
   bool team_placed(const WorldTruth& truth, wire::TeamColour team) const;
 
  private:
-  // What the referee restarts the game with once the stop after a decision is over.
-  enum class RestartKind { kKickoff, kDirectFreeKick, kPenalty };
-  struct PendingRestart {
-    RestartKind kind = RestartKind::kKickoff;
-    wire::TeamColour team = wire::TeamColour::kYellow;  // the team that takes it
-    wire::Vec2 spot_m;                                  // where the ball waits
-    wire::Time at;                                      // when the command is issued
-    std::string reason;                                 // for the event detail
-  };
   struct WallSegment {
     wire::Vec2 a, b;
   };

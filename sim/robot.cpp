@@ -100,6 +100,12 @@ void Robot::place(wire::Vec2 pos_m, double theta_rad) {
   body_->SetAngularVelocity(0.0f);
 }
 
+void Robot::resume(const RobotTruth& t) {
+  body_->SetTransform(to_b2(t.pos_m), static_cast<float>(t.theta_rad));
+  body_->SetLinearVelocity(to_b2(t.vel_mps));
+  body_->SetAngularVelocity(static_cast<float>(t.omega_radps));
+}
+
 void Robot::receive(const wire::RadioPacket& packet, wire::Time now) {
   command_ = packet;
   command_time_ = now;

@@ -41,8 +41,8 @@ struct RobotConfig {
   double housing_length_m = 0.046;
   double housing_bottom_m = 0.045;
   double housing_top_m = 0.08;
-  double watchdog_s = 0.1;             // stop when the last command is older than this
-  double friction = 0.3;               // Coulomb friction of the robot's contacts
+  double watchdog_s = 0.1;  // stop when the last command is older than this
+  double friction = 0.3;    // Coulomb friction of the robot's contacts
   bool operator==(const RobotConfig&) const = default;
 
   // Half the width of the flat front (the chord of the body circle).
@@ -70,6 +70,8 @@ class Robot {
   const b2Body* body() const { return body_; }
 
   void place(wire::Vec2 pos_m, double theta_rad);
+  // Moving as at a moment of a match: pose and velocities (world_state.h).
+  void resume(const RobotTruth& truth);
   void receive(const wire::RadioPacket& packet, wire::Time now);
   // The on-board servo: sets this tick's force and torque from the command (or the watchdog).
   void drive(wire::Time now, double dt_s);

@@ -100,6 +100,20 @@ void World::start_running() {
   referee_.start_running(now_);
 }
 
+void World::restore(const WorldState& state) {
+  now_ = state.now;
+  for (const RobotState& r : state.robots) {
+    place_robot(r.truth.team, r.truth.id, r.truth.pos_m, r.truth.theta_rad);
+    Robot* robot = find_robot(r.truth.team, r.truth.id);
+    robot->resume(r.truth);
+    if (r.has_command) robot->receive(r.command, now_);
+  }
+  ball_.resume(state.ball.truth.pos_m, state.ball.truth.vel_mps, state.ball.phase,
+               state.ball.slide_start_speed_mps);
+  referee_.restore(state.referee);
+  for (const auto& [issued, command] : state.referee_in_flight) referee_link_.send(command, issued);
+}
+
 TickEvents World::step() {
   deliver_radio();                  // packets whose latency has passed reach their robots
   drive_robots();                   // on-board servos set force and torque (watchdog)

@@ -22,6 +22,7 @@
 #include "sim/wire/referee_command.h"
 #include "sim/wire/team_colour.h"
 #include "sim/wire/time.h"
+#include "sim/world_state.h"
 
 namespace sim {
 
@@ -71,6 +72,11 @@ class World {
   void start_match();
   // The game running as after a force start, with no command sent (the scenario default).
   void start_running();
+
+  // Instead of placements and a start: the world as at a moment of a match (world_state.h).
+  // Its clock goes to state.now; robots not in the state are not on the field. Call before
+  // any tick and before attach_camera.
+  void restore(const WorldState& state);
 
   // One physics tick: now() advances by one.
   TickEvents step();
