@@ -125,12 +125,7 @@ std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::Detecti
 // executor; until then tactics are pinned by the team config.)
 std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
   if (!config_.acts) return {};
-  const double dt =
-      last_think_ ? std::clamp(rate_.seconds(now - *last_think_), 1.0 / 240, 0.1) : 1.0 / 30;
-  last_think_ = now;
-  const sim::wire::Time ahead = now + rate_.ticks(config_.control_lookahead_s);
-  const world::Belief& belief = world_.update(tracker_.belief(ahead), frame_, dt);
-  predicates_.update(belief);
+  const world::Belief& belief = perceive(now);
   bind_opponent_roles(belief);
   std::vector<plays::RobotTask> tasks;
   const std::vector<const plays::RobotTask*> task_of = play_tasks(belief, tasks);
@@ -152,6 +147,44 @@ std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
     report_.robots.push_back(std::move(r));
   }
   return packets;
+}
+
+const world::Belief& Team::perceive(sim::wire::Time now) {
+  const double dt =
+      last_think_ ? std::clamp(rate_.seconds(now - *last_think_), 1.0 / 240, 0.1) : 1.0 / 30;
+  last_think_ = now;
+  const sim::wire::Time ahead = now + rate_.ticks(config_.control_lookahead_s);
+  const world::Belief& belief = world_.update(tracker_.belief(ahead), frame_, dt);
+  predicates_.update(belief);
+  return belief;
+}
+
+// The frames in order, each after the RefBox characters delivered before it, as on_frame()
+// would take them, but without the tactics: no tactic runs and no random stream is drawn from.
+// A character is dated by the frame before it, as on_referee() dates it.
+void Team::warm_start(const WarmStart& warm) {
+  std::size_t next = 0;
+  const world::Belief* belief = nullptr;
+  const auto referee_until = [&](std::optional<sim::wire::Time> until) {
+    for (; next < warm.referee.size() && (!until || warm.referee[next].first <= *until); ++next) {
+      if (belief == nullptr) last_think_ = warm.referee[next].first;
+      on_referee(warm.referee[next].second);
+    }
+  };
+  // The belief the running play bound its side-dependent coordinates with: that of its start.
+  std::optional<world::Belief> at_play_start;
+  for (const WarmFrame& f : warm.frames) {
+    referee_until(f.delivered);
+    if (tracker_.update(f.detections) == tracking::UpdateStatus::kStale) continue;
+    on_commands_sent(f.packets, f.delivered);
+    if (!config_.acts) continue;
+    belief = &perceive(f.delivered);
+    if (warm.play && !at_play_start && belief->time_s() >= warm.play->start_s - 1e-6)
+      at_play_start = *belief;
+  }
+  referee_until(std::nullopt);
+  if (engine_ && belief != nullptr)
+    engine_->resume(warm.credits, warm.play, *belief, at_play_start ? *at_play_start : *belief);
 }
 
 // The play engine's tasks for this frame, by control index (nullptr: no task). The robots the

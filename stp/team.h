@@ -34,6 +34,7 @@
 #include "stp/tracking/tracking_config.h"
 #include "stp/vision/calibration.h"
 #include "stp/vision/vision.h"
+#include "stp/warm_start.h"
 #include "stp/world/predicates.h"
 #include "stp/world/team_frame.h"
 #include "stp/world/world_model.h"
@@ -160,6 +161,13 @@ class Team {
   // the team's own control: tracking predicts those robots with them, as with the team's own
   // commands. Only scripted scenarios call it; a match never does.
   void on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets, sim::wire::Time sent);
+  // Instead of starting from nothing: takes in what the team took in and did before a moment
+  // of a match (warm_start.h), through its own modules, sending nothing. Its tracker, game
+  // state, world model and predicates are then as after those frames; with a play, the play
+  // engine resumes it at its step with its roles (its tactics start afresh), and the
+  // adaptation rule has had the same updates. Call once, after any setup frame and before the
+  // first frame of the run.
+  void warm_start(const WarmStart& warm);
   // The last frame's calibration, vision counts, play and robots, for the log only.
   const TeamReport& report() const { return report_; }
 
@@ -183,6 +191,8 @@ class Team {
   std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
                                                     sim::wire::Time now);
   std::vector<sim::wire::RadioPacket> think(sim::wire::Time now);
+  // The world model and predicates of the frame at `now` (the first steps of think()).
+  const world::Belief& perceive(sim::wire::Time now);
   sim::wire::RadioPacket control(RobotControl& robot, const world::Belief& belief,
                                  tactics::TacticOutput out, const std::string& line, int role,
                                  RobotReport& report);

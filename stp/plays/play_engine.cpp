@@ -189,6 +189,25 @@ EngineFrame PlayEngine::step(const world::Belief& belief, const world::Predicate
   return out;
 }
 
+void PlayEngine::resume(const std::vector<PlayCredit>& credits,
+                        const std::optional<ResumedPlay>& play, const world::Belief& belief,
+                        const world::Belief& at_start) {
+  for (const PlayCredit& c : credits) {
+    if (c.entry < playbook_.entries.size()) rule_.update(c.entry, c.result, c.probability);
+  }
+  last_game_ = belief.game;
+  if (!play || play->entry >= playbook_.entries.size()) return;
+  const Play& p = playbook_.entries[play->entry].play;
+  running_.emplace(p, belief, config_.executor);
+  running_->resume(play->step, play->roles, play->start_s, at_start);
+  PlayRecord record;
+  record.play = play->entry;
+  record.name = p.name;
+  record.start_s = play->start_s;
+  record.probability = play->probability;
+  history_.push_back(std::move(record));
+}
+
 std::vector<PlayUsage> PlayEngine::usage() const {
   std::vector<PlayUsage> out;
   int total = 0;

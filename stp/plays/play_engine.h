@@ -31,6 +31,7 @@
 #include "stp/plays/adaptation_rule.h"
 #include "stp/plays/decision_streams.h"
 #include "stp/plays/play_executor.h"
+#include "stp/plays/play_resume.h"
 #include "stp/plays/playbook.h"
 #include "stp/world/belief.h"
 #include "stp/world/predicates.h"
@@ -112,6 +113,14 @@ class PlayEngine {
   // Selection draws from streams.selection(), each robot's tactic from streams.tactic(id).
   EngineFrame step(const world::Belief& belief, const world::Predicates& predicates,
                    std::span<const int> robots, DecisionStreams& streams);
+
+  // A warm start (play_resume.h): the rule takes the credits in order, and the play, when
+  // given, runs from its step with its roles as if selected at its start time (its record opens
+  // the history; the selection is not counted again), its side-dependent coordinates bound with
+  // `at_start` (the belief when it started, or the nearest known). Entries out of range are
+  // ignored.
+  void resume(const std::vector<PlayCredit>& credits, const std::optional<ResumedPlay>& play,
+              const world::Belief& belief, const world::Belief& at_start);
 
   const Playbook& playbook() const { return playbook_; }
   const std::vector<PlayRecord>& history() const { return history_; }

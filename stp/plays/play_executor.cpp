@@ -144,6 +144,18 @@ void PlayExecutor::start_step(const world::Belief& belief) {
   }
 }
 
+void PlayExecutor::resume(std::size_t step, const std::vector<std::optional<int>>& roles,
+                          double started_s, const world::Belief& belief) {
+  std::size_t longest = 1;
+  for (const Role& r : play_.roles) longest = std::max(longest, r.tactics.size());
+  step_ = std::min(step, longest - 1);
+  started_s_ = started_s;
+  for (std::size_t r = 0; r < assignment_.size(); ++r)
+    assignment_[r] = r < roles.size() ? roles[r] : std::nullopt;
+  for (RoleRun& run : roles_) run.tactic.reset();
+  start_step(belief);
+}
+
 std::optional<PlayEnd> PlayExecutor::check_done(const world::Predicates& predicates,
                                                 const world::Belief& belief) {
   for (const DoneCondition& d : play_.done)

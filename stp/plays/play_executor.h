@@ -73,6 +73,12 @@ class PlayExecutor {
   ExecutionFrame step(const world::Belief& belief, const world::Predicates& predicates,
                       std::span<const int> robots, DecisionStreams& streams);
 
+  // Continues the play from `step` with the roles held as given and its start time, as at a
+  // moment of a match (a warm start): each role's tactic of that step starts afresh, its sides
+  // bound with `belief` (the one the play started with, when known).
+  void resume(std::size_t step, const std::vector<std::optional<int>>& roles, double started_s,
+              const world::Belief& belief);
+
   const Play& play() const { return play_; }
   double started_s() const { return started_s_; }
   std::size_t step_index() const { return step_; }
