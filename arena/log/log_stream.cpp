@@ -206,6 +206,8 @@ LogStream::LogStream(const std::filesystem::path& path) : path_(path), in_(path)
                            ? team_name(reader.raw("teams")[name])
                            : "none";
     header_.perceives[i] = header_.teams[i] != "none";
+    if (reader.has("teams") && reader.raw("teams").contains(name))
+      header_.setups[i] = reader.raw("teams")[name];
     if (reader.has("calibration") && reader.raw("calibration").contains(name)) {
       JsonReader calibration = reader.object("calibration");
       JsonReader model = calibration.object(name);

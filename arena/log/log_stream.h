@@ -39,6 +39,8 @@ struct LogStreamHeader {
   // ("tactics" when it plays pinned tactics, as report/log_header.h names it).
   std::array<std::string, 2> teams;
   std::array<bool, 2> perceives{};  // "idle" or acting
+  // The header's value per team as written: "none", "idle" or the team config's canonical form.
+  std::array<Json, 2> setups{"none", "none"};
   TeamCalibrations calibrations;
 };
 
@@ -80,6 +82,9 @@ class LogStream {
   // Reads the next frame line into `frame` (reusing its buffers); false at the end of the log.
   // Throws InputError for a line that is not a frame line of the format.
   bool next(LogFrameLine& frame, const LogParts& parts = {});
+  // The text of the frame line next() read last, for a reader of members this stream does not
+  // read (its scan is io/json_spans.h; the spans' offsets are columns less one).
+  const std::string& text() const { return text_; }
 
  private:
   std::filesystem::path path_;

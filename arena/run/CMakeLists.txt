@@ -11,4 +11,5 @@ arena_room(run
     scenario_run.cpp
     formation.cpp
     match.cpp
+    logged_moment.cpp
   LINKS arena_log)

@@ -61,6 +61,8 @@ class PerceivingTeam {
   std::vector<sim::wire::RadioPacket> deliver_due(sim::CameraLink& camera, sim::wire::Time now);
   TeamBelief observe(const sim::WorldTruth& truth, sim::wire::Time now);
   void on_referee(sim::wire::RefereeCommand command) { team_.on_referee(command); }
+  // After set_up, before the first frame: the team starts warm (stp/warm_start.h).
+  void warm_start(const stp::WarmStart& warm) { team_.warm_start(warm); }
   // Scripted packets sent now to the team's robots.
   void on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets, sim::wire::Time now) {
     team_.on_commands_sent(packets, now);

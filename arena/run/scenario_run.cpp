@@ -75,18 +75,23 @@ std::array<std::vector<sim::wire::RadioPacket>, 2> ScriptedRadio::send_due(sim::
 
 // ---- the run -------------------------------------------------------------------------------
 
-ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
+ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink,
+                         const RunStart* start)
     : total_(),
       scenario_(s),
       seed_(seed),
       world_(s.config, seed),
       period_(world_.camera_period_ticks()),
-      end_tick_(last_frame_tick(s.config, s.duration_s)),
+      end_tick_(last_frame_tick(s.config, s.duration_s) + (start ? start->world.now.tick : 0)),
       schedule_(s.events, world_.rate()),
       radio_(period_),
       log_(sink),
       quality_(GameQualityConfig{}, s.config) {
-  place_everything(s, world_, schedule_);
+  if (start) {
+    world_.restore(start->world);
+  } else {
+    place_everything(s, world_, schedule_);
+  }
   for (TeamColour colour : sim::wire::kBothTeams) {
     if (!s.teams.of(colour).has_team()) continue;
     Stopwatch watch;
@@ -96,11 +101,14 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
         colour, team_config_for(s.teams.of(colour), s.config, colour), s.config, s.perception.mode,
         seed));
     teams_.back()->set_up(*world_.camera(colour), world_.now());
+    if (start && start->teams[sim::wire::index(colour)])
+      teams_.back()->warm_start(*start->teams[sim::wire::index(colour)]);
   }
   // A scenario that starts running starts as after a force start: the teams are told so, or an
   // acting team would wait for a RefBox character that never comes (its game state starts
   // halted, game_state.h). With no team nothing is delivered and the log is as before.
-  if (s.start == ScenarioStart::kRunning && !schedule_.referee_at_start() && !teams_.empty()) {
+  if (!start && s.start == ScenarioStart::kRunning && !schedule_.referee_at_start() &&
+      !teams_.empty()) {
     for (auto& t : teams_) t->on_referee(sim::wire::RefereeCommand::kForceStart);
     log_.add_delivered(sim::wire::RefereeCommand::kForceStart);
   }

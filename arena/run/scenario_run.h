@@ -82,10 +82,20 @@ class ScriptedRadio {
   std::map<std::pair<int, int>, Scripted> current_;  // by (team index, robot id)
 };
 
+// A run that starts from a moment of a logged match (`arena branch`, docs/branch.md) instead of
+// the scenario's placements and start: the world takes up `world` (its clock included), and each
+// perceiving team, after its setup, its warm start (by wire::index; none: it starts cold). No
+// force start is given; the run lasts the scenario's duration_s from that moment.
+struct RunStart {
+  sim::WorldState world;
+  std::array<std::optional<stp::WarmStart>, 2> teams;
+};
+
 class ScenarioRun {
  public:
-  // `scenario` and `sink` must outlive the run.
-  ScenarioRun(const Scenario& scenario, std::uint64_t seed, LogSink& sink);
+  // `scenario`, `sink` and `start` (when given) must outlive the run.
+  ScenarioRun(const Scenario& scenario, std::uint64_t seed, LogSink& sink,
+              const RunStart* start = nullptr);
   ScenarioRun(const ScenarioRun&) = delete;
   ScenarioRun& operator=(const ScenarioRun&) = delete;
 
