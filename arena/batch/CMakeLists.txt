@@ -17,4 +17,5 @@ arena_room(batch
     junit.cpp
     playbook_coverage.cpp
     log_coverage.cpp
+    branch.cpp
   LINKS arena_run)
