@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -173,6 +174,28 @@ TEST_F(BranchTest, WarmTeamsStayWithinToleranceOfTheLogJustAfterTheMoment) {
           << "frame " << k + static_cast<std::int64_t>(j) - 1 << ", robot " << r;
     }
   }
+}
+
+// The half, the sides and the half's clock come from the halves' events: in the second half of a
+// match yellow defends +x and the clock counts from the second half's kickoff procedure.
+TEST_F(BranchTest, TheSecondHalfIsRestoredWithItsSidesAndClock) {
+  const std::vector<std::string> lines = lines_of(match_log());
+  std::optional<std::int64_t> second_half;
+  for (const std::string& line : lines) {
+    const Value v = Value::parse(line);
+    for (const Value& e : v.value("events", Value::array()))
+      if (e["kind"] == "second_half") second_half = e["tick"].get<std::int64_t>();
+  }
+  ASSERT_TRUE(second_half);
+  const std::int64_t k = static_cast<std::int64_t>(lines.size()) - 200;
+  Result<LoggedMoment> m = read_logged_moment(match_log(), k);
+  ASSERT_TRUE(m.ok()) << m.error().what();
+  const sim::RefereeState& r = m.value().world.referee;
+  ASSERT_GT(r.now.tick, *second_half);
+  EXPECT_EQ(r.half, 2);
+  EXPECT_FALSE(r.yellow_defends_negative_x);
+  EXPECT_EQ(r.half_ticks, r.now.tick - *second_half);
+  EXPECT_EQ(m.value().world.robots.size(), 10u);
 }
 
 TEST_F(BranchTest, PairedFormPairsTheSeedsAndWritesItsFiles) {
