@@ -204,6 +204,20 @@ class RefereeReplay {
     return s;
   }
 
+  // When the teams got a character delivered in the frame line of `tick` (after `previous`):
+  // its issue tick plus the latency, matched in order against what the decisions issued; the
+  // line's tick when it matches nothing (the force start a scenario gives at setup).
+  Time delivery_of(RefereeCommand c, std::int64_t previous, std::int64_t tick) {
+    while (!deliveries_.empty() && deliveries_.front().first.tick <= previous)
+      deliveries_.pop_front();
+    if (deliveries_.empty() || deliveries_.front().second != c ||
+        deliveries_.front().first.tick > tick)
+      return Time{tick};
+    const Time at = deliveries_.front().first;
+    deliveries_.pop_front();
+    return at;
+  }
+
   // Issued at or before `tick` and not delivered by it.
   std::vector<std::pair<Time, RefereeCommand>> in_flight(std::int64_t tick) const {
     std::vector<std::pair<Time, RefereeCommand>> out;
@@ -219,6 +233,7 @@ class RefereeReplay {
   }
 
   void issue(std::int64_t tick, RefereeCommand c) {
+    deliveries_.push_back({Time{tick + latency_}, c});
     issued_.push_back({Time{tick}, c});
     while (!issued_.empty() && issued_.front().first.tick + latency_ < tick) issued_.pop_front();
   }
@@ -304,6 +319,7 @@ class RefereeReplay {
   std::optional<Vec2> restart_spot_m_;
   Time phase_since_;
   std::deque<std::pair<Time, RefereeCommand>> issued_;
+  std::deque<std::pair<Time, RefereeCommand>> deliveries_;  // not yet seen delivered
 };
 
 std::vector<LoggedEvent> events_of(const Value& list, const std::string& at) {
@@ -489,9 +505,10 @@ class MomentReader {
     replay_.on_line(line.tick, *phase, period_);
     for (char c : line.delivered) {
       const RefereeCommand command = *sim::wire::referee_command_from_char(c);
-      for (LoggedTeam& team : moment_.teams)
-        team.warm.referee.push_back({Time{line.tick}, command});
+      const Time at = replay_.delivery_of(command, previous_tick_, line.tick);
+      for (LoggedTeam& team : moment_.teams) team.warm.referee.push_back({at, command});
     }
+    previous_tick_ = line.tick;
     if (!line.robots.empty()) {
       if (const auto touch = lone_toucher(line, stream_.header().config)) last_toucher_ = touch;
     }
@@ -570,6 +587,7 @@ class MomentReader {
   std::int64_t vision_latency_ = 0;
   std::int64_t warm_lines_ = 30;
   std::int64_t touch_lines_ = 300;
+  std::int64_t previous_tick_ = -1;  // of the frame line before
   LoggedMoment moment_;
   std::vector<JsonSpan> spans_;  // of the line, of its "teams", of one team's entry
   std::vector<JsonSpan> team_spans_;

@@ -15,7 +15,7 @@
 //     rules (sim/referee.h); the last touch from the last line of the last 10 s in which the
 //     robots of one team only were within touching distance of the ball (5 mm);
 //   - each perceiving team's warm start (stp/warm_start.h): every RefBox character it was
-//     delivered, the detections of its camera frames of the last 20 s with the packets it
+//     delivered (dated by its decision's tick plus the referee latency), the detections of its camera frames of the last 20 s with the packets it
 //     sent on each, the adaptation rule's credited results and late credits in order, and the
 //     play running at K (its entry, step, roles, start time and probability).
 // The half's clock counts the camera periods of the half in which a line's phase stopped it; an
