@@ -15,9 +15,10 @@
 //     rules (sim/referee.h); the last touch from the last line of the last 10 s in which the
 //     robots of one team only were within touching distance of the ball (5 mm);
 //   - each perceiving team's warm start (stp/warm_start.h): every RefBox character it was
-//     delivered (dated by its decision's tick plus the referee latency), the detections of its camera frames of the last 20 s with the packets it
-//     sent on each, the adaptation rule's credited results and late credits in order, and the
-//     play running at K (its entry, step, roles, start time and probability).
+//     delivered (dated by its decision's tick plus the referee latency), the detections of its
+//     camera frames of the last 20 s with the packets it sent on each, the adaptation rule's
+//     credited results and late credits in order, and the play running at K (its entry, step,
+//     roles, start time and probability).
 // The half's clock counts the camera periods of the half in which a line's phase stopped it; an
 // operator halt or timeout is known only to the period. Frame K must be at a camera tick, as
 // every frame line is.
