@@ -5,6 +5,8 @@ arena_room(run
     profile.cpp
     perception_report.cpp
     game_quality.cpp
+    run_events.cpp
+    expect.cpp
     match_summary.cpp
     scenario.cpp
     perceiving_team.cpp

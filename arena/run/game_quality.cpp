@@ -126,6 +126,7 @@ void GameQualityTracker::track_contacts(const sim::WorldTruth& truth) {
     c.last_tick = now;
     still.push_back(c);
     resolve_pending(t, fresh, contest);
+    if (fresh) events_.push_back({QualityEventKind::kTouch, now, t, ""});
     if (fresh && restart_ && t.team != restart_->team) restart_.reset();
   }
   for (const Contact& c : open_) {
@@ -203,6 +204,7 @@ void GameQualityTracker::on_kick(const sim::BallTouch& kicker, const Contact& co
                                  const sim::WorldTruth& truth, const QualityContext& ctx) {
   TeamQuality& team = q_.of(kicker.team);
   ++team.kicks;
+  events_.push_back({QualityEventKind::kKick, truth.now.tick, kicker, ""});
   const Vec2 p = truth.ball.pos_m;
   const Vec2 v = truth.ball.vel_mps;
   const int goal = -ctx.defended_goal_sign[sim::wire::index(kicker.team)];
@@ -216,6 +218,8 @@ void GameQualityTracker::on_kick(const sim::BallTouch& kicker, const Contact& co
       ++team.shots;
       const bool on_target = std::abs(cross.y) < half_mouth;
       if (on_target) ++team.shots_on_target;
+      events_.push_back({QualityEventKind::kShot, truth.now.tick, kicker,
+                         on_target ? "on_target" : "off_target"});
       shot_ = PendingShot{kicker, contact.first_tick, on_target};
     }
   }
@@ -267,16 +271,22 @@ void GameQualityTracker::on_goal(TeamColour scorer, const sim::WorldTruth& truth
   const std::optional<Contact>& last = last_contact_[sim::wire::index(scorer)];
   // A shot the goalie touched but did not keep out is the shooter's goal, not an own goal.
   const bool parried = save_by_ && save_by_->team == conceded;
+  const char* kind = "open_play";
   if (last_touch_ == conceded && !parried) {
     ++goals.own_goal;
+    kind = "own_goal";
   } else if (restart_ && restart_->team == scorer &&
              truth.now.tick - restart_->taken_tick <= window) {
     ++goals.restart;
+    kind = "restart";
   } else if (last && deflected(*last, truth.ball.vel_mps)) {
     ++goals.deflection;
+    kind = "deflection";
   } else {
     ++goals.open_play;
   }
+  events_.push_back(
+      {QualityEventKind::kGoal, truth.now.tick, {scorer, last ? last->robot.id : -1}, kind});
   if (save_by_ && save_by_->team == conceded) {
     save_by_.reset();  // the goalie's touch did not keep it out
   } else if (save_by_) {

@@ -135,6 +135,17 @@ struct QualityContext {
   std::array<bool, 2> placed{};                  // Referee::team_placed now
 };
 
+// What the tracker saw, in the order it saw it, for a scenario's expectations (expect.h): a
+// robot's new contact with the ball, a kick, a shot (detail "on_target" or "off_target") and a
+// goal (robot: the scorer's last toucher, id -1 when none; detail: its kind, as in GoalKinds).
+enum class QualityEventKind { kTouch, kKick, kShot, kGoal };
+struct QualityEvent {
+  QualityEventKind kind = QualityEventKind::kTouch;
+  std::int64_t tick = 0;
+  sim::BallTouch robot;
+  std::string detail;
+};
+
 // One robot's tactic as its team reported it: whether it runs `pass`, and its receiver.
 struct RobotTactic {
   int id = 0;
@@ -157,6 +168,8 @@ class GameQualityTracker {
   void observe(const sim::WorldTruth& truth, const QualityContext& context);
   // The figures so far; pending saves count (the match ended with the ball held off).
   GameQuality result() const;
+  // Everything seen so far, oldest first.
+  const std::vector<QualityEvent>& events() const { return events_; }
 
  private:
   struct Contact {
@@ -217,6 +230,7 @@ class GameQualityTracker {
   std::optional<sim::wire::TeamColour> restart_team_;  // of the restart being prepared
   std::optional<sim::wire::TeamColour> free_kick_;     // a free kick waiting to be taken
   std::array<bool, 2> placed_seen_{};                  // in the preparation under way
+  std::vector<QualityEvent> events_;
 };
 
 // "quality" of summary.json and of the journal line (docs/log-format.md).

@@ -91,6 +91,11 @@ Json to_json(const MatchSummary& s) {
     j["plays"] = std::move(plays);
   }
   j["quality"] = to_json(s.quality);
+  if (!s.expect.empty()) {
+    Json expect = Json::array();
+    for (const ExpectResult& r : s.expect) expect.push_back(to_json(r));
+    j["expect"] = std::move(expect);
+  }
   j["log"] = "log.jsonl";
   j["log_digest"] = s.log_digest;
   j["wall_time_s"] = round_for_log(s.wall_time_s);

@@ -12,6 +12,7 @@
 #include "arena/io/json_reader.h"
 #include "arena/io/team_setup.h"
 #include "arena/log/play_log.h"
+#include "arena/run/expect.h"
 #include "arena/run/game_quality.h"
 #include "arena/run/perception_report.h"
 #include "arena/run/profile.h"
@@ -51,9 +52,10 @@ struct MatchSummary {
   std::vector<TeamSkillSummary> skills;
   // Play records and Tables 9 and 10, for each team with a playbook.
   std::vector<TeamPlaySummary> plays;
-  GameQuality quality;       // judged from the truth (game_quality.h)
-  RunProfile profile;        // wall time by part; never part of the log
-  double wall_time_s = 0.0;  // the whole run; never part of the log
+  GameQuality quality;               // judged from the truth (game_quality.h)
+  std::vector<ExpectResult> expect;  // the scenario's expectations, judged (expect.h)
+  RunProfile profile;                // wall time by part; never part of the log
+  double wall_time_s = 0.0;          // the whole run; never part of the log
 
   // Simulated seconds per wall second (0 when no wall time was measured).
   double speed_factor() const;

@@ -237,6 +237,7 @@ Scenario read_scenario(JsonReader& root) {
   s.robots = read_robots(root, s.config);
   s.teams = read_teams(root.object("teams"), s.config);
   for (JsonReader& event : root.object_array("events")) s.events.push_back(read_event(event, s));
+  s.expect = read_expect(root, s.duration_s, s.config.robots_per_team);
   root.finish();
   return s;
 }

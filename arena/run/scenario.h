@@ -41,6 +41,7 @@
 #include "arena/io/perception_config.h"
 #include "arena/io/team_setup.h"
 #include "arena/log/log_sink.h"
+#include "arena/run/expect.h"
 #include "arena/run/match_summary.h"
 #include "sim/world.h"
 
@@ -100,6 +101,7 @@ struct Scenario {
   std::vector<RobotStart> robots;
   ScenarioTeams teams;
   std::vector<ScenarioEvent> events;
+  std::vector<ExpectCriterion> expect;  // what counts as the scenario's behaviour (expect.h)
 };
 
 // Reads and validates a scenario file; the error names the file and the key or line:column.

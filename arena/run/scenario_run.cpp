@@ -85,7 +85,8 @@ ScenarioRun::ScenarioRun(const Scenario& s, std::uint64_t seed, LogSink& sink)
       schedule_(s.events, world_.rate()),
       radio_(period_),
       log_(sink),
-      quality_(GameQualityConfig{}, s.config) {
+      quality_(GameQualityConfig{}, s.config),
+      events_(s.config, gap_widths(s.expect)) {
   place_everything(s, world_, schedule_);
   for (TeamColour colour : sim::wire::kBothTeams) {
     if (!s.teams.of(colour).has_team()) continue;
@@ -186,6 +187,8 @@ void ScenarioRun::observe_quality() {
     if (report.frames == seen) continue;
     seen = report.frames;
     quality_.set_tactics(t->colour(), robot_tactics(report));
+    if (!scenario_.expect.empty())
+      events_.observe_team(t->colour(), t->team(), tick_truth_.now.tick);
   }
   QualityContext context;
   context.phase = referee.phase();
@@ -197,6 +200,10 @@ void ScenarioRun::observe_quality() {
     context.placed[sim::wire::index(team)] = referee.team_placed(tick_truth_, team);
   }
   quality_.observe(tick_truth_, context);
+  if (scenario_.expect.empty()) return;
+  events_.observe_quality(quality_);
+  if (tick_truth_.now.tick % period_ == 0)
+    events_.observe_truth(tick_truth_, context.defended_goal_sign);
 }
 
 bool ScenarioRun::at_end() const {
@@ -225,6 +232,8 @@ MatchSummary ScenarioRun::finish() {
   }
   summary.log_digest = log_.digest();
   summary.quality = quality_.result();
+  for (const ExpectCriterion& c : scenario_.expect)
+    summary.expect.push_back(evaluate(c, events_.events(), world_.rate()));
   summary.teams = setups_of(scenario_.teams);
   RunProfile profile = profile_;
   for (const auto& t : teams_) {

@@ -40,6 +40,7 @@
 #include "arena/run/match_summary.h"
 #include "arena/run/perceiving_team.h"
 #include "arena/run/profile.h"
+#include "arena/run/run_events.h"
 #include "arena/run/scenario.h"
 #include "sim/world.h"
 
@@ -123,8 +124,9 @@ class ScenarioRun {
   std::vector<std::unique_ptr<PerceivingTeam>> teams_;  // yellow first
   RunProfile profile_;
   GameQualityTracker quality_;
-  sim::WorldTruth tick_truth_;                         // reused every tick
-  std::size_t quality_events_ = 0;                     // referee events the tracker has seen
+  RunEventRecorder events_;         // for the scenario's expectations, when it has any
+  sim::WorldTruth tick_truth_;      // reused every tick
+  std::size_t quality_events_ = 0;  // referee events the tracker has seen
   std::array<std::int64_t, 2> report_frames_{-1, -1};  // a team's last report the tracker read
   std::optional<sim::wire::Time> end_heard_;           // when the teams were told the match ended
 };

@@ -124,7 +124,7 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
             "test.json: key 'duration_s': missing (this key is required)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "robts": []})"),
             "test.json: key 'robts': unknown key (expected one of: name, description, seed, "
-            "duration_s, start, config, ball, robots, teams, events)");
+            "duration_s, start, config, ball, robots, teams, events, expect)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": [1]})"),
             "test.json: key 'duration_s': expected a number, got array");
   // Shorter than one tick of the scenario's own physics rate (here 240 Hz) is no scenario.
