@@ -17,4 +17,6 @@ arena_room(batch
     junit.cpp
     playbook_coverage.cpp
     log_coverage.cpp
+    paper_claims.cpp
+    reproduction.cpp
   LINKS arena_run)

@@ -19,6 +19,7 @@ arena_room(commands
     playbook_command.cpp
     coverage_command.cpp
     export_ssl_command.cpp
+    reproduce_command.cpp
   LINKS arena_report arena_ssl CLI11::CLI11)
 target_compile_definitions(arena_commands PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 

@@ -22,5 +22,6 @@ Command add_bandit_command(CLI::App& app);      // bandit_command.cpp
 Command add_playbook_command(CLI::App& app);    // playbook_command.cpp
 Command add_coverage_command(CLI::App& app);    // coverage_command.cpp
 Command add_export_ssl_command(CLI::App& app);  // export_ssl_command.cpp
+Command add_reproduce_command(CLI::App& app);   // reproduce_command.cpp
 
 }  // namespace arena::cli

@@ -61,7 +61,8 @@ int run(int argc, char** argv) {
       arena::cli::add_verify_command(app),     arena::cli::add_frame_command(app),
       arena::cli::add_render_command(app),     arena::cli::add_view_command(app),
       arena::cli::add_bandit_command(app),     arena::cli::add_playbook_command(app),
-      arena::cli::add_coverage_command(app),   arena::cli::add_export_ssl_command(app)};
+      arena::cli::add_coverage_command(app),   arena::cli::add_export_ssl_command(app),
+      arena::cli::add_reproduce_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

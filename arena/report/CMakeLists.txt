@@ -43,5 +43,6 @@ arena_room(report
     overlay.cpp
     team_view.cpp
     coverage_report.cpp
+    reproduce_html_report.cpp
   LINKS arena_batch)
 target_link_libraries(arena_report PRIVATE simdjson::simdjson)
