@@ -169,20 +169,7 @@ std::optional<std::string> reproduce_tables_9_10(const ReproduceOptions& o, int 
   return std::nullopt;
 }
 
-Json tables_json(const std::vector<OpponentPlayTable>& tables) {
-  Json out = Json::array();
-  for (const OpponentPlayTable& t : tables) {
-    Json rows = Json::array();
-    for (const PaperPlayRow& r : t.rows)
-      rows.push_back({{"play", r.play},
-                      {"weight", r.weight},
-                      {"selections", r.selections},
-                      {"selection_percent", r.selection_percent}});
-    out.push_back({{"opponent", t.opponent}, {"half_time", std::move(rows)}});
-  }
-  return out;
-}
-
+// Rows of Tables 9 and 10, the paper's or the arena's.
 Json paper_rows_json(const std::vector<PaperPlayRow>& rows) {
   Json out = Json::array();
   for (const PaperPlayRow& r : rows)
@@ -190,6 +177,13 @@ Json paper_rows_json(const std::vector<PaperPlayRow>& rows) {
                    {"weight", r.weight},
                    {"selections", r.selections},
                    {"selection_percent", r.selection_percent}});
+  return out;
+}
+
+Json tables_json(const std::vector<OpponentPlayTable>& tables) {
+  Json out = Json::array();
+  for (const OpponentPlayTable& t : tables)
+    out.push_back({{"opponent", t.opponent}, {"half_time", paper_rows_json(t.rows)}});
   return out;
 }
 
