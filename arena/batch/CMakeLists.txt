@@ -18,4 +18,6 @@ arena_room(batch
     playbook_coverage.cpp
     log_coverage.cpp
     branch.cpp
+    paper_claims.cpp
+    reproduction.cpp
   LINKS arena_run)
