@@ -206,10 +206,27 @@ void PlayExecutor::bind_opponents(const world::Belief& belief) {
   bindings_.opponent_track = out;
 }
 
+// The paper (section 5.3): the play completes when "the final active tactic in the play's
+// sequence" completes, not the active role's own last one: a pass or a shoot at a deflector is
+// followed by the receiver's receive_pass or receive_deflection in another role.
+bool PlayExecutor::active_tactic_after(std::size_t step) const {
+  for (const Role& role : play_.roles) {
+    for (std::size_t s = step + 1; s < role.tactics.size(); ++s)
+      if (tactics::make_tactic(role.tactics[s])->active()) return true;
+  }
+  return false;
+}
+
+// A role whose sequence has ended keeps its last tactic, but the step's active tactic is that
+// of a role still in its sequence (the receiver's, once the pass is made), when there is one.
 std::optional<std::size_t> PlayExecutor::active_role() const {
-  for (std::size_t r = 0; r < roles_.size(); ++r)
-    if (roles_[r].tactic && roles_[r].tactic->active()) return r;
-  return std::nullopt;
+  std::optional<std::size_t> kept;
+  for (std::size_t r = 0; r < roles_.size(); ++r) {
+    if (!roles_[r].tactic || !roles_[r].tactic->active()) continue;
+    if (step_ < play_.roles[r].tactics.size()) return r;
+    if (!kept) kept = r;
+  }
+  return kept;
 }
 
 ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Predicates& predicates,
@@ -269,7 +286,7 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
     if (*active_status == tactics::TacticStatus::kFailed) {
       ended_ = PlayEnd{PlayResult::kAborted, EndCause::kActiveFailed};
     } else if (*active_status == tactics::TacticStatus::kSucceeded) {
-      if (step_ + 1 < play_.roles[*active].tactics.size()) {
+      if (active_tactic_after(step_)) {
         ++step_;
         start_step(belief);
       } else {

@@ -95,6 +95,8 @@ class PlayExecutor {
                                     const world::Belief& belief);
   void bind_opponents(const world::Belief& belief);
   std::optional<std::size_t> active_role() const;
+  // Some role has an active tactic at a later step than `step`.
+  bool active_tactic_after(std::size_t step) const;
 
   Play play_;
   PlayExecutorConfig config_;

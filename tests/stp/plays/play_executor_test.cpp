@@ -287,6 +287,45 @@ TEST(PlayExecutorTest, AllRolesStepTogetherOnTheActiveTacticsSuccessUntilTheSequ
   EXPECT_TRUE(executor.ended());
 }
 
+// The passer's role ends with its pass; the receiver's role goes on to receive it. The paper
+// (section 5.3): the play completes when "the final active tactic in the play's sequence"
+// completes, which here is the receiver's receive_pass, not the passer's last tactic.
+constexpr const char* kPassOnlyPlay =
+    "PLAY PassOnly\nAPPLICABLE offense\n"
+    "ROLE 1\n pass 2\n none\n"
+    "ROLE 2\n position {500 300} 0\n receive_pass\n none\n"
+    "ROLE 3\n defend_point {-1400 0} 0 700\n none\n";
+
+TEST(PlayExecutorTest, ThePlayRunsOnWhileAnotherRoleHasALaterActiveTactic) {
+  // The set-up of the test above: the passer behind the ball on the line to the receiver.
+  const Vec2 receiver{0.5, 0.3};
+  const double pass_heading = std::atan2(0.3, 0.5);
+  const Vec2 u = unit(pass_heading);
+  Frames f;
+  f.ball({0.0, 0.0});
+  f.own(1, -u * kOnFront, pass_heading).own(2, receiver, pass_heading - std::numbers::pi);
+  f.own(3, {-1.0, 0.0});
+  f.robots = {1, 2, 3};
+  PlayExecutor executor(parse(kPassOnlyPlay), f.now(), {});
+  ExecutionFrame out = f.step(executor);
+  EXPECT_EQ(task_of(out, 1)->tactic_line, "pass 2");
+
+  // The pass is away: role 1 has no tactic after it, but role 2's receive_pass is the next
+  // step's active tactic, so the play steps instead of completing.
+  f.ball(u * 0.3, u * 3.0);
+  out = f.step(executor);
+  EXPECT_FALSE(out.ended.has_value());
+  EXPECT_EQ(executor.step_index(), 1u);
+
+  // The ball reaches the receiver: role 1 keeps its pass line, but the step's active tactic is
+  // the receiver's, and its success is the last active one of the sequence.
+  f.ball(receiver - u * kOnFront);
+  out = f.step(executor);
+  EXPECT_EQ(task_of(out, 2)->tactic_line, "receive_pass");
+  ASSERT_TRUE(out.ended.has_value());
+  EXPECT_EQ(*out.ended, (PlayEnd{PlayResult::kCompleted, EndCause::kSequenceFinished}));
+}
+
 TEST(PlayExecutorTest, AFailedActiveTacticAbortsThePlay) {
   // receive_pass fails when the pass, once seen, is 0.25 m past the robot and still moving.
   const Play play = parse(
