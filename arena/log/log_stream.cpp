@@ -184,16 +184,7 @@ LogStream::LogStream(const std::filesystem::path& path) : path_(path), in_(path)
     throw InputError(line_name(path, 1) + column + ": not a match log header: " + what);
   }
   JsonReader reader(json, line_name(path, 1));
-  if (!json.is_object() || !reader.has("type") || reader.raw("type") != "header" ||
-      !reader.has("format") || reader.raw("format") != kLogFormat) {
-    reader.fail_here("not a match log header (expected \"type\": \"header\", \"format\": \"" +
-                     std::string(kLogFormat) + "\")");
-  }
-  reader.read_required("version", header_.version);
-  if (header_.version < 1 || header_.version > kLogVersion) {
-    reader.fail("version", "this reader reads log versions 1 to " + std::to_string(kLogVersion) +
-                               ", got " + std::to_string(header_.version));
-  }
+  header_.version = read_log_header_version(json, reader);
   reader.read("seed", header_.seed);
   reader.read("scenario", header_.scenario);
   JsonReader config = reader.object("config");

@@ -11,6 +11,21 @@
 
 namespace arena {
 
+int read_log_header_version(const Json& line, JsonReader& header) {
+  if (!line.is_object() || !header.has("type") || header.raw("type") != "header" ||
+      !header.has("format") || header.raw("format") != kLogFormat) {
+    header.fail_here("not a match log header (expected \"type\": \"header\", \"format\": \"" +
+                     std::string(kLogFormat) + "\")");
+  }
+  int version = 0;
+  header.read_required("version", version);
+  if (version < 1 || version > kLogVersion) {
+    header.fail("version", "this arena reads log versions 1 to " + std::to_string(kLogVersion) +
+                               ", got " + std::to_string(version));
+  }
+  return version;
+}
+
 namespace {
 
 using sim::wire::TeamColour;

@@ -43,6 +43,11 @@ inline constexpr std::string_view kLogFormat = "stp-arena-log";
 // started and ended, late credits, weights). Scenarios may start as a match.
 inline constexpr int kLogVersion = 4;
 
+// Checks that `line` (read by `header`) is a match log's header line ("type": "header", the
+// format) of a version this arena reads, and returns that version; fails naming the line and key
+// otherwise. Every reader of logs starts with it, so all give the same messages.
+int read_log_header_version(const Json& line, JsonReader& header);
+
 // A perceiving team's belief at a frame line's time (world frame), its vision's raw counts of
 // the last frame it processed, what its robots did on that frame (empty unless it acts), and
 // the detections of every frame it was given since the previous frame line (what its camera

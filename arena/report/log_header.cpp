@@ -51,17 +51,8 @@ OpenLog open_log(const std::filesystem::path& log) {
 
 LogHeader read_log_header(const Json& json, const std::string& name) {
   JsonReader reader(json, name);
-  if (!reader.has("type") || reader.raw("type") != "header" || !reader.has("format") ||
-      reader.raw("format") != kLogFormat) {
-    reader.fail_here("not a match log header (expected \"type\": \"header\", \"format\": \"" +
-                     std::string(kLogFormat) + "\")");
-  }
   LogHeader header;
-  reader.read_required("version", header.version);
-  if (header.version < 1 || header.version > kLogVersion) {
-    reader.fail("version", "this arena reads log versions 1 to " + std::to_string(kLogVersion) +
-                               ", got " + std::to_string(header.version));
-  }
+  header.version = read_log_header_version(json, reader);
   reader.read("scenario", header.scenario);
   reader.read("seed", header.seed);
   if (reader.has("teams") && reader.raw("teams").is_object()) {

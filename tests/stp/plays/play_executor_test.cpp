@@ -219,18 +219,30 @@ constexpr const char* kPassPlay =
     "ROLE 2\n position {500 300} 0\n receive_pass\n shoot A\n none\n"
     "ROLE 3\n defend_point {-1400 0} 0 700\n none\n";
 
+// The receiver stands at R = (0.5, 0.3), 0.5831 m from the ball at the centre along
+// u = (0.8575, 0.5145) (heading 0.5404 rad). The passer (robot 1) stands behind the ball on that
+// line with the ball on its kicker; the defender (robot 3) is at (-1, 0). Opportunism is on (the
+// default).
+struct PassSetUp {
+  static constexpr Vec2 kReceiver{0.5, 0.3};
+  double heading = std::atan2(kReceiver.y, kReceiver.x);
+  Vec2 u = unit(heading);
+
+  Frames frames() const {
+    Frames f;
+    f.ball({0.0, 0.0});
+    f.own(1, -u * kOnFront, heading).own(2, kReceiver, heading - std::numbers::pi);
+    f.own(3, {-1.0, 0.0});
+    f.robots = {1, 2, 3};
+    return f;
+  }
+};
+
 TEST(PlayExecutorTest, AllRolesStepTogetherOnTheActiveTacticsSuccessUntilTheSequenceCompletes) {
-  // The receiver stands at R = (0.5, 0.3), 0.5831 m from the ball at the centre along
-  // u = (0.8575, 0.5145) (heading 0.5404 rad). The passer stands behind the ball on that line
-  // with the ball on its kicker; the defender is at (-1, 0). Opportunism is on (the default).
-  const Vec2 receiver{0.5, 0.3};
-  const double pass_heading = std::atan2(0.3, 0.5);
-  const Vec2 u = unit(pass_heading);
-  Frames f;
-  f.ball({0.0, 0.0});
-  f.own(1, -u * kOnFront, pass_heading).own(2, receiver, pass_heading - std::numbers::pi);
-  f.own(3, {-1.0, 0.0});
-  f.robots = {1, 2, 3};
+  const PassSetUp pass;
+  const Vec2 receiver = PassSetUp::kReceiver;
+  const Vec2 u = pass.u;
+  Frames f = pass.frames();
   PlayExecutor executor(parse(kPassPlay), f.now(), {});
 
   // Frame 0, step 0: the passer is at the ball (cheapest for `pass 2`), the receiver on its
@@ -297,15 +309,10 @@ constexpr const char* kPassOnlyPlay =
     "ROLE 3\n defend_point {-1400 0} 0 700\n none\n";
 
 TEST(PlayExecutorTest, ThePlayRunsOnWhileAnotherRoleHasALaterActiveTactic) {
-  // The set-up of the test above: the passer behind the ball on the line to the receiver.
-  const Vec2 receiver{0.5, 0.3};
-  const double pass_heading = std::atan2(0.3, 0.5);
-  const Vec2 u = unit(pass_heading);
-  Frames f;
-  f.ball({0.0, 0.0});
-  f.own(1, -u * kOnFront, pass_heading).own(2, receiver, pass_heading - std::numbers::pi);
-  f.own(3, {-1.0, 0.0});
-  f.robots = {1, 2, 3};
+  const PassSetUp pass;
+  const Vec2 receiver = PassSetUp::kReceiver;
+  const Vec2 u = pass.u;
+  Frames f = pass.frames();
   PlayExecutor executor(parse(kPassOnlyPlay), f.now(), {});
   ExecutionFrame out = f.step(executor);
   EXPECT_EQ(task_of(out, 1)->tactic_line, "pass 2");
