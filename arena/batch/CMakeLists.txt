@@ -13,6 +13,7 @@ arena_room(batch
     ab.cpp
     regret_verdicts.cpp
     regret.cpp
+    regret_journals.cpp
     bandit.cpp
     junit.cpp
     playbook_coverage.cpp

@@ -31,7 +31,7 @@ Command add_regret_command(CLI::App& app) {
   regret->add_option("--team", flags.team, "Team config JSON of the adaptive team")->required();
   regret->add_option("--opponent", flags.opponents, "Opponent team configs, comma-separated")
       ->required();
-  regret->add_option("--seeds", flags.seeds, "Seeds: 7, 1-20 or 1,2,9")->required();
+  regret->add_option("--seeds", flags.seeds, "Seeds: 7, 1-20 or 1,2,9 (not with --report)");
   regret->add_option("--rules", flags.rules,
                      "Adaptation rules to compare, comma-separated (default: the team's own)");
   regret->add_option("--out", flags.out, "Output folder (default: runs/regret)");
@@ -41,6 +41,9 @@ Command add_regret_command(CLI::App& app) {
   regret->add_option("--config", flags.config, "Match config JSON");
   regret->add_flag("--resume", flags.resume, "Continue the run in --out");
   regret->add_option("--junit", flags.junit, "Also write a JUnit XML summary to this file");
+  regret->add_option("--report", flags.report,
+                     "Play nothing: report the finished runs of this setup in these folders "
+                     "(comma-separated, on different seeds) as one run over all their seeds");
   return {regret, [options] {
             options->flags.terminal = ::isatty(STDOUT_FILENO) == 1;
             if (options->half->count() > 0) options->flags.half_s = options->half_s;

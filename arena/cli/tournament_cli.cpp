@@ -12,6 +12,7 @@
 #include "arena/batch/junit.h"
 #include "arena/batch/match_record.h"
 #include "arena/batch/regret.h"
+#include "arena/batch/regret_journals.h"
 #include "arena/batch/tournament.h"
 #include "arena/io/bounds.h"
 #include "arena/io/replace_file.h"
@@ -371,62 +372,129 @@ Result<std::pair<MatchConfig, Json>> batch_match_config(const std::string& confi
   return std::pair{config.value(), as_written};
 }
 
-int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
+namespace {
+
+std::string seed_list_text(const std::vector<std::uint64_t>& seeds) {
+  std::string s;
+  for (std::uint64_t seed : seeds) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(seed);
+  }
+  return s;
+}
+
+// The setup the flags name; the seeds only when `with_seeds`.
+Result<RegretSetup> regret_setup(const RegretFlags& f, bool with_seeds) {
   RegretSetup setup;
   setup.team = f.team;
   for (const std::string& o : split_commas(f.opponents)) setup.opponents.emplace_back(o);
   for (const std::string& r : split_commas(f.rules)) {
     const std::optional<stp::plays::RuleKind> kind = stp::plays::rule_kind_from(r);
     if (!kind)
-      return fail(err, "--rules: unknown rule '" + r + "' (expected none, cmdragons, exp3, rwm)");
+      return InputError("--rules: unknown rule '" + r + "' (expected none, cmdragons, exp3, rwm)");
     setup.rules.push_back(*kind);
   }
-  const Result<std::vector<std::uint64_t>> seeds = parse_seed_list(f.seeds);
-  if (!seeds.ok()) return fail(err, seeds.error().what());
-  setup.seeds = seeds.value();
+  if (with_seeds) {
+    const Result<std::vector<std::uint64_t>> seeds = parse_seed_list(f.seeds);
+    if (!seeds.ok()) return seeds.error();
+    setup.seeds = seeds.value();
+  }
   const auto config = batch_match_config(f.config, f.half_s);
-  if (!config.ok()) return fail(err, config.error().what());
+  if (!config.ok()) return config.error();
   setup.match = config.value().first;
   setup.match_json = config.value().second;
-  const Result<TournamentSpec> spec = regret_spec(setup);
+  return setup;
+}
+
+std::string regret_command_line(const RegretFlags& f, const std::filesystem::path& out_dir) {
+  return "arena regret" + flag("--team", f.team) + flag("--opponent", f.opponents) +
+         flag("--seeds", f.seeds) + flag("--rules", f.rules) + half_flag(f.half_s) +
+         flag("--config", f.config) + flag("--report", f.report) + flag("--out", out_dir.string());
+}
+
+// regret.json, the terminal report, the JUnit summary and report.html of a finished run (or of
+// combined runs) in `out_dir`.
+int write_regret_outputs(const RegretFlags& f, const TournamentSpec& spec,
+                         const std::vector<Json>& entries, const std::filesystem::path& out_dir,
+                         std::ostream& out, std::ostream& err) {
+  const RegretReport report = regret_report(spec, entries);
+  if (!write_file(out_dir / "regret.json", to_json(report).dump(2) + "\n"))
+    return fail(err, (out_dir / "regret.json").string() + ": cannot write");
+  out << "\n" << format_regret(report);
+  out << "\nout       " << out_dir.string()
+      << (f.report.empty() ? " (regret.json, results.jsonl, match.json)\n" : " (regret.json)\n");
+  if (!f.junit.empty()) {
+    if (const auto why = write_junit(f.junit, "regret", regret_cases(report, entries)))
+      return fail(err, "--junit: " + f.junit + ": " + *why);
+  }
+  const TournamentHtmlInput in =
+      html_input("Adaptation regret: " + f.team, regret_command_line(f, out_dir), &spec,
+                 spec.digest, journal_standings(entries, spec.digest), out_dir);
+  if (!write_report(out_dir, regret_html(in, report), out))
+    return fail(err, (out_dir / "report.html").string() + ": cannot write");
+  return 0;
+}
+
+std::optional<std::string> junit_problem(const std::string& junit) {
+  if (junit.empty()) return std::nullopt;
+  if (const auto why = replace_problem(junit)) return "--junit: " + junit + ": " + *why;
+  return std::nullopt;
+}
+
+// --report: combine the finished runs in the named folders and report them as one.
+int regret_report_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
+  if (!f.seeds.empty())
+    return fail(err, "--seeds: not with --report: the seeds are those the runs played");
+  if (f.resume) return fail(err, "--resume: not with --report, which plays nothing");
+  const Result<RegretSetup> setup = regret_setup(f, false);
+  if (!setup.ok()) return fail(err, setup.error().what());
+  std::vector<std::filesystem::path> dirs;
+  for (const std::string& d : split_commas(f.report)) dirs.emplace_back(d);
+  const Result<CombinedRegret> combined = combine_regret_journals(setup.value(), dirs);
+  if (!combined.ok()) return fail(err, combined.error().what());
+  const std::filesystem::path out_dir = f.out.empty()
+                                            ? std::filesystem::path("runs") / "regret-report"
+                                            : std::filesystem::path(f.out);
+  if (const auto why = junit_problem(f.junit)) return fail(err, *why);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return fail(err, out_dir.string() + ": cannot create the output folder: " + ec.message());
+  out << "regret    " << f.team << ": " << dirs.size() << " runs on seeds "
+      << seed_list_text(combined.value().spec.seeds) << ", " << combined.value().entries.size()
+      << " matches, reported as one run\n";
+  return write_regret_outputs(f, combined.value().spec, combined.value().entries, out_dir, out,
+                              err);
+}
+
+}  // namespace
+
+int regret_command(const RegretFlags& f, std::ostream& out, std::ostream& err) {
+  if (!f.report.empty()) return regret_report_command(f, out, err);
+  if (f.seeds.empty()) return fail(err, "--seeds: required (7, 1-20 or 1,2,9), unless --report");
+  const Result<RegretSetup> setup = regret_setup(f, true);
+  if (!setup.ok()) return fail(err, setup.error().what());
+  const Result<TournamentSpec> spec = regret_spec(setup.value());
   if (!spec.ok()) return fail(err, spec.error().what());
   TournamentOptions o;
   o.out_dir =
       f.out.empty() ? std::filesystem::path("runs") / "regret" : std::filesystem::path(f.out);
   if (const auto why = jobs_problem(f.jobs)) return fail(err, *why);
-  if (!f.junit.empty()) {
-    if (const auto why = replace_problem(f.junit))
-      return fail(err, "--junit: " + f.junit + ": " + *why);
-  }
+  if (const auto why = junit_problem(f.junit)) return fail(err, *why);
   o.jobs =
       f.jobs > 0 ? f.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   o.resume = f.resume;
   o.progress = &out;
   o.progress_is_terminal = f.terminal;
-  out << "regret    " << f.team << ": " << spec.value().teams.size() - setup.opponents.size()
-      << " teams (adaptive and one per fixed offensive play) against " << setup.opponents.size()
-      << " opponents on " << setup.seeds.size() << " seeds: " << match_jobs(spec.value()).size()
-      << " matches, " << o.jobs << " workers\n";
+  out << "regret    " << f.team << ": "
+      << spec.value().teams.size() - setup.value().opponents.size()
+      << " teams (adaptive and one per fixed offensive play) against "
+      << setup.value().opponents.size() << " opponents on " << setup.value().seeds.size()
+      << " seeds: " << match_jobs(spec.value()).size() << " matches, " << o.jobs << " workers\n";
   const Result<TournamentResult> r = run_tournament(spec.value(), o);
   if (!r.ok()) return fail(err, r.error().what());
-  const RegretReport report = regret_report(spec.value(), journal_entries(o.out_dir));
-  if (!write_file(o.out_dir / "regret.json", to_json(report).dump(2) + "\n"))
-    return fail(err, (o.out_dir / "regret.json").string() + ": cannot write");
-  out << "\n" << format_regret(report);
-  out << "\nout       " << o.out_dir.string() << " (regret.json, results.jsonl, match.json)\n";
-  if (!f.junit.empty()) {
-    if (const auto why =
-            write_junit(f.junit, "regret", regret_cases(report, journal_entries(o.out_dir))))
-      return fail(err, "--junit: " + f.junit + ": " + *why);
-  }
-  const std::string command = "arena regret" + flag("--team", f.team) +
-                              flag("--opponent", f.opponents) + flag("--seeds", f.seeds) +
-                              flag("--rules", f.rules) + half_flag(f.half_s) +
-                              flag("--config", f.config) + flag("--out", o.out_dir.string());
-  const TournamentHtmlInput in = html_input("Adaptation regret: " + f.team, command, &spec.value(),
-                                            spec.value().digest, r.value().standings, o.out_dir);
-  if (!write_report(o.out_dir, regret_html(in, report), out))
-    return fail(err, (o.out_dir / "report.html").string() + ": cannot write");
+  if (const int code =
+          write_regret_outputs(f, spec.value(), journal_entries(o.out_dir), o.out_dir, out, err))
+    return code;
   return r.value().failed > 0 ? kMismatch : 0;
 }
 

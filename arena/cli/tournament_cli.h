@@ -6,6 +6,8 @@
 //   arena verify DIR [--sample N] [--junit F]
 //   arena regret --team T.json --opponent O1.json[,O2.json] --seeds RANGE [--rules r1,r2]
 //                [--out DIR] [--jobs N] [--half-s S] [--config M.json] [--resume]
+//   arena regret --team T.json --opponent ... [--rules ...] [--half-s S] [--config M.json]
+//                --report DIR1,DIR2 [--out DIR]
 //   arena ab --a A.json --b B.json --opponents O1.json[,O2.json...] --seeds RANGE [--out DIR]
 //            [--jobs N] [--half-s S] [--config M.json] [--resume] [--gate]
 //
@@ -15,6 +17,8 @@
 // DIR/ab.json besides the tournament files and prints the comparison; with --gate it exits 3 when,
 // after Holm's correction over the opponents, B is significantly worse than A against one of them.
 // `regret` (regret.h) writes DIR/regret.json and prints the rates and every verdict with its test.
+// With --report it plays nothing: it reads finished runs of the same setup on different seeds
+// (regret_journals.h) and writes the report the one run over all their seeds would write.
 //
 // `tournament` plays a spec (the built-in default without one) into DIR (default
 // runs/tournaments/<spec name>), printing progress, then the standings and one replay command.
@@ -62,6 +66,7 @@ struct AbFlags {
 
 struct RegretFlags {
   std::string team, opponents, seeds, out, config, rules, junit;
+  std::string report;  // --report DIR[,DIR...]: combine finished runs instead of playing
   int jobs = 0;
   std::optional<double> half_s;
   bool resume = false;

@@ -6,8 +6,8 @@
 // around a ball it cannot win). Each style runs on ten seeds (the seed moves the robots, puts
 // the ball on one wing or the other, and drives the noise); a seed counts when the claim holds
 // on most frames in which the style's defensive play has run for a while. An idle opponent is
-// no test of how well a style defends (the style measurement plays whole matches,
-// scripts/style-verdicts); these tests pin what each style is. The thresholds are a seed below the
+// no test of how well a style defends (the style measurement plays whole matches, `arena regret`
+// in the README); these tests pin what each style is. The thresholds are a seed below the
 // rates measured now.
 #include <gtest/gtest.h>
 

@@ -99,5 +99,95 @@ TEST(RegretCommandTest, WritesTheCurveThePageAndAJunitCasePerRule) {
   EXPECT_NE(xml.find("classname=\"regret.matches\""), std::string::npos) << xml;
 }
 
+// Runs on different seeds combine into the one run over all of them (regret_journals.h): the same
+// regret.json byte for byte, so a measurement grows seed by seed with the same verdicts.
+class RegretCombinedRunsTest : public ::testing::Test {
+ protected:
+  std::string setup() const {
+    return "regret --team " + testing::quoted(kTeams / "cmdragons.json") + " --opponent " +
+           testing::quoted(kTeams / "wall.json") + " --half-s 3 --rules none --config " +
+           testing::quoted(config_);
+  }
+  testing::Outcome play(const std::string& seeds, const std::string& out) const {
+    return testing::run_arena(setup() + " --seeds " + seeds + " --jobs 2 --out " +
+                              testing::quoted(dir_.path() / out));
+  }
+  testing::Outcome report(const std::string& dirs, const std::string& extra = "") const {
+    return testing::run_arena(setup() + " --report " + dirs + " --out " +
+                              testing::quoted(dir_.path() / "combined") + extra);
+  }
+  std::string at(const std::string& name) const { return (dir_.path() / name).string(); }
+
+  testing::TempDir dir_;
+  std::filesystem::path config_ = dir_.write(
+      "m.json", R"({"perception": "detections", "referee": {"half_time_break_s": 0.5}})");
+};
+
+TEST_F(RegretCombinedRunsTest, RunsOnDifferentSeedsReportAsTheOneRunOverAllTheirSeeds) {
+  for (const auto& [seeds, out] : {std::pair{"1-2", "both"}, {"1", "one"}, {"2", "two"}})
+    ASSERT_EQ(play(seeds, out).exit_code, 0) << seeds;
+  const auto combined = report(at("two") + "," + at("one"));
+  ASSERT_EQ(combined.exit_code, 0) << combined.output;
+  EXPECT_NE(combined.output.find("2 runs on seeds 1,2, 32 matches"), std::string::npos)
+      << combined.output;
+  const std::string one_run = read_text(dir_.path() / "both" / "regret.json");
+  ASSERT_FALSE(one_run.empty());
+  EXPECT_EQ(read_text(dir_.path() / "combined" / "regret.json"), one_run);
+  const Json rule = parse_json_file(dir_.path() / "combined" / "regret.json")
+                        .at("opponents")
+                        .at(0)
+                        .at("rules")
+                        .at(0);
+  EXPECT_EQ(rule.at("reward_per_minute").at("runs"), 4);  // 2 seeds x 2 colours
+  // A seed in two folders counts once.
+  const auto twice = report(at("both") + "," + at("one"));
+  ASSERT_EQ(twice.exit_code, 0) << twice.output;
+  EXPECT_EQ(read_text(dir_.path() / "combined" / "regret.json"), one_run);
+}
+
+TEST_F(RegretCombinedRunsTest, RefusesRunsOfAnotherSetupUnfinishedRunsAndDisagreeingSeeds) {
+  ASSERT_EQ(play("1", "one").exit_code, 0);
+  const auto other = testing::run_arena(
+      "regret --team " + testing::quoted(kTeams / "cmdragons.json") + " --opponent " +
+      testing::quoted(kTeams / "wall.json") + " --half-s 3 --rules cmdragons --config " +
+      testing::quoted(config_) + " --report " + at("one") + " --out " + at("x"));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.output.find("one/results.jsonl: not a run of this setup on seeds 1"),
+            std::string::npos)
+      << other.output;
+
+  const std::string journal = read_text(dir_.path() / "one" / "results.jsonl");
+  std::string head;  // the header and three matches
+  for (std::size_t pos = 0, lines = 0; lines < 4; ++lines) {
+    const std::size_t end = journal.find('\n', pos);
+    head += journal.substr(pos, end + 1 - pos);
+    pos = end + 1;
+  }
+  std::filesystem::create_directories(dir_.path() / "cut");
+  dir_.write("cut/results.jsonl", head);
+  const auto cut = report(at("cut"));
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_NE(cut.output.find("an unfinished run: 3 of its 16 matches are there"), std::string::npos)
+      << cut.output;
+
+  std::string changed = journal;  // seed 1 again, one match with another result
+  const std::size_t digest = changed.find("\"log_digest\":\"") + 14;
+  changed[digest] = changed[digest] == '0' ? '1' : '0';
+  std::filesystem::create_directories(dir_.path() / "changed");
+  dir_.write("changed/results.jsonl", changed);
+  const auto disagree = report(at("one") + "," + at("changed"));
+  EXPECT_EQ(disagree.exit_code, 2);
+  EXPECT_NE(disagree.output.find("with different results (log digests differ)"), std::string::npos)
+      << disagree.output;
+
+  EXPECT_EQ(report(at("none-here")).exit_code, 2);
+  const auto with_seeds = report(at("one"), " --seeds 1");
+  EXPECT_EQ(with_seeds.exit_code, 2);
+  EXPECT_NE(with_seeds.output.find("--seeds: not with --report"), std::string::npos);
+  const auto no_seeds = testing::run_arena(setup() + " --out " + at("y"));
+  EXPECT_EQ(no_seeds.exit_code, 2);
+  EXPECT_NE(no_seeds.output.find("--seeds: required"), std::string::npos) << no_seeds.output;
+}
+
 }  // namespace
 }  // namespace arena
