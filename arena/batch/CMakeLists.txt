@@ -10,6 +10,7 @@ arena_room(batch
     match_record.cpp
     tournament.cpp
     game_quality_totals.cpp
+    paired_quality.cpp
     ab.cpp
     regret_verdicts.cpp
     regret.cpp

@@ -231,6 +231,9 @@ AbReport ab_report(const TournamentSpec& spec, const std::vector<Json>& entries)
   }
   report.overall = compare("overall", all, opponents, spec.digest);
   decide(report.overall, seeds);
+  std::vector<std::string> names;
+  for (std::size_t k = 2; k < spec.teams.size(); ++k) names.push_back(spec.teams[k].name);
+  report.quality = paired_quality(entries, names, spec.digest);
   return report;
 }
 
@@ -246,7 +249,8 @@ Json to_json(const AbReport& r) {
            "Wilcoxon p-values over the opponents"},
           {"difference",
            "b_minus_a: goal difference of B minus that of A on the same seed, "
-           "colour and opponent; positive means B did better"}};
+           "colour and opponent; positive means B did better"},
+          {"quality", to_json(r.quality)}};
 }
 
 std::string format_ab(const AbReport& r) {
@@ -265,6 +269,7 @@ std::string format_ab(const AbReport& r) {
   if (r.missing_pairs > 0)
     out += "warning   " + std::to_string(r.missing_pairs) +
            " matches have no partner (a failed match); they are left out\n";
+  if (!r.quality.empty()) out += "\n" + paired_quality_text(r.quality);
   return out;
 }
 

@@ -13,7 +13,8 @@
 // several opponents, 5 % per opponent would find a difference somewhere far more often than 5 %
 // of the time. The overall verdict is one test on all pairs and needs no correction. The gate
 // (`--gate`, for CI) fails when any opponent's verdict, after the correction, is that B is
-// significantly worse than A.
+// significantly worse than A. The game-quality figures are compared on the same pairs too
+// (paired_quality.h), each with its own interval, to judge how the change plays.
 #pragma once
 
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "arena/batch/paired_quality.h"
 #include "arena/batch/statistics.h"
 #include "arena/batch/tournament.h"
 #include "arena/batch/tournament_spec.h"
@@ -63,6 +65,9 @@ struct AbReport {
   AbComparison overall;
   int missing_pairs = 0;    // matches of A or B without their partner (failed matches)
   bool gate_fails = false;  // some opponent: A better after the correction
+  // The game-quality figures, B - A on the same pairs, per opponent and overall (descriptive:
+  // the verdicts and the gate are on the goal difference).
+  std::vector<PairedQuality> quality;
 };
 
 // The report from a finished comparison's journal entries.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <initializer_list>
+#include <tuple>
 #include <utility>
 
 #include "sim/wire/random_stream.h"
@@ -153,22 +154,27 @@ struct Match {
   double game_time_s = 0.0;
 };
 
+// `team`'s sides of one line (against `opponent`, or anyone when empty): none, one, or two for
+// a mirror match.
+void add_sides(const Json& e, const std::string& team, const std::string& opponent,
+               std::vector<Match>& out) {
+  if (e.contains("error") || !e.contains("quality") || !e.at("quality").is_object()) return;
+  const Json& q = e.at("quality");
+  if (!q.contains("teams") || !q.at("teams").is_object()) return;
+  for (const auto& [side, other] : {std::pair{"yellow", "blue"}, std::pair{"blue", "yellow"}}) {
+    if (name_at(e, side) != team) continue;
+    if (!opponent.empty() && name_at(e, other) != opponent) continue;
+    const Json& teams = q.at("teams");
+    if (!teams.contains(side) || !teams.contains(other)) continue;
+    out.push_back({{&q, &teams.at(side), &teams.at(other)}, at(&q, {"game_time_s"})});
+  }
+}
+
 // The matches of `team` (against `opponent`, or anyone when empty), each side once.
 std::vector<Match> matches_of(const std::vector<Json>& entries, const std::string& team,
                               const std::string& opponent) {
   std::vector<Match> out;
-  for (const Json& e : entries) {
-    if (e.contains("error") || !e.contains("quality") || !e.at("quality").is_object()) continue;
-    const Json& q = e.at("quality");
-    if (!q.contains("teams") || !q.at("teams").is_object()) continue;
-    for (const auto& [side, other] : {std::pair{"yellow", "blue"}, std::pair{"blue", "yellow"}}) {
-      if (name_at(e, side) != team) continue;
-      if (!opponent.empty() && name_at(e, other) != opponent) continue;
-      const Json& teams = q.at("teams");
-      if (!teams.contains(side) || !teams.contains(other)) continue;
-      out.push_back({{&q, &teams.at(side), &teams.at(other)}, at(&q, {"game_time_s"})});
-    }
-  }
+  for (const Json& e : entries) add_sides(e, team, opponent, out);
   return out;
 }
 
@@ -245,6 +251,32 @@ std::vector<QualityTotals> quality_totals(const std::vector<Json>& entries,
       for (const std::string& o : opponents) out.push_back(block(entries, team, o));
     }
     out.push_back(block(entries, team, ""));
+  }
+  return out;
+}
+
+std::vector<QualityFigure> quality_figure_kinds() {
+  std::vector<QualityFigure> out;
+  for (const Spec& spec : kSpecs)
+    out.push_back({spec.figure, spec.kind, spec.target, 0, std::nullopt, std::nullopt, 0});
+  return out;
+}
+
+std::optional<std::vector<MatchFigure>> match_figures(const Json& entry, const std::string& team) {
+  std::vector<Match> sides;
+  add_sides(entry, team, "", sides);
+  if (sides.empty() || sides.front().game_time_s <= 0) return std::nullopt;
+  const Match& m = sides.front();
+  std::vector<MatchFigure> out;
+  for (const Spec& spec : kSpecs) {
+    MatchFigure f;
+    if (spec.kind == QualityFigureKind::kProportion) {
+      std::tie(f.successes, f.trials) = spec.ratio(m.view);
+    } else {
+      f.value = spec.count(m.view);
+      if (spec.kind == QualityFigureKind::kPer20Min) f.value *= kPer20MinS / m.game_time_s;
+    }
+    out.push_back(f);
   }
   return out;
 }

@@ -48,6 +48,22 @@ struct QualityTotals {
 std::vector<QualityTotals> quality_totals(const std::vector<Json>& entries,
                                           const std::vector<std::string>& teams, bool per_opponent);
 
+// The figures as every block lists them: name, kind and target (n, value and ci empty).
+std::vector<QualityFigure> quality_figure_kinds();
+
+// One match's figure for one team: the count per 20 min of game time (kPer20Min), the share
+// (kShare), or the successes and trials (kProportion).
+struct MatchFigure {
+  double value = 0.0;
+  double successes = 0.0;
+  double trials = 0.0;
+};
+
+// The figures of `team`'s side of one journal line, in quality_figure_kinds()' order (a mirror
+// match: its yellow side); nothing when the line has an error, no quality for that side, or no
+// game time. For the paired comparisons (paired_quality.h).
+std::optional<std::vector<MatchFigure>> match_figures(const Json& entry, const std::string& team);
+
 // The blocks as text, one figure a line: value, interval and n.
 std::string quality_totals_text(const std::vector<QualityTotals>& totals);
 Json to_json(const std::vector<QualityTotals>& totals);

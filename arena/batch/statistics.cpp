@@ -108,6 +108,20 @@ std::optional<Interval> wilson_interval(std::int64_t successes, std::int64_t tri
                   successes == trials ? 1.0 : std::min(1.0, centre + half)};
 }
 
+std::optional<Interval> newcombe_difference_interval(std::int64_t successes_a,
+                                                     std::int64_t trials_a,
+                                                     std::int64_t successes_b,
+                                                     std::int64_t trials_b, double level) {
+  const std::optional<Interval> a = wilson_interval(successes_a, trials_a, level);
+  const std::optional<Interval> b = wilson_interval(successes_b, trials_b, level);
+  if (!a || !b) return std::nullopt;
+  const double pa = static_cast<double>(successes_a) / static_cast<double>(trials_a);
+  const double pb = static_cast<double>(successes_b) / static_cast<double>(trials_b);
+  const double d = pb - pa;
+  return Interval{d - std::hypot(pb - b->low, a->high - pa),
+                  d + std::hypot(b->high - pb, pa - a->low)};
+}
+
 WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences) {
   WilcoxonResult result;
   std::vector<double> nonzero;

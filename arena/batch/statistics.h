@@ -72,6 +72,17 @@ std::optional<Interval> paired_bootstrap_mean_interval(std::span<const double> a
 std::optional<Interval> wilson_interval(std::int64_t successes, std::int64_t trials,
                                         double level = 0.95);
 
+// The difference of two independent proportions, s_b/n_b - s_a/n_a, by Newcombe's hybrid score
+// interval from the two Wilson intervals (R. G. Newcombe, "Interval estimation for the
+// difference between independent proportions: comparison of eleven methods", Statistics in
+// Medicine 17, 1998, method 10): with p the proportions and [l, u] their Wilson intervals,
+//   [d - sqrt((p_b - l_b)^2 + (u_a - p_a)^2),  d + sqrt((u_b - p_b)^2 + (p_a - l_a)^2)].
+// Nothing when either side has no trials or its counts are out of range.
+std::optional<Interval> newcombe_difference_interval(std::int64_t successes_a,
+                                                     std::int64_t trials_a,
+                                                     std::int64_t successes_b,
+                                                     std::int64_t trials_b, double level = 0.95);
+
 enum class WilcoxonMethod { kNoData, kExact, kNormalApproximation };
 
 struct WilcoxonResult {

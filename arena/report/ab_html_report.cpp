@@ -71,6 +71,31 @@ std::string verdict_table(const AbReport& r) {
   return html_table(t);
 }
 
+std::string paired_quality_html(const std::vector<PairedQuality>& quality) {
+  std::string out = html_paragraph(
+      "The game-quality figures of A and B on the same pairs of matches (definitions: "
+      "docs/log-format.md, \"quality\"). Counts per 20 min and the possession share: means and "
+      "the paired difference B \u2212 A with its bootstrap 95 % interval and Wilcoxon's p; rates: "
+      "pooled proportions and the difference with Newcombe's 95 % interval. Each figure is its "
+      "own test, not corrected over the figures; ! marks an interval that excludes 0. * marks the "
+      "figures with a target. The verdicts above are on the goal difference.");
+  for (const PairedQuality& q : quality) {
+    HtmlTable t;
+    t.caption = (q.opponent == "overall" ? std::string("All opponents") : "Against " + q.opponent) +
+                ", " + std::to_string(q.pairs) + " pairs";
+    t.header = {"figure", "A", "B", "B \u2212 A [95% CI]", ""};
+    t.header_kinds = {CellKind::kText, CellKind::kNumber, CellKind::kNumber, CellKind::kNumber,
+                      CellKind::kText};
+    for (const PairedQualityFigure& f : q.figures)
+      t.rows.push_back(
+          {text_cell((f.target ? "* " : "") + f.figure), number_cell(paired_side_text(f, false)),
+           number_cell(paired_side_text(f, true)), number_cell(paired_difference_text(f)),
+           text_cell(paired_difference_clear(f) ? "!" : "")});
+    out += html_table(t);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ab_html(const TournamentHtmlInput& in, const AbReport& r, bool gate) {
@@ -93,6 +118,8 @@ std::string ab_html(const TournamentHtmlInput& in, const AbReport& r, bool gate)
                      : "Gate: passed (no opponent's corrected verdict is A better).");
   }
   s.add("comparison", "A/B comparison", comparison);
+  if (!r.quality.empty())
+    s.add("paired-quality", "Game quality, B \u2212 A", paired_quality_html(r.quality));
   add_tournament_sections(in, s);
   return batch_page(in, s);
 }

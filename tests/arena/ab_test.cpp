@@ -125,6 +125,71 @@ TEST(AbReportTest, PartnersAreMatchedBySeedAndColourAndOrphansAreCounted) {
   EXPECT_FALSE(r.gate_fails);
 }
 
+// A line with game-quality figures: `us` took `shots` and completed `passes` of 4, in
+// `game_time_s` of play.
+Json quality_line(const std::string& us, std::uint64_t seed, bool us_yellow, double shots,
+                  int passes, double game_time_s = 1200) {
+  Json j = line(us, "wall", seed, us_yellow, 1, 0);
+  const Json ours = {{"shots", shots}, {"passes", {{"tried", 4}, {"completed", passes}}}};
+  const Json theirs = {{"shots", 0}};
+  j["quality"] = {
+      {"game_time_s", game_time_s},
+      {"teams", {{"yellow", us_yellow ? ours : theirs}, {"blue", us_yellow ? theirs : ours}}}};
+  return j;
+}
+
+// B - A of the game-quality figures on the same pairs: counts per 20 min paired (B takes 2 to 6
+// more shots per 20 min in every pair), proportions pooled with Newcombe's interval (passes 8/32
+// against 24/32), an orphan left out, and a 600 s match scaled to 20 min.
+TEST(AbReportTest, GameQualityFiguresArePairedLikeTheGoalDifference) {
+  const TournamentSpec spec = spec_with({"wall"});
+  std::vector<Json> entries;
+  const double extra[] = {4, 2, 6, 4, 4, 2, 6, 4};
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    for (bool yellow : {true, false}) {
+      const double time =
+          seed == 4 ? 600 : 1200;  // the same shots in half the time: twice the rate
+      const double more = extra[2 * (seed - 1) + (yellow ? 0 : 1)] * time / 1200;
+      entries.push_back(quality_line("A", seed, yellow, 10 * time / 1200, 1, time));
+      entries.push_back(quality_line("B", seed, yellow, 10 * time / 1200 + more, 3, time));
+    }
+  }
+  entries.push_back(quality_line("A", 5, true, 100, 4));  // its partner failed
+  const AbReport r = ab_report(spec, entries);
+  ASSERT_EQ(r.quality.size(), 2u);  // wall, overall
+  const PairedQuality& overall = r.quality.back();
+  EXPECT_EQ(overall.opponent, "overall");
+  EXPECT_EQ(overall.pairs, 8);
+  const auto find = [&](const std::string& name) {
+    for (const PairedQualityFigure& f : overall.figures)
+      if (f.figure == name) return f;
+    ADD_FAILURE() << name;
+    return PairedQualityFigure{};
+  };
+  const PairedQualityFigure shots = find("shots per 20 min");
+  EXPECT_EQ(shots.paired.pairs, 8);
+  EXPECT_DOUBLE_EQ(*shots.paired.mean_a, 10.0);
+  EXPECT_DOUBLE_EQ(*shots.paired.mean_difference, 4.0);
+  EXPECT_DOUBLE_EQ(shots.paired.wilcoxon.w_plus, 36.0);  // every sign positive: all 8 ranks
+  EXPECT_LT(shots.paired.wilcoxon.p_value, 0.05);
+  EXPECT_TRUE(paired_difference_clear(shots));
+  const PairedQualityFigure passes = find("pass completion");
+  EXPECT_EQ(passes.a_successes, 8);
+  EXPECT_EQ(passes.a_trials, 32);
+  EXPECT_EQ(passes.b_successes, 24);
+  EXPECT_EQ(passes.b_trials, 32);
+  ASSERT_TRUE(passes.difference_ci);
+  EXPECT_EQ(*passes.difference_ci, *newcombe_difference_interval(8, 32, 24, 32));
+  EXPECT_GT(passes.difference_ci->low, 0.0);
+  EXPECT_TRUE(paired_difference_clear(passes));
+  EXPECT_FALSE(paired_difference_clear(find("defense-area fouls per 20 min")));  // 0 and 0
+  // In the report's JSON and text, beside the verdicts on the goal difference.
+  const Json j = to_json(r).at("quality").back();
+  EXPECT_EQ(j.at("pairs"), 8);
+  EXPECT_NE(format_ab(r).find("B - A +4.00 ["), std::string::npos) << format_ab(r);
+  EXPECT_NE(format_ab(r).find("25.0% (8/32) -> 75.0% (24/32)  B - A +50.0% ["), std::string::npos);
+}
+
 TEST(AbCommandTest, ATeamAgainstItselfComesOutExactlyEvenAndTheGatePasses) {
   testing::TempDir dir;
   const std::filesystem::path config =
@@ -142,6 +207,16 @@ TEST(AbCommandTest, ATeamAgainstItselfComesOutExactlyEvenAndTheGatePasses) {
   EXPECT_EQ(report.at("overall").at("mean_difference_b_minus_a"), 0.0);
   EXPECT_EQ(report.at("overall").at("verdict"), "no_difference");
   EXPECT_NE(run.output.find("gate      passed"), std::string::npos) << run.output;
+  // The same team plays the same matches: every game-quality difference is none.
+  const Json& quality = report.at("quality").back();
+  EXPECT_EQ(quality.at("pairs"), 4);
+  for (const Json& f : quality.at("figures")) EXPECT_FALSE(f.at("clear").get<bool>()) << f;
+  const std::string page = [&] {
+    std::ifstream in(dir.path() / "ab" / "report.html");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_NE(page.find("Game quality, B \u2212 A"), std::string::npos);
+  EXPECT_NE(page.find("All opponents, 4 pairs"), std::string::npos);
   const std::string xml = [&] {
     std::ifstream in(junit);
     return std::string(std::istreambuf_iterator<char>(in), {});

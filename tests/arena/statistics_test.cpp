@@ -91,6 +91,29 @@ TEST(WilsonIntervalTest, NothingForImpossibleCounts) {
   EXPECT_FALSE(wilson_interval(5, 10, 1.0));
 }
 
+// Newcombe (1998), Table II, method 10, to his four decimals: 56/70 - 48/80 gives
+// [0.0524, 0.3339], 9/10 - 3/10 [0.1705, 0.8090], 6/7 - 2/7 [0.0582, 0.8062] and
+// 5/56 - 0/29 [-0.0381, 0.1926]; the difference is b - a.
+TEST(NewcombeIntervalTest, MatchesThePublishedHybridScoreIntervals) {
+  struct Case {
+    std::int64_t sb, nb, sa, na;
+    double low, high;
+  };
+  for (const Case& c : {Case{56, 70, 48, 80, 0.0524, 0.3339}, Case{9, 10, 3, 10, 0.1705, 0.8090},
+                        Case{6, 7, 2, 7, 0.0582, 0.8062}, Case{5, 56, 0, 29, -0.0381, 0.1926}}) {
+    const std::optional<Interval> ci = newcombe_difference_interval(c.sa, c.na, c.sb, c.nb);
+    ASSERT_TRUE(ci);
+    EXPECT_NEAR(ci->low, c.low, 5e-5) << c.sb << "/" << c.nb;
+    EXPECT_NEAR(ci->high, c.high, 5e-5) << c.sb << "/" << c.nb;
+  }
+  // Swapping the sides mirrors the interval; no trials on a side gives none.
+  const std::optional<Interval> mirrored = newcombe_difference_interval(56, 70, 48, 80);
+  EXPECT_NEAR(mirrored->low, -0.3339, 5e-5);
+  EXPECT_NEAR(mirrored->high, -0.0524, 5e-5);
+  EXPECT_FALSE(newcombe_difference_interval(0, 0, 3, 10));
+  EXPECT_FALSE(newcombe_difference_interval(3, 10, 11, 10));
+}
+
 // Darwin's Zea mays, cross- minus self-fertilised heights in eighths of an inch (Fisher 1935,
 // The Design of Experiments, sect. 17); scipy.stats.wilcoxon documents statistic 24 and the
 // exact two-sided p-value 0.041259765625 for them. Negative: -48 (rank 10) and -67 (rank 14).
