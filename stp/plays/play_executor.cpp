@@ -6,6 +6,7 @@
 #include "stp/eval/aim.h"
 #include "stp/eval/shapes.h"
 #include "stp/plays/language/tactic_line.h"
+#include "stp/plays/placement_assignment.h"
 #include "stp/tactics/tactic_registry.h"
 
 namespace stp::plays {
@@ -115,6 +116,14 @@ bool may_fill(OpponentCriterion c, const world::Opponent& o, const world::Belief
       return !goalie;
   }
   return true;
+}
+
+// The robots take their places for a kickoff or a penalty: called and not yet ready, or
+// expected while stopped. The referee judges them all placed at once (placement_assignment.h).
+bool placing(const world::GameState& game) {
+  using world::Restart;
+  return game.run != world::RunState::kRestartReady &&
+         (game.prepares(Restart::kKickoff) || game.prepares(Restart::kPenalty));
 }
 
 }  // namespace
@@ -243,7 +252,9 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
       cost[r][k] = roles_[r].tactic->estimated_time_s(ctx);
     }
   }
-  assignment_ = assign_roles(cost, robots, assignment_, config_.roles, play_.fixed_roles);
+  assignment_ = config_.roles.placement_matching && !play_.fixed_roles && placing(belief.game)
+                    ? assign_placement_roles(cost, robots, assignment_, config_.roles)
+                    : assign_roles(cost, robots, assignment_, config_.roles, play_.fixed_roles);
   std::fill(bindings_.role_robot.begin(), bindings_.role_robot.end(), std::nullopt);
   for (std::size_t r = 0; r < roles_.size(); ++r)
     bindings_.role_robot[static_cast<std::size_t>(play_.roles[r].number)] = assignment_[r];

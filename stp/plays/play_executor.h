@@ -2,7 +2,8 @@
 //   1. checks the play's DONE conditions (in file order) and its timeout;
 //   2. binds the opponent roles (OROLE, in file order, each from the opponents not yet taken);
 //   3. assigns the roles to the field robots in priority order by each role's tactic cost, with
-//      a bias toward the current holders (role_assignment.h);
+//      a bias toward the current holders (role_assignment.h); while a kickoff or penalty is set
+//      up, for the earliest last arrival instead (placement_assignment.h);
 //   4. runs each role's current tactic for its robot; a robot with an opportunity
 //      (opportunism.h) runs `shoot A` or `clear` instead while the chance lasts, except a robot
 //      whose role's tactic is already that action (a `shoot` role keeps its own shoot, with its

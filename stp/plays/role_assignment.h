@@ -16,6 +16,9 @@ namespace stp::plays {
 struct RoleAssignmentConfig {
   double switch_bias_s = 0.3;    // the newcomer must be this much faster...
   double switch_fraction = 0.2;  // ...and this fraction of the holder's time faster
+  // While a kickoff or penalty is set up, match robots to roles for the earliest last arrival
+  // (placement_assignment.h) instead of the priority order.
+  bool placement_matching = true;
   bool operator==(const RoleAssignmentConfig&) const = default;
 };
 

@@ -35,8 +35,30 @@ DefendLine::Choice DefendLine::choose(const world::Belief& belief, int robot_id)
   return c;
 }
 
+namespace {
+
+bool ball_out_of_play(const world::GameState& game) {
+  return game.run == world::RunState::kStopped || game.restart_pending();
+}
+
+}  // namespace
+
+std::optional<DefendLine::Choice> DefendLine::held_choice(const world::Belief& belief) const {
+  if (!held_ || !ball_out_of_play(belief.game)) return std::nullopt;
+  if ((ball_state(belief).pos_m - held_->ball_m).norm() > config_.hold_ball_m) return std::nullopt;
+  Choice c = held_->choice;
+  c.target_m = legal_position(belief, c.defense_m, Placement::kFieldPlayer, config_.rules);
+  return c;
+}
+
 TacticOutput DefendLine::run(const TacticContext& ctx) {
-  const Choice c = choose(ctx.belief, ctx.robot_id);
+  const std::optional<Choice> kept = held_choice(ctx.belief);
+  const Choice c = kept ? *kept : choose(ctx.belief, ctx.robot_id);
+  if (!kept && ball_out_of_play(ctx.belief.game)) {
+    held_ = Held{c, ball_state(ctx.belief).pos_m};
+  } else if (!kept) {
+    held_.reset();
+  }
   TacticOutput out;
   out.request = position_request(ctx.belief, c.target_m, std::nullopt, Placement::kFieldPlayer,
                                  config_.rules);
@@ -50,7 +72,9 @@ TacticOutput DefendLine::run(const TacticContext& ctx) {
 }
 
 double DefendLine::estimated_time_s(const TacticContext& ctx) const {
-  return time_to_reach(ctx.belief, ctx.robot_id, choose(ctx.belief, ctx.robot_id).target_m);
+  const std::optional<Choice> kept = held_choice(ctx.belief);
+  return time_to_reach(ctx.belief, ctx.robot_id,
+                       (kept ? *kept : choose(ctx.belief, ctx.robot_id)).target_m);
 }
 
 TacticDeclaration DefendLine::declaration() {

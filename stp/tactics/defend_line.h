@@ -8,6 +8,11 @@
 //    interception Gaussian of the ball's predicted crossing, so the defender slides from
 //    guarding to intercepting as the ball comes faster;
 //  - face the ball, keep the placement rules (position.h), through the Block machine.
+// While the ball is out of play (a stop, a restart set up or waiting for its kick) it lies
+// still, and the point is chosen once and kept while the ball stays where it was: with the
+// ball on the centre spot the goalie shadows the middle of the goal, the two open sides are
+// equal, and re-choosing as teammates walk to their places sent the defender from one side to
+// the other, never placed when the referee judged the kickoff.
 //
 //        c1 +            o ball
 //           |  \       /
@@ -31,6 +36,7 @@ struct DefendLineConfig {
   // The robot's and the ball's radii are taken from the belief; the rest is the evaluation's.
   eval::LineDefenseConfig line;
   PlacementRules rules;
+  double hold_ball_m = 0.05;  // the ball moved less than this: the held point stands
 };
 
 class DefendLine : public Tactic {
@@ -52,12 +58,20 @@ class DefendLine : public Tactic {
     double intercept_weight = 0.0;
   };
   Choice choose(const world::Belief& belief, int robot_id) const;
+  // The held point's choice, while the ball is out of play and has not moved.
+  std::optional<Choice> held_choice(const world::Belief& belief) const;
+
+  struct Held {
+    Choice choice;
+    Vec2 ball_m;
+  };
 
   Coordinate c1_;
   Coordinate c2_;
   double min_m_;
   double max_m_;
   DefendLineConfig config_;
+  std::optional<Held> held_;
 };
 
 }  // namespace stp::tactics

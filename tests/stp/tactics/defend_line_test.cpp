@@ -2,7 +2,7 @@
 // defense line at eval::defense_distance in front of the segment, the target between the shot
 // lines where blocking either end takes equal time, pulled toward the ball's crossing as the
 // ball comes faster; other robots shadow the segment but the robot itself does not; the
-// placement rules hold.
+// placement rules hold; while the ball is out of play the point, once chosen, stays.
 #include "stp/tactics/defend_line.h"
 
 #include <gtest/gtest.h>
@@ -154,6 +154,25 @@ TEST(DefendLineTacticTest, StoppageKeepsTheTargetOutOfTheBallsCircle) {
   EXPECT_GE((out.request.params.target_m - b.ball.pos_m).norm(), 0.61 - kTol);
   EXPECT_TRUE(is_legal_position(b, out.request.params.target_m, Placement::kFieldPlayer));
   EXPECT_EQ(out.request.params.ball_keep_out_m, 0.5);
+}
+
+TEST(DefendLineTacticTest, WhileTheBallIsOutOfPlayThePointStaysAsTeammatesMove) {
+  // A kickoff set up: the goalie shadows the upper part of the goal, so the defender guards
+  // the lower part. The goalie then steps across to shadow the lower part: in play the
+  // defender would cross over, but with the ball still on the spot it keeps its point.
+  DefendLine t = goal_line_at_04();
+  world::Belief b = belief({0.0, 0.0});
+  b.game.run = world::RunState::kRestartSetup;
+  b.game.restart = world::Restart::kKickoff;
+  add_robot(b, 0, {-1.29, 0.15});
+  const Vec2 first = run(t, b).request.params.target_m;
+  EXPECT_LT(first.y, -0.02);
+  b.own[1].pos_m = {-1.29, -0.15};
+  EXPECT_NEAR((run(t, b).request.params.target_m - first).norm(), 0.0, kTol);
+  // The ball moves (the kick): the point is chosen afresh, on the upper side now.
+  b.game.run = world::RunState::kRunning;
+  b.ball.pos_m = {0.1, 0.0};
+  EXPECT_GT(run(t, b).request.params.target_m.y, 0.02);
 }
 
 TEST(DefendLineTacticTest, EstimatePrefersTheNearerRobot) {
