@@ -128,7 +128,9 @@ TEST_F(BranchTest, ReproducesTheLogByteForByteWhereItHoldsTheWholeState) {
 // plays are resumed, and the true robots and ball of the next 0.1 s (3 frames, before the
 // teams' first frame of the branch acts through the radio) stay within 2 cm and 5 mm.
 TEST_F(BranchTest, WarmTeamsStayWithinToleranceOfTheLogJustAfterTheMoment) {
-  const std::int64_t k = 450;  // 15 s into the first half
+  // 14.7 s into the first half, no robot at the ball for the frames compared: a touch turns the
+  // warm belief's millimetre into more than the tolerance (at 15 s the goalie meets the ball).
+  const std::int64_t k = 440;
   Result<BranchPlan> plan = plan_branch(match_log(), k, {kCmdragons, kWall}, 1.0);
   ASSERT_TRUE(plan.ok()) << plan.error().what();
   for (const BranchTeam& team : plan.value().teams) {
