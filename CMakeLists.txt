@@ -22,11 +22,16 @@ set(STP_ARENA_SANITIZE "" CACHE STRING
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
 # A sanitizer build (scripts/test --sanitize, scripts/fuzz): every report ends the program, so a
-# test sees it as a failure instead of a line in a log nobody reads.
+# test sees it as a failure instead of a line in a log nobody reads. It is compiled -O1 with line
+# tables only, whatever the build type: a report needs no more than file and line, and the build
+# costs about half of an -O2 -g one, which is what lets CI afford it.
 if(STP_ARENA_SANITIZE)
   add_compile_options(-fsanitize=${STP_ARENA_SANITIZE} -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${STP_ARENA_SANITIZE})
+  foreach(type RELEASE RELWITHDEBINFO DEBUG MINSIZEREL)
+    set(CMAKE_CXX_FLAGS_${type} "-O1 -gline-tables-only -DNDEBUG")
+  endforeach()
 endif()
 # The fuzz targets need the libraries' edges counted (libFuzzer's coverage); the same build serves
 # the sanitized test suite, whose programs link the coverage hooks' default no-op versions.
