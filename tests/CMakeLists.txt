@@ -77,6 +77,15 @@ add_test(NAME Scripts.parallel_tournament_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/parallel_tournament_test.py
           $<TARGET_FILE:arena_cli>)
 
+# scripts/slurm_tournament.sh for real: a one-node Slurm cluster (Debian's slurm-wlm and munge,
+# which scripts/setup installs) started by the test in a temporary folder, a 3-task job array,
+# merged, equal to a single-process run but for "wall". Exit code 77 (skipped, with the reason
+# printed) when the daemons cannot run here: without root, or in a container that forbids them.
+add_test(NAME Scripts.slurm_tournament_test
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_tournament_test.py
+          $<TARGET_FILE:arena_cli>)
+set_tests_properties(Scripts.slurm_tournament_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # The arena's rooms (arena/CMakeLists.txt): no file includes a room above its own. The build runs
 # the same check before compiling them; the test says so in the suite's results too.
 add_test(NAME ArenaRooms.NoFileIncludesARoomAboveIts
