@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "arena/batch/tournament_spec.h"
+#include "arena/io/line_limit.h"
 #include "arena/io/replace_file.h"
 #include "sim/wire/input_file.h"
 
@@ -157,11 +158,18 @@ Journal parse_or_throw(std::string_view text, const std::string& file) {
   };
   std::vector<Line> lines;  // the complete ones
   std::size_t begin = 0;
+  const auto check_length = [&file, &lines](std::size_t size) {
+    if (size > kMaxLineBytes) {
+      throw InputError(file + ":" + std::to_string(lines.size() + 1) + ": " + line_too_long());
+    }
+  };
   for (std::size_t end = text.find('\n'); end != std::string_view::npos;
        end = text.find('\n', begin)) {
+    check_length(end - begin);
     lines.push_back({begin, end - begin});
     begin = end + 1;
   }
+  check_length(text.size() - begin);  // a torn last line is no longer than a whole one
   Journal journal;
   journal.torn_bytes = text.size() - begin;
   // A last line that has its '\n' but does not parse is torn too (a line completed over a

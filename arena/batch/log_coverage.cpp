@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "arena/io/config_json.h"
+#include "arena/io/line_limit.h"
 #include "arena/log/log_input.h"
 #include "sim/wire/referee_command.h"
 #include "stp/plays/play_executor.h"
@@ -93,7 +94,7 @@ void add_log(const std::filesystem::path& path, const stp::plays::Playbook& play
   world.field = config.field;
   std::vector<Side> sides;
   double frame_s = 1.0 / 30;
-  while (std::getline(in, text)) {
+  while (read_line(in, text, path.string(), line_no + 1)) {
     ++line_no;
     const std::string where = path.string() + ":" + std::to_string(line_no);
     Json line;

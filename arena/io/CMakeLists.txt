@@ -7,6 +7,7 @@ arena_room(io
     replace_file.cpp
     json_writer.cpp
     json_spans.cpp
+    line_limit.cpp
     number_format.cpp
     shell_word.cpp
     html_escape.cpp

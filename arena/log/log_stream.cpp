@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arena/io/config_json.h"
+#include "arena/io/line_limit.h"
 
 namespace arena {
 
@@ -170,7 +171,8 @@ std::string team_name(const Json& value) {
 
 LogStream::LogStream(const std::filesystem::path& path) : path_(path), in_(path) {
   if (!in_) throw InputError(path.string() + ": cannot read the file");
-  if (!std::getline(in_, text_)) throw InputError(path.string() + ": empty file, not a match log");
+  if (!read_line(in_, text_, path.string(), 1))
+    throw InputError(path.string() + ": empty file, not a match log");
   line_ = 1;
   Json json;
   try {
@@ -209,7 +211,7 @@ LogStream::LogStream(const std::filesystem::path& path) : path_(path), in_(path)
 }
 
 bool LogStream::next(LogFrameLine& frame, const LogParts& wanted) {
-  if (!std::getline(in_, text_)) return false;
+  if (!read_line(in_, text_, path_.string(), line_ + 1)) return false;
   ++line_;
   const LineReader reader(path_, line_);
   if (const auto error = object_spans(text_, spans_)) {

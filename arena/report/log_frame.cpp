@@ -7,6 +7,7 @@
 #include <string>
 
 #include "arena/io/config_json.h"
+#include "arena/io/line_limit.h"
 #include "arena/report/log_header.h"
 
 namespace arena {
@@ -139,7 +140,7 @@ Result<FieldPicture> read_log_frame(const std::filesystem::path& log, std::int64
     std::string text;
     // Frame k is line k + 2: every line after the header is a frame line.
     std::int64_t frames = 0;
-    for (std::int64_t line = 2; std::getline(in, text); ++line, ++frames) {
+    for (std::int64_t line = 2; read_line(in, text, log.string(), line); ++line, ++frames) {
       if (frames != frame) continue;
       return read_frame(parse_log_line(text, log, line), line_name(log, line), header, frame);
     }

@@ -6,6 +6,7 @@
 #include "sim/wire/input_file.h"
 
 #include "arena/io/config_json.h"
+#include "arena/io/line_limit.h"
 #include "arena/io/perception_config.h"
 #include "arena/log/match_log.h"
 
@@ -43,7 +44,7 @@ OpenLog open_log(const std::filesystem::path& log) {
   OpenLog open{LogInput(log), {}};
   if (!open.in) throw InputError(log.string() + ": cannot open file");
   std::string text;
-  if (!std::getline(open.in, text))
+  if (!read_line(open.in, text, log.string(), 1))
     throw InputError(log.string() + ": empty file, not a match log");
   open.header = read_log_header(parse_log_line(text, log, 1), log.string() + ":1");
   return open;

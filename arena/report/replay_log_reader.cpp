@@ -7,6 +7,8 @@
 #include <istream>
 #include <string>
 
+#include "arena/io/line_limit.h"
+
 namespace arena {
 
 namespace {
@@ -295,7 +297,7 @@ std::size_t read_replay_log(const std::filesystem::path& log, std::size_t chunk_
   ReplayColumns columns;
   std::size_t frames = 0;
   std::string name;
-  for (std::int64_t number = 2; std::getline(in, text); ++number) {
+  for (std::int64_t number = 2; read_line(in, text, log.string(), number); ++number) {
     name = log.string() + ":" + std::to_string(number);
     // simdjson reads up to SIMDJSON_PADDING bytes past the text; the spare capacity holds them.
     if (text.capacity() - text.size() < simdjson::SIMDJSON_PADDING)
