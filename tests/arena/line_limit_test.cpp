@@ -136,7 +136,7 @@ TEST(LineLimitTest, EveryLogReaderRefusesALongLineInBothForms) {
     for (const std::string& command :
          {"render " + quoted(log) + " --frame 1000000",
           "view " + quoted(log) + " --out " + quoted(dir.path() / "v.html"),
-          "export-ssl " + quoted(log) + " --out " + quoted(dir.path() / "x.log"),
+          "export-ssl " + quoted(log) + " --source truth --out " + quoted(dir.path() / "x.log"),
           "coverage " + quoted(playbook) + " --logs " + quoted(log) + " --out " +
               quoted(dir.path() / "c")}) {
       const Outcome o = run_arena(command);
