@@ -4,7 +4,7 @@
 // A log or journal with one endless line (a damaged file, /dev/zero's bytes written into a
 // regular file) must end with a message, not with the whole line in memory. The limit is 1 MiB:
 // the longest line the arena writes is a frame line of a 5-on-5 match with both teams' beliefs,
-// about 8.3 KB on the pixel path (a header about 4.6 KB, a journal line about 2 KB), so the
+// about 8.3 KB on the pixel path (a header about 4.6 KB, a journal line about 3.4 KB), so the
 // limit leaves more than a hundredfold margin for larger configs and longer event lists while a
 // reader holds at most 1 MiB of a bad line.
 #pragma once
