@@ -24,8 +24,8 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 # A sanitizer build (scripts/test --sanitize, scripts/fuzz): every report ends the program, so a
 # test sees it as a failure instead of a line in a log nobody reads. It is compiled -O1 with line
 # tables only, whatever the build type: a report needs no more than file and line, and it costs
-# less than -O2 -g: 5 to 13 % less compile CPU on a sample of the project's files (the front end,
-# not the optimiser, dominates a sanitized compile), and objects 40 to 57 % smaller to link.
+# less than -O2 -g: 12 % less compile CPU over five of the project's files, 4 to 20 % each (the
+# front end, not the optimiser, dominates a sanitized compile), and objects 40 to 57 % smaller.
 if(STP_ARENA_SANITIZE)
   add_compile_options(-fsanitize=${STP_ARENA_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
