@@ -47,17 +47,19 @@ Team::Team(const TeamConfig& config, sim::wire::TeamColour colour,
       vision_(config.vision, colour, setup_guess(config.camera_guess)),
       tracker_(config.tracking, rate),
       rate_(rate),
-      world_(colour, field, world_config(config, rate)) {
+      world_(colour, field, world_config(config, rate)),
+      predicates_(config.predicates) {
   if (!config_.acts) return;
   for (int id = 0; id < config_.robots; ++id) {
     const std::optional<tactics::TacticSpec> spec = tactic_for(config_, id);
     // Each robot's planner draws from its own stream, so one robot's replanning never shifts
     // another's (DESIGN.md section 4).
     const sim::wire::RandomStream nav_stream = decisions_.child("errt/" + std::to_string(id));
-    controls_.push_back(RobotControl{id, spec ? plays::to_string(*spec) : "",
-                                     spec ? tactics::make_tactic(*spec) : nullptr,
-                                     skills::SkillMachine(config_.skills),
-                                     nav::Navigator(id, config_.navigation, nav_stream), "", -1});
+    controls_.push_back(
+        RobotControl{id, spec ? plays::to_string(*spec) : "",
+                     spec ? tactics::make_tactic(*spec, config_.plays.executor.tactics) : nullptr,
+                     skills::SkillMachine(config_.skills),
+                     nav::Navigator(id, config_.navigation, nav_stream), "", -1});
   }
   if (config_.playbook) {
     engine_.emplace(*config_.playbook, config_.plays);

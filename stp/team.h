@@ -66,7 +66,9 @@ struct TeamConfig {
   // playbook's roles, or run `stop` when there is no playbook.
   std::vector<PinnedTactic> tactics;
   std::optional<plays::Playbook> playbook;
+  // plays.executor.tactics also tunes the pinned tactics and the goalie's (tactic_tuning.h).
   plays::PlayEngineConfig plays;
+  world::PredicatesConfig predicates;
   // false: the team perceives but sends nothing (the "idle" team of scenarios).
   bool acts = false;
   nav::NavigatorConfig navigation;

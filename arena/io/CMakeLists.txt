@@ -12,6 +12,7 @@ arena_room(io
     html_escape.cpp
     config_json.cpp
     team_config_json.cpp
+    team_parameters.cpp
     team_setup.cpp
     perception_config.cpp
     sha256.cpp

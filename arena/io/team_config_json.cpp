@@ -6,6 +6,7 @@
 #include <string>
 #include <variant>
 
+#include "arena/io/team_parameters.h"
 #include "stp/plays/adaptation_rule.h"
 #include "stp/plays/language/tactic_line.h"
 #include "stp/plays/playbook.h"
@@ -174,6 +175,7 @@ stp::TeamConfig read_team_config(JsonReader& reader, const sim::WorldConfig& wor
   config.tactics = read_tactics(reader, world, config.goalie_id);
   config.playbook = read_playbook(reader);
   config.plays.adaptation = read_adaptation(reader);
+  read_team_parameters(reader, config);
   reader.finish();
   if (colour) check_referee_goalie(reader, world, *colour, config.goalie_id);
   return config;
@@ -199,6 +201,8 @@ Json to_json(const stp::TeamConfig& config) {
     tactics[std::to_string(p.robot_id)] = stp::plays::to_string(p.spec);
   }
   j["tactics"] = std::move(tactics);
+  // Only the tuned parameters, and only when there are some: a default config prints as before.
+  if (Json params = parameters_json(config); !params.empty()) j["parameters"] = std::move(params);
   if (!config.playbook) return j;  // adaptation only matters to a team with plays
   j["playbook"] = config.playbook->name;
   Json adaptation = {{"rule", stp::plays::to_string(config.plays.adaptation.rule)}};
@@ -210,7 +214,8 @@ Json to_json(const stp::TeamConfig& config) {
 
 bool same_team_config(const stp::TeamConfig& a, const stp::TeamConfig& b) {
   return a.goalie_id == b.goalie_id && a.tactics == b.tactics && a.acts == b.acts &&
-         a.playbook == b.playbook && a.plays.adaptation == b.plays.adaptation;
+         a.playbook == b.playbook && a.plays.adaptation == b.plays.adaptation &&
+         same_parameters(a, b);
 }
 
 }  // namespace arena

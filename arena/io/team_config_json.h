@@ -15,9 +15,10 @@
 //            robot neither pinned nor the goalie runs `stop`. The goalie's id may only be
 //            pinned to "goalie".
 //
-// Later keys ("playbook", "adaptation") come with the play issue; until then they are unknown
-// keys like any other. The result is a stp::TeamConfig with acts = true and every other field
-// at its default; the marker pattern set is not the config's business: the match config gives
+//   parameters  the team's tunables, {"navigation.max_speed_mps": 1.8, ...} (team_parameters.h)
+//
+// Other keys are unknown keys. The result is a stp::TeamConfig with acts = true and every other
+// field at its default; the marker pattern set is not the config's business: the match config gives
 // it (perceiving_team.h, team_config_for). Errors are InputErrors naming the file and key path,
 // a bad tactic line also its column: "FILE: key 'tactics.2': column 14: expected ...".
 #pragma once
@@ -46,8 +47,9 @@ Result<stp::TeamConfig> load_team_config(
 // and each line as stp::plays::to_string prints it; it reads back to the same config.
 Json to_json(const stp::TeamConfig& config);
 
-// The fields a team config file sets are equal (goalie, pinned tactics, acts); the other
-// fields of stp::TeamConfig are not compared (they have no operator== and no key yet).
+// The fields a team config file sets are equal (goalie, pinned tactics, acts, playbook,
+// adaptation, parameters); the other fields of stp::TeamConfig are not compared (they have no
+// key).
 bool same_team_config(const stp::TeamConfig& a, const stp::TeamConfig& b);
 
 }  // namespace arena

@@ -140,7 +140,7 @@ void PlayExecutor::start_step(const world::Belief& belief) {
     // A role whose sequence has ended keeps its last tactic running, with its state.
     if (roles_[r].tactic && step_ > 0 && index == std::min(step_ - 1, seq.size() - 1)) continue;
     const tactics::TacticSpec spec = tactics::bind_sides(seq[index], belief);
-    roles_[r] = {tactics::make_tactic(spec), to_string(seq[index])};
+    roles_[r] = {tactics::make_tactic(spec, config_.tactics), to_string(seq[index])};
   }
 }
 
@@ -252,9 +252,11 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
   const std::optional<OpportunityChance> chance = opportunity_.update(belief, robots);
   if (chance != chance_ && (!chance || !chance_ || chance->robot_id != chance_->robot_id ||
                             chance->action != chance_->action)) {
-    opportunist_ = chance ? tactics::make_tactic(parse_fixed(
-                                chance->action == Opportunity::kShoot ? "shoot A" : "clear"))
-                          : nullptr;
+    opportunist_ =
+        chance ? tactics::make_tactic(
+                     parse_fixed(chance->action == Opportunity::kShoot ? "shoot A" : "clear"),
+                     config_.tactics)
+               : nullptr;
   }
   chance_ = chance;
 

@@ -27,6 +27,7 @@
 #include "stp/plays/play.h"
 #include "stp/plays/role_assignment.h"
 #include "stp/tactics/tactic.h"
+#include "stp/tactics/tactic_tuning.h"
 #include "stp/world/belief.h"
 #include "stp/world/predicates.h"
 
@@ -38,6 +39,8 @@ struct PlayExecutorConfig {
   RoleAssignmentConfig roles;
   OpportunismConfig opportunism;
   double orole_switch_m = 0.15;  // an opponent role changes hands only for a clearly better one
+  // The team's tactic tunables: the roles' tactics and the opportunist's are built with them.
+  tactics::TacticTuning tactics;
 };
 
 // Why a play ended.

@@ -7,6 +7,7 @@
 
 #include "stp/skills/skill_geometry.h"
 #include "stp/tactics/tactic_geometry.h"
+#include "stp/tactics/tactic_tuning.h"
 #include "stp/world/defense_area.h"
 
 namespace stp::tactics {
@@ -94,7 +95,9 @@ TacticDeclaration Goalie::declaration() {
           .required = 0,
           .defaults = {},
           .aliases = {},
-          .make = make_plain<Goalie>};
+          .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
+            return std::make_unique<Goalie>(a.tuning() ? a.tuning()->goalie : GoalieConfig{});
+          }};
 }
 
 }  // namespace stp::tactics

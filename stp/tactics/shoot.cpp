@@ -7,6 +7,7 @@
 
 #include "sim/wire/angle.h"
 #include "stp/tactics/tactic_geometry.h"
+#include "stp/tactics/tactic_tuning.h"
 
 namespace stp::tactics {
 
@@ -142,10 +143,12 @@ TacticDeclaration Shoot::declaration() {
           .aliases = {},
           .make = [](const TacticArgs& a) -> std::unique_ptr<Tactic> {
             const std::string mode = a.get<Keyword>(0).value_or(Keyword{"aim"}).word;
-            if (mode == "noaim") return std::make_unique<Shoot>(ShootMode::kNoAim, std::nullopt);
+            const ShootConfig config = a.tuning() ? a.tuning()->shoot : ShootConfig{};
+            if (mode == "noaim")
+              return std::make_unique<Shoot>(ShootMode::kNoAim, std::nullopt, config);
             if (mode == "deflect")
-              return std::make_unique<Shoot>(ShootMode::kDeflect, a.get<RoleRef>(1));
-            return std::make_unique<Shoot>(ShootMode::kAim, std::nullopt);
+              return std::make_unique<Shoot>(ShootMode::kDeflect, a.get<RoleRef>(1), config);
+            return std::make_unique<Shoot>(ShootMode::kAim, std::nullopt, config);
           }};
 }
 

@@ -17,6 +17,8 @@
 
 namespace stp::tactics {
 
+struct TacticTuning;  // tactic_tuning.h
+
 // A parameter's kind: what the play language reads there and in which unit (the spec is SI).
 enum class ParamKind {
   kDistance,      // millimetres -> metres
@@ -32,10 +34,13 @@ enum class ParamKind {
   kMarkMode,   // ball | our_goal | their_goal | shot: a Keyword
 };
 
-// Typed access to a spec's parameters; nullopt when absent or of another type.
+// Typed access to a spec's parameters; nullopt when absent or of another type. The team's
+// tuning (tactic_tuning.h), when given, is what a tuned tactic's factory builds it with.
 class TacticArgs {
  public:
-  explicit TacticArgs(const TacticSpec& spec) : spec_(spec) {}
+  explicit TacticArgs(const TacticSpec& spec, const TacticTuning* tuning = nullptr)
+      : spec_(spec), tuning_(tuning) {}
+  const TacticTuning* tuning() const { return tuning_; }
   template <typename T>
   std::optional<T> get(std::size_t i) const {
     if (i >= spec_.params.size()) return std::nullopt;
@@ -45,6 +50,7 @@ class TacticArgs {
 
  private:
   const TacticSpec& spec_;
+  const TacticTuning* tuning_;
 };
 
 // The tactic, or nullptr when the arguments do not fit its signature (a hand-built spec).

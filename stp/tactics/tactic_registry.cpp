@@ -84,9 +84,9 @@ std::vector<std::string_view> tactic_names() {
   return names;
 }
 
-std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec) {
+std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec, const TacticTuning& tuning) {
   if (const TacticDeclaration* d = find_tactic(spec.name))
-    if (std::unique_ptr<Tactic> t = d->make(TacticArgs(spec))) return t;
+    if (std::unique_ptr<Tactic> t = d->make(TacticArgs(spec, &tuning))) return t;
   return std::make_unique<Stop>();
 }
 

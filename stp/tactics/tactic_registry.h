@@ -11,6 +11,7 @@
 #include "stp/tactics/tactic.h"
 #include "stp/tactics/tactic_declaration.h"
 #include "stp/tactics/tactic_spec.h"
+#include "stp/tactics/tactic_tuning.h"
 
 namespace stp::tactics {
 
@@ -20,7 +21,7 @@ const TacticDeclaration* find_tactic(std::string_view name);
 // The tactic names, in the registry's order.
 std::vector<std::string_view> tactic_names();
 // The spec's tactic; `stop`, the safe behaviour, for a spec that fits no declaration (the play
-// language only makes specs that fit).
-std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec);
+// language only makes specs that fit). Tuned tactics take their config from `tuning`.
+std::unique_ptr<Tactic> make_tactic(const TacticSpec& spec, const TacticTuning& tuning = {});
 
 }  // namespace stp::tactics
