@@ -20,4 +20,7 @@ arena_room(batch
     branch.cpp
     paper_claims.cpp
     reproduction.cpp
+    sweep_design.cpp
+    sweep_spec.cpp
+    sweep.cpp
   LINKS arena_run)

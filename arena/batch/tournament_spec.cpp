@@ -202,6 +202,14 @@ Result<SpecTeam> load_spec_team(std::string name, const std::filesystem::path& p
   return t;
 }
 
+std::vector<std::uint64_t> read_spec_seeds(JsonReader& root) {
+  return read_seeds(root);
+}
+
+MatchConfig read_spec_match(JsonReader& root, Json& as_written) {
+  return read_match(root, as_written);
+}
+
 void seal(TournamentSpec& spec) {
   spec.digest = sha256_hex(canonical_json(spec).dump());
 }

@@ -72,6 +72,11 @@ Result<TournamentSpec> parse_tournament_spec(std::string_view text, std::string_
 // under `name`.
 Result<SpecTeam> load_spec_team(std::string name, const std::filesystem::path& path,
                                 const MatchConfig& match);
+// The spec's "seeds" (required) and "match" (optional) keys, for other specs written the same
+// way (a sweep spec, sweep_spec.h); `as_written` gets the "match" object as written. Throw
+// InputError naming the key.
+std::vector<std::uint64_t> read_spec_seeds(JsonReader& root);
+MatchConfig read_spec_match(JsonReader& root, Json& as_written);
 // Sets the digest of a spec built in code from its canonical form.
 void seal(TournamentSpec& spec);
 // Seeds from the command line: "7", "1-20" (inclusive) or "1,2,9"; errors name --seeds.

@@ -21,6 +21,7 @@ arena_room(commands
     export_ssl_command.cpp
     branch_command.cpp
     reproduce_command.cpp
+    sweep_command.cpp
   LINKS arena_report arena_ssl CLI11::CLI11)
 target_compile_definitions(arena_commands PRIVATE STP_ARENA_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 

@@ -24,5 +24,6 @@ Command add_coverage_command(CLI::App& app);    // coverage_command.cpp
 Command add_export_ssl_command(CLI::App& app);  // export_ssl_command.cpp
 Command add_branch_command(CLI::App& app);      // branch_command.cpp
 Command add_reproduce_command(CLI::App& app);   // reproduce_command.cpp
+Command add_sweep_command(CLI::App& app);       // sweep_command.cpp
 
 }  // namespace arena::cli

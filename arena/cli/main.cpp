@@ -62,7 +62,8 @@ int run(int argc, char** argv) {
       arena::cli::add_render_command(app),     arena::cli::add_view_command(app),
       arena::cli::add_bandit_command(app),     arena::cli::add_playbook_command(app),
       arena::cli::add_coverage_command(app),   arena::cli::add_export_ssl_command(app),
-      arena::cli::add_branch_command(app),     arena::cli::add_reproduce_command(app)};
+      arena::cli::add_branch_command(app),     arena::cli::add_reproduce_command(app),
+      arena::cli::add_sweep_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

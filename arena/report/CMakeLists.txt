@@ -36,6 +36,7 @@ arena_room(report
     game_quality_html.cpp
     tournament_html_report.cpp
     ab_html_report.cpp
+    sweep_html_report.cpp
     branch_html_report.cpp
     regret_html_report.cpp
     match_report.cpp
