@@ -1,6 +1,9 @@
 // Reading a sweep spec; see sweep_spec.h.
 #include "arena/batch/sweep_spec.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "arena/batch/tournament_spec.h"
 #include "arena/io/bounds.h"
 #include "arena/io/team_parameters.h"
@@ -48,6 +51,14 @@ SweepDesign read_design(JsonReader& root) {
   return d;
 }
 
+// The i-th of `steps` evenly spaced values, to 12 significant digits: 0.5, not
+// 0.49999999999999994, in the candidates' files.
+double step_value(double from, double to, int i, int steps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", from + (to - from) * i / (steps - 1));
+  return std::strtod(text, nullptr);
+}
+
 void check_value(JsonReader& axis, std::string_view key, double v, const TeamParameter& p) {
   if (const auto bad = bounds::out_of_range(v, p.range))
     axis.fail(key, *bad + " (the range of " + std::string(p.key) + ")");
@@ -89,7 +100,7 @@ SweepAxis read_axis(JsonReader& params, const TeamParameter& p, DesignKind kind)
     if (const auto bad = bounds::out_of_range(steps, bounds::count(2, kMaxSteps)))
       axis.fail("steps", *bad);
     for (int i = 0; i < steps; ++i)
-      a.values.push_back(i + 1 == steps ? a.to : a.from + (a.to - a.from) * i / (steps - 1));
+      a.values.push_back(i + 1 == steps ? a.to : step_value(a.from, a.to, i, steps));
   }
   axis.finish();
   return a;

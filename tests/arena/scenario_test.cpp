@@ -155,7 +155,7 @@ TEST(ScenarioTest, BadInputNamesFileAndKey) {
             "\"idle\", a team config file or a team config object)");
   EXPECT_EQ(error_of(R"({"name": "x", "duration_s": 1, "teams": {"yellow": {"file": "a.json"}}})"),
             "test.json: key 'teams.yellow.file': unknown key (expected one of: goalie, tactics, "
-            "playbook, adaptation)");
+            "playbook, adaptation, parameters)");
 }
 
 TEST(ScenarioTest, BadEventsNameTheirKey) {

@@ -63,7 +63,7 @@ TEST(SweepSpecTest, BadSpecsNameTheKeyAndTheRange) {
       spec_text(R"({"skills.pivot_rad": {"from": 0.2, "to": 0.5, "steps": 4}})"), "s.json", ".");
   ASSERT_TRUE(ok.ok()) << ok.error().what();
   EXPECT_EQ(ok.value().axes.at(0).values.size(), 4u);
-  EXPECT_EQ(ok.value().axes.at(0).values.back(), 0.5);
+  EXPECT_EQ(ok.value().axes.at(0).values, (std::vector<double>{0.2, 0.3, 0.4, 0.5}));
 }
 
 TEST(SweepSpecTest, ACandidateThatBreaksAHysteresisPairIsRefused) {
@@ -76,6 +76,22 @@ TEST(SweepSpecTest, ACandidateThatBreaksAHysteresisPairIsRefused) {
             "s.json: candidate c02 (predicates.possession.enter_m = 0.25): "
             "predicates.possession.enter_m: must not exceed predicates.possession.leave_m (0.2; "
             "the pair is a hysteresis), got 0.25");
+}
+
+TEST(SweepSpecTest, TheShippedExampleIsAGridOfNineCandidatesAgainstTwoOpponents) {
+  const Result<SweepSpec> spec = load_sweep_spec(std::filesystem::path(STP_ARENA_SOURCE_DIR) /
+                                                 "playbooks/sweeps/speed_and_shot.json");
+  ASSERT_TRUE(spec.ok()) << spec.error().what();
+  const Result<SweepPlan> plan = plan_sweep(spec.value(), "out");
+  ASSERT_TRUE(plan.ok()) << plan.error().what();
+  EXPECT_EQ(plan.value().candidates.size(), 9u);
+  EXPECT_EQ(plan.value().base_values, (std::vector<double>{2.0, 0.5}));
+  // The base and nine candidates against two opponents, ten seeds, both colours.
+  EXPECT_EQ(match_jobs(plan.value().tournament).size(), 10u * 2 * 10 * 2);
+  const Json c09 =
+      candidate_team_json(plan.value(), 8, std::filesystem::path(STP_ARENA_SOURCE_DIR) / "x" / "y");
+  EXPECT_EQ(c09.at("playbook"), "../../playbooks/cmdragons/cmdragons.playbook");
+  EXPECT_EQ(c09.at("parameters").at("tactics.shoot.threshold"), 0.7);
 }
 
 std::vector<std::string> journal_lines(const std::filesystem::path& dir) {

@@ -79,7 +79,7 @@ TEST(TeamConfigJsonTest, NullGoalieFreesRobotZeroForAnyTactic) {
 TEST(TeamConfigJsonTest, UnknownKeysAreRejectedWithTheKnownOnes) {
   EXPECT_EQ(error_of(R"({"goalie": 0, "playbok": "x.playbook"})"),
             "team.json: key 'playbok': unknown key (expected one of: goalie, tactics, playbook, "
-            "adaptation)");
+            "adaptation, parameters)");
 }
 
 TEST(TeamConfigJsonTest, PlaybookAndAdaptationRule) {
