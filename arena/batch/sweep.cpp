@@ -286,7 +286,8 @@ SweepReport sweep_report(const SweepPlan& plan, const std::vector<Json>& entries
     const SweepResult& x = r.candidates[a];
     const SweepResult& y = r.candidates[b];
     if (ranked_value(x) != ranked_value(y)) return ranked_value(x) > ranked_value(y);
-    return x.p_holm < y.p_holm;
+    // Holm's step-down often ties the adjusted p-values; the raw ones order the same way.
+    return x.paired.paired.wilcoxon.p_value < y.paired.paired.wilcoxon.p_value;
   });
   if (!r.ranking.empty() && ranked_value(r.candidates[r.ranking.front()]) > 0.0)
     r.best = r.ranking.front();

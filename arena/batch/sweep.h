@@ -7,7 +7,8 @@
 // the teams named "base", "c01", "c02", ... and the opponents by their files' stems.
 //
 // The report ranks the candidates by the paired mean goal difference (candidate - base) over
-// all opponents, with its 95 % bootstrap interval and Wilcoxon's p, the verdicts decided after
+// all opponents (ties by the lower Wilcoxon p, then by candidate order), with its 95 % bootstrap
+// interval and Wilcoxon's p, the verdicts decided after
 // Holm's correction over the candidates (statistics.h, holm_adjust: with 20 candidates, one
 // would pass at 5 % by chance alone); each candidate's comparison is `arena ab`'s (ab.h) with
 // the base as A and the candidate as B. It ranks them also by each of the four game-quality
