@@ -99,37 +99,47 @@ std::string response_curve_svg(const SweepReport& r, std::size_t axis) {
   plot.title = "Response to " + r.keys[axis];
   plot.x_label = r.keys[axis];
   plot.y_label = "candidate \u2212 base (goals)";
-  // One line per combination of the other axes' values, the points in the order of this one's.
-  std::map<std::string, std::vector<const SweepResult*>> lines;
-  for (const SweepResult& c : r.candidates) lines[values_text(r, c.values, axis)].push_back(&c);
-  const bool one_line = lines.size() > 8;  // random designs: every point its own combination
-  if (one_line) {
-    std::vector<const SweepResult*> all;
-    for (const SweepResult& c : r.candidates) all.push_back(&c);
+  struct Point {
+    double x, y, low, high;
+  };
+  // One line per combination of the other axes' values, the points in the order of this one's;
+  // the line through the base's values of the others passes through the base itself, at 0.
+  std::map<std::string, std::vector<Point>> lines;
+  const auto point = [axis](const SweepResult& c) {
+    const PairedComparison& p = c.paired.paired;
+    return Point{c.values[axis], p.mean_difference.value_or(kNaN),
+                 p.difference_ci ? p.difference_ci->low : kNaN,
+                 p.difference_ci ? p.difference_ci->high : kNaN};
+  };
+  for (const SweepResult& c : r.candidates)
+    lines[values_text(r, c.values, axis)].push_back(point(c));
+  if (lines.size() > 8) {  // random designs: every point its own combination
+    std::vector<Point> all;
+    for (const SweepResult& c : r.candidates) all.push_back(point(c));
     lines = {{"", all}};
   }
+  if (const auto base = lines.find(values_text(r, r.base_values, axis)); base != lines.end())
+    base->second.push_back({r.base_values[axis], 0.0, 0.0, 0.0});
   double lo = r.base_values[axis], hi = r.base_values[axis];
   for (auto& [name, points] : lines) {
-    std::stable_sort(points.begin(), points.end(), [axis](const auto* a, const auto* b) {
-      return a->values[axis] < b->values[axis];
-    });
+    std::stable_sort(points.begin(), points.end(),
+                     [](const Point& a, const Point& b) { return a.x < b.x; });
     PlotSeries s;
     s.name = name.empty() ? "paired difference" : name;
-    for (const SweepResult* c : points) {
-      const PairedComparison& p = c->paired.paired;
-      s.points.push_back({c->values[axis], p.mean_difference.value_or(kNaN)});
-      s.low.push_back(p.difference_ci ? p.difference_ci->low : kNaN);
-      s.high.push_back(p.difference_ci ? p.difference_ci->high : kNaN);
-      lo = std::min(lo, c->values[axis]);
-      hi = std::max(hi, c->values[axis]);
+    for (const Point& p : points) {
+      s.points.push_back({p.x, p.y});
+      s.low.push_back(p.low);
+      s.high.push_back(p.high);
+      lo = std::min(lo, p.x);
+      hi = std::max(hi, p.x);
     }
     plot.series.push_back(std::move(s));
   }
-  plot.series.push_back({"the unchanged config (0 by definition; its value " +
-                             format_number(r.base_values[axis]) + ")",
-                         {{lo, 0.0}, {hi, 0.0}},
-                         {},
-                         {}});
+  plot.series.push_back(
+      {"zero: the unchanged config (its value " + format_number(r.base_values[axis]) + ")",
+       {{lo, 0.0}, {hi, 0.0}},
+       {},
+       {}});
   return line_plot_svg(plot);
 }
 

@@ -2,7 +2,8 @@
 // difference against the unchanged config (with the 95 % interval, Wilcoxon's p and Holm's
 // correction over the candidates), a forest plot of those differences, a response curve per
 // swept parameter (the paired difference against the parameter's value, with the interval as a
-// band; in a grid of several parameters, one line per combination of the others), and the
+// band; in a grid of several parameters, one line per combination of the others; the line
+// through the base's values of the others includes the base itself at 0), and the
 // candidates ranked by each game-quality target. Self-contained, deterministic (html_document.h).
 #pragma once
 
