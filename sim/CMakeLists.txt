@@ -13,6 +13,8 @@ add_library(sim STATIC
   ball.cpp
   robot.cpp
   radio.cpp
+  gilbert_elliott.cpp
+  camera_faults.cpp
   referee.cpp
   world.cpp
   camera.cpp

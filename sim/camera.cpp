@@ -340,6 +340,11 @@ struct Camera::Canvas {
   }
 };
 
+void Camera::move_to(const wire::CameraModel& model) {
+  model_ = model;
+  build_background();
+}
+
 bool Camera::capture(const WorldTruth& truth, std::int64_t sequence, wire::CameraFrame& frame) {
   const bool dropped = stream_.bernoulli(config_.drop_rate);
   frame.sequence = sequence;

@@ -46,6 +46,8 @@ class Camera {
   const wire::CameraModel& model() const { return model_; }
   const CameraStats& stats() const { return stats_; }
 
+  // The camera knocked to a new pose (a camera bump fault): the static scene is drawn again.
+  void move_to(const wire::CameraModel& model);
   // A frame captured now, or nothing when this frame is dropped. `frame` is reused.
   bool capture(const WorldTruth& truth, std::int64_t sequence, wire::CameraFrame& frame);
   // Renders without the drop decision (for tools that must show a given instant).

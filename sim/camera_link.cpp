@@ -8,9 +8,11 @@
 namespace sim {
 
 CameraLink::CameraLink(CameraOutput output, const WorldConfig& world, const DetectionNoise& noise,
-                       wire::TeamColour team, wire::RandomStream stream)
+                       wire::TeamColour team, wire::RandomStream stream, CameraFaults faults)
     : output_(output),
-      line_(wire::TickRate{world.physics.physics_hz}.ticks(world.camera.latency_s)) {
+      line_(wire::TickRate{world.physics.physics_hz}.ticks(world.camera.latency_s)),
+      faults_(std::move(faults)),
+      calibrated_(world.camera.models[wire::index(team)]) {
   if (output == CameraOutput::kPixels) {
     camera_.emplace(world.camera, world.field, world.robot, world.ball, team, stream);
   } else {
@@ -40,6 +42,11 @@ void CameraLink::recycle(wire::CameraFrame&& frame) {
 }
 
 bool CameraLink::capture(const WorldTruth& truth, std::int64_t sequence) {
+  if (const std::optional<wire::CameraModel> moved = faults_.bumped(truth.now)) {
+    if (camera_) camera_->move_to(*moved);
+    if (detection_camera_) detection_camera_->move_to(calibrated_, *moved);
+  }
+  if (faults_.lost(truth.now)) return false;
   CameraDelivery next{truth, {}, {}};
   if (camera_) {
     next.frame = spare_frame();

@@ -6,7 +6,9 @@
 // The camera either renders pixels (the team runs its own vision on them) or, in the reduced
 // perception mode, draws noisy detections directly (detection_camera.h). Each delivery also
 // carries the truth at capture: the team never sees it, the arena uses it to judge what the team
-// made of the frame. Rendered frames' buffers are pooled, so a match allocates a handful of them.
+// made of the frame. A camera fault (camera_faults.h) loses frames before the camera takes them,
+// and a bump moves the camera before the capture it comes before. Rendered frames' buffers are
+// pooled, so a match allocates a handful of them.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "sim/camera.h"
+#include "sim/camera_faults.h"
 #include "sim/delay_line.h"
 #include "sim/detection_camera.h"
 #include "sim/truth.h"
@@ -37,9 +40,10 @@ struct CameraDelivery {
 
 class CameraLink {
  public:
-  // `stream` gives the camera's noise, jitter and drops.
+  // `stream` gives the camera's noise, jitter and drops; `faults` its blackouts, drop bursts
+  // and bumps (none by default).
   CameraLink(CameraOutput output, const WorldConfig& world, const DetectionNoise& noise,
-             wire::TeamColour team, wire::RandomStream stream);
+             wire::TeamColour team, wire::RandomStream stream, CameraFaults faults = {});
 
   CameraOutput output() const { return output_; }
   std::int64_t latency_ticks() const { return line_.delay_ticks(); }
@@ -62,6 +66,8 @@ class CameraLink {
   std::optional<Camera> camera_;                     // kPixels
   std::optional<DetectionCamera> detection_camera_;  // kDetections
   DelayLine<CameraDelivery> line_;
+  CameraFaults faults_;
+  wire::CameraModel calibrated_;  // the pose before any bump
   std::vector<wire::CameraFrame> spare_frames_;
 };
 

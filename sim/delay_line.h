@@ -4,7 +4,8 @@
 // (sim/camera_link.h), each team's radio packets (sim/radio.h) and the RefBox characters
 // (sim/world.h).
 //
-// The delay is constant, so arrival times never decrease and a FIFO keeps them in order: what
+// The delay is constant (a faulty link may add to it, send_late, never reordering), so arrival
+// times never decrease and a FIFO keeps them in order: what
 // was sent first arrives first, and things sent in one tick arrive together, in sending order.
 #pragma once
 
@@ -29,6 +30,15 @@ class DelayLine {
   // Sent now; arrives delay_ticks() later.
   void send(T value, wire::Time now) {
     in_flight_.push_back({now + delay_ticks_, std::move(value)});
+  }
+
+  // Sent now with `extra_ticks` more delay (a faulty link); it still arrives no earlier than
+  // what was sent before it, so the line keeps its order.
+  void send_late(T value, wire::Time now, std::int64_t extra_ticks) {
+    wire::Time arrival = now + (delay_ticks_ + extra_ticks);
+    if (!in_flight_.empty() && in_flight_.back().arrival > arrival)
+      arrival = in_flight_.back().arrival;
+    in_flight_.push_back({arrival, std::move(value)});
   }
 
   // The oldest value that has arrived by `now`, or nothing; call until nothing to take every

@@ -20,6 +20,18 @@ wire::Vec2 DetectionCamera::noisy(wire::Vec2 p, double sigma) {
   return {p.x + dx, p.y + dy};
 }
 
+void DetectionCamera::move_to(const wire::CameraModel& calibrated,
+                              const wire::CameraModel& actual) {
+  moved_.emplace(calibrated, actual);
+}
+
+wire::Vec2 DetectionCamera::apparent(wire::Vec2 p, double z_m) const {
+  if (!moved_) return p;
+  const std::optional<wire::PixelPoint> px = moved_->second.project({p.x, p.y, z_m});
+  if (!px) return p;
+  return moved_->first.unproject(*px, z_m).value_or(p);
+}
+
 // The ball is hidden when most of it is behind a robot: the rays from the camera to the ball's
 // centre and to its top both pass through a robot's body (a cylinder cut by the flat front,
 // up to the robot's height) or its dribbler housing (a box over the front), which is what
@@ -59,12 +71,21 @@ std::optional<wire::DetectionFrame> DetectionCamera::capture(const WorldTruth& t
   wire::DetectionFrame d;
   d.capture_time = truth.now;
   d.sequence = sequence;
-  if (!ball_hidden(truth)) d.balls.push_back({noisy(truth.ball.pos_m, noise_.ball_sigma_m), 1.0});
+  if (!ball_hidden(truth)) {
+    const wire::Vec2 ball = apparent(truth.ball.pos_m, ball_.radius_m);
+    d.balls.push_back({noisy(ball, noise_.ball_sigma_m), 1.0});
+  }
   for (const RobotTruth& r : truth.robots) {
-    const wire::Vec2 pos = noisy(r.pos_m, noise_.robot_sigma_m);
+    const wire::Vec2 centre = apparent(r.pos_m, robot_.height_m);
+    const wire::Vec2 pos = noisy(centre, noise_.robot_sigma_m);
     if (r.team == team_) {
+      // The heading the team's model gives: that of a point on the top ahead of the centre.
+      const wire::Vec2 ahead =
+          apparent(r.pos_m + wire::Vec2{0.05, 0.0}.rotated(r.theta_rad), robot_.height_m);
+      const double seen_theta =
+          moved_ ? std::atan2(ahead.y - centre.y, ahead.x - centre.x) : r.theta_rad;
       const double theta =
-          wire::wrap_angle(r.theta_rad + stream_.normal(0.0, noise_.robot_theta_sigma_rad));
+          wire::wrap_angle(seen_theta + stream_.normal(0.0, noise_.robot_theta_sigma_rad));
       d.own.push_back({r.id, pos, theta, 1.0, 0.0});
     } else {
       d.opponents.push_back({std::nullopt, pos, std::nullopt, 1.0, 0.0});

@@ -10,11 +10,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include "sim/ball.h"
 #include "sim/camera_config.h"
 #include "sim/robot.h"
 #include "sim/truth.h"
+#include "sim/wire/camera_model.h"
 #include "sim/wire/detection_frame.h"
 #include "sim/wire/random_stream.h"
 
@@ -29,17 +31,22 @@ struct DetectionNoise {
 
 class DetectionCamera {
  public:
-  DetectionCamera(const CameraConfig& camera, const DetectionNoise& noise,
-                  const RobotConfig& robot, const BallConfig& ball, wire::TeamColour team,
-                  wire::RandomStream stream);
+  DetectionCamera(const CameraConfig& camera, const DetectionNoise& noise, const RobotConfig& robot,
+                  const BallConfig& ball, wire::TeamColour team, wire::RandomStream stream);
 
   // The detections of a frame captured now, or nothing when the frame is dropped.
   std::optional<wire::DetectionFrame> capture(const WorldTruth& truth, std::int64_t sequence);
+  // The camera knocked from `calibrated` (the pose the team's detections are made for) to
+  // `actual` (a camera bump fault): from now on each position is where the team's old model
+  // puts the pixel that the moved camera sees it at.
+  void move_to(const wire::CameraModel& calibrated, const wire::CameraModel& actual);
   // True when the camera cannot see the ball because a robot is in the way.
   bool ball_hidden(const WorldTruth& truth) const;
 
  private:
   wire::Vec2 noisy(wire::Vec2 p, double sigma);
+  // Where the team's model puts point `p` at height `z_m` (itself while the camera is unmoved).
+  wire::Vec2 apparent(wire::Vec2 p, double z_m) const;
 
   CameraConfig camera_;
   DetectionNoise noise_;
@@ -47,6 +54,7 @@ class DetectionCamera {
   BallConfig ball_;
   wire::TeamColour team_;
   wire::RandomStream stream_;
+  std::optional<std::pair<wire::CameraModel, wire::CameraModel>> moved_;  // calibrated, actual
 };
 
 }  // namespace sim

@@ -9,7 +9,9 @@ Radio::Radio(const RadioConfig& config, wire::TickRate rate, wire::RandomStream 
 void Radio::send(const std::vector<wire::RadioPacket>& packets, wire::Time now) {
   for (const wire::RadioPacket& p : packets) {
     ++stats_.sent;
-    if (stream_.bernoulli(config_.loss_rate)) {
+    bool lost = stream_.bernoulli(config_.loss_rate);
+    for (GilbertElliott& channel : channels_) lost = channel.lose(now) || lost;
+    if (lost) {
       ++stats_.lost;
       continue;
     }

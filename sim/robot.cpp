@@ -107,18 +107,19 @@ void Robot::resume(const RobotTruth& t) {
 }
 
 void Robot::receive(const wire::RadioPacket& packet, wire::Time now) {
+  if (ignores_packets()) return;
   command_ = packet;
   command_time_ = now;
 }
 
 void Robot::drive(wire::Time now, double dt_s) {
-  const bool stale = watchdog_expired(now);
+  const bool stale = watchdog_expired(now) || ignores_packets();
   const double theta = body_->GetAngle();
-  const wire::Vec2 wanted_robot =
-      stale ? wire::Vec2{} : wire::Vec2{command_.vx_mps, command_.vy_mps};
+  wire::Vec2 wanted_robot = stale ? wire::Vec2{} : wire::Vec2{command_.vx_mps, command_.vy_mps};
+  double wanted_omega = stale ? 0.0 : clamp_abs(command_.omega_radps, config_.max_omega_radps);
+  if (fault_ && fault_->kind == RobotFaultKind::kSpin) wanted_omega = fault_->spin_radps;
+  if (fault_ && fault_->kind == RobotFaultKind::kDrift && !stale) wanted_robot += fault_->drift_mps;
   const wire::Vec2 wanted = clamp_norm(wanted_robot.rotated(theta), config_.max_speed_mps);
-  const double wanted_omega =
-      stale ? 0.0 : clamp_abs(command_.omega_radps, config_.max_omega_radps);
 
   const wire::Vec2 v = from_b2(body_->GetLinearVelocity());
   const wire::Vec2 accel = clamp_norm((wanted - v) / dt_s, config_.max_accel_mps2);
@@ -144,7 +145,7 @@ wire::Vec2 Robot::point_velocity(wire::Vec2 world_m) const {
 }
 
 BallHandling Robot::handle_ball(Ball& ball, wire::Time now, double dt_s) {
-  if (watchdog_expired(now)) return {};
+  if (watchdog_expired(now) || ignores_packets()) return {};
   BallHandling h;
   h.kicked = command_.kick_speed_mps > 0.0 && try_kick(ball, now);
   h.dribbling = !h.kicked && command_.dribble && dribble(ball, dt_s);

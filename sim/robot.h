@@ -9,11 +9,18 @@
 // break-beam kicker). The dribbler, when on, pulls a ball that touches the front toward the bar
 // and carries it with the robot, with a bounded force: turning or braking too hard, a hit or a
 // push frees the ball. A watchdog stops a robot whose last command is too old.
+//
+// A robot fault (fault_config.h) changes it from the tick it is given on: a dead robot ignores
+// its packets and its motors, kicker and dribbler stop; a spinning one ignores its packets and
+// turns in place; a drifting one follows its packets with a constant velocity error.
 #pragma once
 
 #include <box2d/box2d.h>
 
+#include <optional>
+
 #include "sim/ball.h"
+#include "sim/fault_config.h"
 #include "sim/physics.h"
 #include "sim/truth.h"
 #include "sim/wire/radio_packet.h"
@@ -73,6 +80,9 @@ class Robot {
   // Moving as at a moment of a match: pose and velocities (world_state.h).
   void resume(const RobotTruth& truth);
   void receive(const wire::RadioPacket& packet, wire::Time now);
+  // A fault from now on (the last one given holds).
+  void fail(const RobotFault& fault) { fault_ = fault; }
+  const std::optional<RobotFault>& fault() const { return fault_; }
   // The on-board servo: sets this tick's force and torque from the command (or the watchdog).
   void drive(wire::Time now, double dt_s);
   // Kicker, then dribbler, against the ball, before the physics step.
@@ -98,6 +108,8 @@ class Robot {
   std::int64_t watchdog_ticks_ = 0;
   std::int64_t recharge_ticks_ = 0;
   int kicks_ = 0;
+  std::optional<RobotFault> fault_;
+  bool ignores_packets() const { return fault_ && fault_->kind != RobotFaultKind::kDrift; }
 };
 
 }  // namespace sim

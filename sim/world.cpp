@@ -43,7 +43,26 @@ World::World(const WorldConfig& config, std::uint64_t match_seed)
       radios_{Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "yellow/radio")),
               Radio(config.radio, physics_.rate(), wire::RandomStream(match_seed, "blue/radio"))},
       referee_(config.referee, config.field, physics_.rate(), config.ball.radius_m),
-      referee_link_(physics_.rate().ticks(config.referee.latency_s)) {}
+      referee_link_(physics_.rate().ticks(config.referee.latency_s)) {
+  // Faults (fault_config.h), each with its own stream: "faults/<kind>/<index in its list>".
+  const wire::TickRate rate = physics_.rate();
+  const FaultConfig& faults = config.faults;
+  for (std::size_t i = 0; i < faults.radio_bursts.size(); ++i) {
+    const RadioBurst& b = faults.radio_bursts[i];
+    radios_[wire::index(b.team)].add_burst_channel(GilbertElliott(
+        b, rate, wire::RandomStream(match_seed, "faults/radio_bursts/" + std::to_string(i))));
+  }
+  for (const RobotFault& f : faults.robots) robot_faults_.push_back({rate.ticks(f.t_s), f});
+  std::stable_sort(
+      robot_faults_.begin(), robot_faults_.end(),
+      [](const TimedRobotFault& a, const TimedRobotFault& b) { return a.tick < b.tick; });
+  for (std::size_t i = 0; i < faults.referee.size(); ++i) {
+    const RefereeLinkFault& f = faults.referee[i];
+    referee_faults_.push_back(
+        {rate.ticks(f.start_s), rate.ticks(f.end_s), rate.ticks(f.delay_s), f,
+         wire::RandomStream(match_seed, "faults/referee/" + std::to_string(i))});
+  }
+}
 
 std::int64_t World::camera_period_ticks() const {
   return std::max<std::int64_t>(1, config_.physics.physics_hz / config_.camera.frame_hz);
@@ -79,8 +98,10 @@ void World::send_radio(wire::TeamColour team, const std::vector<wire::RadioPacke
 
 void World::attach_camera(wire::TeamColour team, CameraOutput output, const DetectionNoise& noise) {
   const std::string stream = std::string(wire::to_string(team)) + "/camera";
+  CameraFaults faults(config_.faults, team, config_.camera.models[wire::index(team)],
+                      physics_.rate(), match_seed_);
   cameras_[wire::index(team)].emplace(output, config_, noise, team,
-                                      wire::RandomStream(match_seed_, stream));
+                                      wire::RandomStream(match_seed_, stream), std::move(faults));
 }
 
 CameraLink* World::camera(wire::TeamColour team) {
@@ -115,6 +136,7 @@ void World::restore(const WorldState& state) {
 }
 
 TickEvents World::step() {
+  apply_robot_faults();             // robot faults whose time has come
   deliver_radio();                  // packets whose latency has passed reach their robots
   drive_robots();                   // on-board servos set force and torque (watchdog)
   const bool held = handle_ball();  // kickers and dribblers act on the ball
@@ -126,6 +148,37 @@ TickEvents World::step() {
   collect_touches();         // who touched the ball during this tick
   run_referee();             // goals, fouls, restarts, time; may place the ball
   return deliver_referee();  // RefBox characters whose latency has passed
+}
+
+void World::apply_robot_faults() {
+  for (; next_robot_fault_ < robot_faults_.size() &&
+         robot_faults_[next_robot_fault_].tick <= now_.tick;
+       ++next_robot_fault_) {
+    const RobotFault& f = robot_faults_[next_robot_fault_].fault;
+    if (Robot* r = find_robot(f.team, f.id)) r->fail(f);
+  }
+}
+
+// The RefBox line, through its faults: in a fault's window each character is lost, or sent
+// twice, or late, by that fault's draws (lost first, then repeated), in fault order.
+void World::send_referee(wire::RefereeCommand command) {
+  int copies = 1;
+  std::int64_t extra_ticks = 0;
+  for (RefereeLinkWindow& w : referee_faults_) {
+    if (now_.tick < w.start_tick || now_.tick >= w.end_tick) continue;
+    const bool lost = w.stream.bernoulli(w.fault.loss_rate);
+    const bool repeated = w.stream.bernoulli(w.fault.repeat_rate);
+    if (lost) copies = 0;
+    if (repeated && copies > 0) copies = 2;
+    extra_ticks += w.delay_ticks;
+  }
+  for (int i = 0; i < copies; ++i) {
+    if (extra_ticks == 0) {
+      referee_link_.send(command, now_);
+    } else {
+      referee_link_.send_late(command, now_, extra_ticks);
+    }
+  }
 }
 
 void World::deliver_radio() {
@@ -174,9 +227,7 @@ void World::run_referee() {
 }
 
 void World::apply(const RefereeOutput& out) {
-  for (wire::RefereeCommand c : out.commands) {
-    referee_link_.send(c, now_);
-  }
+  for (wire::RefereeCommand c : out.commands) send_referee(c);
   if (out.place_ball_m) ball_.place(*out.place_ball_m, {});
   if (out.mirror_robots) {
     // A point reflection keeps every distance, so nothing that was clear overlaps after it.

@@ -12,6 +12,7 @@
 #include "sim/camera_config.h"
 #include "sim/camera_link.h"
 #include "sim/delay_line.h"
+#include "sim/fault_config.h"
 #include "sim/physics.h"
 #include "sim/radio.h"
 #include "sim/referee.h"
@@ -35,6 +36,7 @@ struct WorldConfig {
   RadioConfig radio;
   RefereeConfig referee;
   int robots_per_team = 5;  // the paper's five: a goalie and four roles (section 5.2.3)
+  FaultConfig faults;       // none by default (fault_config.h)
   bool operator==(const WorldConfig&) const = default;
 };
 
@@ -91,6 +93,8 @@ class World {
 
  private:
   Robot* find_robot(wire::TeamColour team, int id);
+  void apply_robot_faults();
+  void send_referee(wire::RefereeCommand command);
   void deliver_radio();
   void drive_robots();
   bool handle_ball();
@@ -108,6 +112,18 @@ class World {
   std::array<std::optional<CameraLink>, 2> cameras_;
   Referee referee_;
   DelayLine<wire::RefereeCommand> referee_link_;  // the RefBox's serial line to the teams
+  struct TimedRobotFault {
+    std::int64_t tick = 0;
+    RobotFault fault;
+  };
+  std::vector<TimedRobotFault> robot_faults_;  // by time; those before next_robot_fault_ applied
+  std::size_t next_robot_fault_ = 0;
+  struct RefereeLinkWindow {
+    std::int64_t start_tick = 0, end_tick = 0, delay_ticks = 0;
+    RefereeLinkFault fault;
+    wire::RandomStream stream;
+  };
+  std::vector<RefereeLinkWindow> referee_faults_;
   std::vector<BallTouch> touches_;
   std::vector<BallTouch> handling_touches_;
   WorldTruth referee_view_;  // reused every tick to avoid an allocation

@@ -173,6 +173,75 @@ void fields(V& v, sim::RefereeConfig& c) {
 }
 
 template <typename V>
+void fields(V& v, sim::CameraBlackout& c) {
+  v("team", c.team);
+  v("start_s", c.start_s);
+  v("end_s", c.end_s);
+}
+
+template <typename V>
+void fields(V& v, sim::FrameDropBurst& c) {
+  v("team", c.team);
+  v("start_s", c.start_s);
+  v("end_s", c.end_s);
+  v("drop_rate", c.drop_rate);
+}
+
+template <typename V>
+void fields(V& v, sim::RadioBurst& c) {
+  v("team", c.team);
+  v("start_s", c.start_s);
+  v("end_s", c.end_s);
+  v("good_loss_rate", c.good_loss_rate);
+  v("bad_loss_rate", c.bad_loss_rate);
+  v("mean_good_s", c.mean_good_s);
+  v("mean_bad_s", c.mean_bad_s);
+}
+
+template <typename V>
+void fields(V& v, sim::RobotFault& c) {
+  v("team", c.team);
+  v("id", c.id);
+  v("t_s", c.t_s);
+  v("kind", c.kind);
+  v("spin_radps", c.spin_radps);
+  v("drift_mps", c.drift_mps);
+}
+
+template <typename V>
+void fields(V& v, sim::CameraBump& c) {
+  v("team", c.team);
+  v("t_s", c.t_s);
+  v("dx_m", c.dx_m);
+  v("dy_m", c.dy_m);
+  v("dz_m", c.dz_m);
+  v("drx_rad", c.drx_rad);
+  v("dry_rad", c.dry_rad);
+  v("drz_rad", c.drz_rad);
+}
+
+template <typename V>
+void fields(V& v, sim::RefereeLinkFault& c) {
+  v("start_s", c.start_s);
+  v("end_s", c.end_s);
+  v("delay_s", c.delay_s);
+  v("loss_rate", c.loss_rate);
+  v("repeat_rate", c.repeat_rate);
+}
+
+template <typename V>
+void fields(V& v, sim::FaultConfig& c) {
+  v("camera_blackouts", c.camera_blackouts);
+  v("frame_drops", c.frame_drops);
+  v("radio_bursts", c.radio_bursts);
+  v("robots", c.robots);
+  v("camera_bumps", c.camera_bumps);
+  v("referee", c.referee);
+}
+
+// "faults" is not in this list: the header writes it only when a fault is configured, so that a
+// match without faults logs exactly what it logged before faults existed (to_json, from_json).
+template <typename V>
 void fields(V& v, sim::WorldConfig& c) {
   v("field", c.field);
   v("physics", c.physics);
@@ -197,6 +266,8 @@ struct WriteVisitor {
   static Json value_json(T& value) {
     if constexpr (std::is_same_v<T, TeamColour>) {
       return std::string(sim::wire::to_string(value));
+    } else if constexpr (std::is_same_v<T, sim::RobotFaultKind>) {
+      return std::string(robot_fault_kind_name(value));
     } else if constexpr (std::is_same_v<T, sim::wire::Paint>) {
       return std::string(sim::wire::to_string(value));
     } else if constexpr (IsVector<T>::value) {
@@ -256,6 +327,13 @@ struct ReadVisitor {
           json.is_string() ? team_colour_from_string(json.get<std::string>()) : std::nullopt;
       if (!colour) reader.fail(key, "expected \"yellow\" or \"blue\", got " + describe_json(json));
       value = *colour;
+    } else if constexpr (std::is_same_v<T, sim::RobotFaultKind>) {
+      const auto kind =
+          json.is_string() ? robot_fault_kind_from_string(json.get<std::string>()) : std::nullopt;
+      if (!kind) {
+        reader.fail(key, "expected \"dead\", \"spin\" or \"drift\", got " + describe_json(json));
+      }
+      value = *kind;
     } else if constexpr (std::is_same_v<T, sim::wire::Paint>) {
       const auto paint =
           json.is_string() ? sim::wire::paint_from_string(json.get<std::string>()) : std::nullopt;
@@ -493,7 +571,122 @@ void check_referee(Checker& c, const sim::RefereeConfig& r, const sim::WorldConf
   c.in("referee.penalty_clearance_m", r.penalty_clearance_m, bounds::up_to(bounds::kMaxLengthM));
 }
 
+// Every window starts at a time in [0, 86400] s and ends after it starts; rates in [0, 1]; robots
+// among the team's; a bump within the initial guess's capture range of the team's calibration.
+constexpr double kMaxBumpM = 0.3;
+constexpr double kMaxBumpRad = 0.1;
+
+void check_window(Checker& c, const std::string& key, double start_s, double end_s) {
+  c.in(key + ".start_s", start_s, bounds::optional_duration_s());
+  c.in(key + ".end_s", end_s, bounds::optional_duration_s());
+  c.check(!(end_s <= start_s), key + ".end_s",
+          "must be after start_s (" + format_number(start_s) + "), got " + format_number(end_s));
+}
+
+std::string item(const char* list, std::size_t i) {
+  return std::string("faults.") + list + "[" + std::to_string(i) + "]";
+}
+
+void check_faults(Checker& c, const sim::FaultConfig& f, const sim::WorldConfig& w) {
+  for (std::size_t i = 0; i < f.camera_blackouts.size(); ++i) {
+    const sim::CameraBlackout& b = f.camera_blackouts[i];
+    check_window(c, item("camera_blackouts", i), b.start_s, b.end_s);
+  }
+  for (std::size_t i = 0; i < f.frame_drops.size(); ++i) {
+    const sim::FrameDropBurst& b = f.frame_drops[i];
+    check_window(c, item("frame_drops", i), b.start_s, b.end_s);
+    c.in(item("frame_drops", i) + ".drop_rate", b.drop_rate, bounds::rate());
+  }
+  for (std::size_t i = 0; i < f.radio_bursts.size(); ++i) {
+    const sim::RadioBurst& b = f.radio_bursts[i];
+    const std::string key = item("radio_bursts", i);
+    check_window(c, key, b.start_s, b.end_s);
+    c.in(key + ".good_loss_rate", b.good_loss_rate, bounds::rate());
+    c.in(key + ".bad_loss_rate", b.bad_loss_rate, bounds::rate());
+    c.in(key + ".mean_good_s", b.mean_good_s, bounds::positive_duration_s());
+    c.in(key + ".mean_bad_s", b.mean_bad_s, bounds::positive_duration_s());
+  }
+  for (std::size_t i = 0; i < f.robots.size(); ++i) {
+    const sim::RobotFault& r = f.robots[i];
+    const std::string key = item("robots", i);
+    c.within(key + ".id", r.id, 0, w.robots_per_team - 1);
+    c.in(key + ".t_s", r.t_s, bounds::optional_duration_s());
+    c.within(key + ".spin_radps", r.spin_radps, -w.robot.max_omega_radps, w.robot.max_omega_radps);
+    c.in(key + ".drift_mps.x", std::abs(r.drift_mps.x), bounds::up_to(w.robot.max_speed_mps));
+    c.in(key + ".drift_mps.y", std::abs(r.drift_mps.y), bounds::up_to(w.robot.max_speed_mps));
+  }
+  for (std::size_t i = 0; i < f.camera_bumps.size(); ++i) {
+    const sim::CameraBump& b = f.camera_bumps[i];
+    const std::string key = item("camera_bumps", i);
+    c.in(key + ".t_s", b.t_s, bounds::optional_duration_s());
+    c.within(key + ".dx_m", b.dx_m, -kMaxBumpM, kMaxBumpM);
+    c.within(key + ".dy_m", b.dy_m, -kMaxBumpM, kMaxBumpM);
+    c.within(key + ".dz_m", b.dz_m, -kMaxBumpM, kMaxBumpM);
+    c.within(key + ".drx_rad", b.drx_rad, -kMaxBumpRad, kMaxBumpRad);
+    c.within(key + ".dry_rad", b.dry_rad, -kMaxBumpRad, kMaxBumpRad);
+    c.within(key + ".drz_rad", b.drz_rad, -kMaxBumpRad, kMaxBumpRad);
+  }
+  for (std::size_t i = 0; i < f.referee.size(); ++i) {
+    const sim::RefereeLinkFault& r = f.referee[i];
+    const std::string key = item("referee", i);
+    check_window(c, key, r.start_s, r.end_s);
+    c.in(key + ".delay_s", r.delay_s, bounds::latency_s());
+    c.in(key + ".loss_rate", r.loss_rate, bounds::rate());
+    c.in(key + ".repeat_rate", r.repeat_rate, bounds::rate());
+  }
+}
+
 }  // namespace
+
+std::optional<ConfigProblem> validate_fault_times(const sim::FaultConfig& f, double end_s) {
+  Checker c;
+  const auto at_most = [&](const std::string& key, double t) {
+    c.check(!(t > end_s), key,
+            "must be at most the end of the run (" + format_number(end_s) + " s), got " +
+                format_number(t));
+  };
+  for (std::size_t i = 0; i < f.camera_blackouts.size(); ++i) {
+    at_most(item("camera_blackouts", i) + ".start_s", f.camera_blackouts[i].start_s);
+    at_most(item("camera_blackouts", i) + ".end_s", f.camera_blackouts[i].end_s);
+  }
+  for (std::size_t i = 0; i < f.frame_drops.size(); ++i) {
+    at_most(item("frame_drops", i) + ".start_s", f.frame_drops[i].start_s);
+    at_most(item("frame_drops", i) + ".end_s", f.frame_drops[i].end_s);
+  }
+  for (std::size_t i = 0; i < f.radio_bursts.size(); ++i) {
+    at_most(item("radio_bursts", i) + ".start_s", f.radio_bursts[i].start_s);
+    at_most(item("radio_bursts", i) + ".end_s", f.radio_bursts[i].end_s);
+  }
+  for (std::size_t i = 0; i < f.robots.size(); ++i)
+    at_most(item("robots", i) + ".t_s", f.robots[i].t_s);
+  for (std::size_t i = 0; i < f.camera_bumps.size(); ++i)
+    at_most(item("camera_bumps", i) + ".t_s", f.camera_bumps[i].t_s);
+  for (std::size_t i = 0; i < f.referee.size(); ++i) {
+    at_most(item("referee", i) + ".start_s", f.referee[i].start_s);
+    at_most(item("referee", i) + ".end_s", f.referee[i].end_s);
+  }
+  return c.problem();
+}
+
+std::string_view robot_fault_kind_name(sim::RobotFaultKind kind) {
+  switch (kind) {
+    case sim::RobotFaultKind::kDead:
+      return "dead";
+    case sim::RobotFaultKind::kSpin:
+      return "spin";
+    case sim::RobotFaultKind::kDrift:
+      return "drift";
+  }
+  return "dead";
+}
+
+std::optional<sim::RobotFaultKind> robot_fault_kind_from_string(std::string_view name) {
+  for (sim::RobotFaultKind k :
+       {sim::RobotFaultKind::kDead, sim::RobotFaultKind::kSpin, sim::RobotFaultKind::kDrift}) {
+    if (robot_fault_kind_name(k) == name) return k;
+  }
+  return std::nullopt;
+}
 
 std::optional<TeamColour> team_colour_from_string(std::string_view name) {
   if (name == "yellow") return TeamColour::kYellow;
@@ -523,7 +716,12 @@ Json to_json(const sim::RefereeConfig& referee) {
   return write(referee);
 }
 Json to_json(const sim::WorldConfig& config) {
-  return write(config);
+  Json j = write(config);
+  if (!config.faults.empty()) j["faults"] = write(config.faults);
+  return j;
+}
+Json to_json(const sim::FaultConfig& faults) {
+  return write(faults);
 }
 Json to_json(const sim::wire::CameraModel& model) {
   return write(model);
@@ -532,6 +730,7 @@ Json to_json(const sim::wire::CameraModel& model) {
 void from_json(JsonReader& reader, sim::WorldConfig& config) {
   ReadVisitor visitor{reader};
   fields(visitor, config);
+  visitor("faults", config.faults);
   reader.finish();
   if (const auto problem = validate(config)) reader.fail(problem->key, problem->message);
 }
@@ -553,6 +752,7 @@ std::optional<ConfigProblem> validate(const sim::WorldConfig& config) {
   check_ball(c, config.ball);
   check_radio(c, config.radio);
   check_referee(c, config.referee, config);
+  check_faults(c, config.faults, config);
   return c.problem();
 }
 

@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "arena/io/json_reader.h"
 #include "sim/world.h"
@@ -47,6 +48,14 @@ void from_json(JsonReader& reader, sim::wire::CameraModel& model);
 
 // The first value of a resolved config that is not allowed, if any.
 std::optional<ConfigProblem> validate(const sim::WorldConfig& config);
+
+// The first fault time of `faults` later than `end_s`, the end of the run (a scenario's
+// duration_s, a match's longest duration): a fault that can never happen is a mistake.
+std::optional<ConfigProblem> validate_fault_times(const sim::FaultConfig& faults, double end_s);
+Json to_json(const sim::FaultConfig& faults);
+// "dead" / "spin" / "drift".
+std::string_view robot_fault_kind_name(sim::RobotFaultKind kind);
+std::optional<sim::RobotFaultKind> robot_fault_kind_from_string(std::string_view name);
 
 // "yellow" / "blue".
 std::optional<sim::wire::TeamColour> team_colour_from_string(std::string_view name);

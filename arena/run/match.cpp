@@ -15,6 +15,9 @@ Result<MatchConfig> load_match_config(const std::optional<std::filesystem::path>
     JsonReader root(json, path->string());
     read_perception(root, config.perception);  // first: from_json rejects keys not yet read
     from_json(root, config.world);
+    if (const auto problem =
+            validate_fault_times(config.world.faults, match_duration_bound_s(config.world.referee)))
+      root.fail(problem->key, problem->message);
     return config;
   } catch (const InputError& e) {
     return e;
@@ -25,6 +28,10 @@ Result<MatchConfig> with_half_duration(MatchConfig config, double half_s) {
   config.world.referee.half_duration_s = half_s;
   if (const std::optional<ConfigProblem> problem = validate(config.world)) {
     return InputError("--half-s: " + problem->message);
+  }
+  if (const std::optional<ConfigProblem> problem =
+          validate_fault_times(config.world.faults, match_duration_bound_s(config.world.referee))) {
+    return InputError("--half-s: " + problem->key + " " + problem->message);
   }
   return config;
 }

@@ -233,6 +233,8 @@ Scenario read_scenario(JsonReader& root) {
           bounds::out_of_range(s.duration_s, bounds::duration_s(s.config.physics.physics_hz))) {
     root.fail("duration_s", *why);
   }
+  if (const auto problem = validate_fault_times(s.config.faults, s.duration_s))
+    config.fail(problem->key, problem->message);
   s.ball = read_ball(root.object("ball"), s.config);
   s.robots = read_robots(root, s.config);
   s.teams = read_teams(root.object("teams"), s.config);
