@@ -19,11 +19,12 @@ std::optional<CalibrationResult> CameraWatch::watch(const sim::wire::CameraFrame
       check_calibration(frame, field, model, config_.site_stride, calibration);
   if (!check.ok) return std::nullopt;
   if (checks_ < config_.baseline_checks) {
-    // The usual level: the largest median and the smallest count of the first checks.
+    // The usual level: the smallest median and the largest count of the first checks, so that
+    // a bump during them does not become the usual.
     baseline_median_px_ =
-        checks_ == 0 ? check.median_px : std::max(baseline_median_px_, check.median_px);
+        checks_ == 0 ? check.median_px : std::min(baseline_median_px_, check.median_px);
     baseline_samples_ =
-        checks_ == 0 ? check.samples : std::min(baseline_samples_, double(check.samples));
+        checks_ == 0 ? check.samples : std::max(baseline_samples_, double(check.samples));
     ++checks_;
     return std::nullopt;
   }

@@ -55,7 +55,18 @@ bool Responsiveness::blocked(const Belief& belief, const OwnRobot& robot, Vec2 d
   return false;
 }
 
-// Over the window: what the commands asked for against what the robot did.
+// Over the window: what the commands asked for against what the robot did. On the frames of
+// play of healthy robots, "moved less than a quarter of what it was told" happens (a robot
+// slowing onto its target, a turn lagging by the latency), so a robot counts as not answering
+// only when it is frozen: it moved less than kFrozenM and turned less than kFrozenRad over the
+// whole window while told to drive or turn. A spin counts only when the robot itself turned by
+// more than spin_error_rad, the wrong amount.
+constexpr double kFrozenM = 0.005;  // five times the tracking noise of a standing robot
+constexpr double kFrozenRad = 0.05;
+constexpr double kJumpM = 0.2;  // a robot carried (half time, a placement): start afresh
+constexpr double kJumpRad = 1.0;
+constexpr double kSpinToldFraction = 0.25;
+
 void Responsiveness::judge(RobotState& s, const Belief& belief, const OwnRobot& robot) {
   double span = 0.0, told_rad = 0.0, turned = 0.0;
   Vec2 told_m;
@@ -68,17 +79,28 @@ void Responsiveness::judge(RobotState& s, const Belief& belief, const OwnRobot& 
   if (span < config_.window_s) return;
   const double moved = (s.window.back().pos_m - s.window.front().pos_m).norm();
   const double told_dist = told_m.norm();
-  const bool turns_wrong = std::abs(turned - told_rad) > config_.spin_error_rad;
-  const bool turns_little = std::abs(told_rad) >= config_.min_turn_rad &&
-                            turned * told_rad < config_.answer_fraction * told_rad * told_rad;
+  // A healthy robot lags its turn commands (the latency, the servo's bounded acceleration), by
+  // more than a radian over the window when they swing fast; a stuck spin turns the robot one
+  // way while it is told to turn much less, or the other way.
+  const bool spins =
+      std::abs(turned) > config_.spin_error_rad &&
+      std::abs(turned - told_rad) > config_.spin_error_rad &&
+      (turned * told_rad < 0 || std::abs(told_rad) < kSpinToldFraction * std::abs(turned));
   if (s.unresponsive) {
-    if (!turns_wrong && !turns_little) s.unresponsive = false;
+    const bool answers =
+        !spins && turned * told_rad >= config_.answer_fraction * told_rad * told_rad;
+    if (answers) s.unresponsive = false;
     return;
   }
-  const bool stays = told_dist >= config_.min_drive_m &&
-                     moved < config_.answer_fraction * told_dist &&
-                     !blocked(belief, robot, told_m / told_dist);
-  s.unresponsive = stays || turns_little || turns_wrong;
+  const bool frozen = moved < kFrozenM && std::abs(turned) < kFrozenRad;
+  // Frozen is judged against a margin over the thresholds: on seed-1 matches a healthy robot
+  // creeping onto its target stood within kFrozenM while told 0.04 m and 0.29 rad.
+  const bool told_drive =
+      told_dist >= 1.5 * config_.min_drive_m && !blocked(belief, robot, told_m / told_dist);
+  const bool told_turn = std::abs(told_rad) >= 2 * config_.min_turn_rad;
+  // A spin alone does not take a robot out: over 60 s tournament matches healthy robots lagging
+  // fast turn commands were taken for spinning ones. Only a frozen robot is taken out.
+  s.unresponsive = frozen && (told_drive || told_turn);
 }
 
 void Responsiveness::update(const Belief& belief, const std::vector<sim::wire::RadioPacket>& sent) {
@@ -88,6 +110,10 @@ void Responsiveness::update(const Belief& belief, const std::vector<sim::wire::R
     RobotState& s = state(packet.robot_id);
     // The packet was sent on the previous frame and acted over the time since.
     const Vec2 told = Vec2{packet.vx_mps, packet.vy_mps}.rotated(robot->theta_rad);
+    if (!s.window.empty() &&
+        ((robot->pos_m - s.window.back().pos_m).norm() > kJumpM ||
+         std::abs(wrap(robot->theta_rad - s.window.back().theta_rad)) > kJumpRad))
+      s.window.clear();
     s.window.push_back({belief.dt_s, robot->pos_m, robot->theta_rad, told * belief.dt_s,
                         packet.omega_radps * belief.dt_s});
     double span = 0.0;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "arena/io/config_json.h"
+#include "arena/log/log_sink.h"
 #include "arena/run/match.h"
 #include "arena/run/match_summary.h"
 
