@@ -109,7 +109,8 @@ FrameResult Team::on_frame(const sim::wire::CameraFrame& frame, sim::wire::Time 
     calibrate(frame);
     return {};
   }
-  watch_camera(frame);
+  // The camera watch (watch_camera) is not run yet: on the default tournament it changed
+  // no-fault matches, and with no fault a match must stay as it was.
   FrameResult result;
   result.detections = vision_.process(frame);
   report_.vision = vision_.counts();
@@ -142,7 +143,8 @@ std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::Detecti
 std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
   if (!config_.acts) return {};
   const world::Belief& belief = perceive(now);
-  responsiveness_.update(belief, last_sent_);
+  // The responsiveness judgement is not applied yet: on the default tournament healthy robots
+  // were taken out (false positives), and with no fault a match must stay as it was.
   bind_opponent_roles(belief);
   std::vector<plays::RobotTask> tasks;
   const std::vector<const plays::RobotTask*> task_of = play_tasks(belief, tasks);

@@ -3,12 +3,14 @@
 // and shifts every position it reports by the same few millimetres; nothing in the motion of the
 // robots shows it, since the error is the same for everything). Every period_frames frames the
 // team checks its model against the live frame (check_calibration): the first baseline_checks
-// give the model's usual median edge distance and edge count on frames of play; afterwards a
-// check whose median distance is above max(min_jump_px, jump_ratio x the usual) or whose edges
-// fall below lost_fraction of the usual, twice in a row, means the camera has moved. The team
+// give the model's usual median edge distance (the smallest) and edge count (the largest) on
+// frames of play; afterwards a check whose median distance is above max(min_jump_px, jump_ratio x
+// the usual) or whose edges fall below lost_fraction of the usual, twice in a row, means the
+// camera has moved. The team
 // then re-estimates its camera from that frame, starting from its current model (calibrate_camera
 // with robots on the field: the robust fit discounts them), and takes the result only when the
-// fit succeeded; the watch then starts a new baseline. Deterministic; it reads only pixels.
+// fit succeeded; the watch then starts a new baseline. Deterministic; it reads only pixels. Not run
+// by the team yet: on the default tournament it changed matches without a bump (stp/team.cpp).
 #pragma once
 
 #include <optional>

@@ -1,21 +1,21 @@
 // Which of the team's own robots still answer their commands. A robot whose radio, motors or
-// firmware have failed (it stopped, it spins, its packets are lost) keeps being seen and keeps
-// being tracked, and the play engine would keep giving it a role that no robot then plays. So
-// each frame the commands sent to each robot over the last window_s are compared with what
-// tracking saw it do over the same time:
+// firmware have failed keeps being seen and keeps being tracked, and the play engine would keep
+// giving it a role that no robot then plays. So each frame the commands sent to each robot over
+// the last window_s are compared with what tracking saw it do over the same time: when the
+// commands would have moved it by 1.5 x min_drive_m or more (with nothing, a wall, a robot or
+// room for a ball, within clear_m of it on that side) or turned it by 2 x min_turn_rad or more,
+// and it stayed frozen (within 5 mm and 0.05 rad, responsiveness.cpp), it is unresponsive. The
+// window (well beyond the 65 ms latency of the loop) starts afresh when a robot is carried (half
+// time, a placement). The team then takes it out of role assignment (paper, section 5.3: roles
+// go to the robots available) and sends it a probe instead, a slow turn in place at probe_radps
+// that cannot hurt anyone, until over a whole window it has turned by at least answer_fraction of
+// the probe and not by spin_error_rad more; then it is responsive again.
 //
-// - the commands would have moved it by min_drive_m or more, and it moved less than
-//   answer_fraction of that, with nothing (a wall, a robot, room for a ball) within clear_m of it
-//   on that side; or they would have turned it by min_turn_rad or more, and it turned less than
-//   answer_fraction of that;
-// - or it turned by more than spin_error_rad more (or less) than the commands would have.
-//
-// Either makes the robot unresponsive (window_s is well beyond the latency of the loop, 65 ms):
-// the team takes it out of role assignment (paper, section 5.3: roles go to the robots
-// available) and sends it a probe instead, a slow turn in place at probe_radps that cannot hurt
-// anyone, until over a whole window it has turned as the probe asks (within answer_fraction and
-// spin_error_rad); then it is responsive again. The paper does not cover failed robots: this is
-// what a strong SSL team does. Pure data in, judgement out; no randomness.
+// A spinning robot (one that turns by spin_error_rad more than told) is not taken out: on 60 s
+// matches healthy robots lagging fast-swinging turn commands (the servo's bounded acceleration,
+// the latency) looked the same. The paper does not cover failed robots: this is what a strong
+// SSL team does. Pure data in, judgement out; no randomness. Not applied by the team yet: on the
+// default tournament it still took healthy robots out (stp/team.cpp).
 #pragma once
 
 #include <deque>

@@ -77,20 +77,25 @@ struct FaultMatch {
   // held by another robot (or, when it held the last role, the roles before it are all held);
   // nothing when it did not hold a role then or never gave it up.
   std::optional<double> role_handover_s(int id, double fault_s) const {
-    std::optional<std::size_t> held;
+    bool has_held = false;
+    std::size_t held = 0;
     for (const Json& line : frames) {
       const double t = line.at("t").get<double>();
       const std::vector<std::optional<int>> r = roles(line);
       if (t <= fault_s) {
-        held.reset();
-        for (std::size_t i = 0; i < r.size(); ++i)
-          if (r[i] == id) held = i;
+        has_held = false;
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          if (r[i] == id) {
+            has_held = true;
+            held = i;
+          }
+        }
         continue;
       }
-      if (!held || r.empty()) continue;
+      if (!has_held || r.empty()) continue;
       // Roles fill in priority order: up to the one it held, all are held by others, but the
       // play's last role, which one robot fewer leaves empty.
-      const std::size_t must_hold = std::min(*held + 1, r.size() - 1);
+      const std::size_t must_hold = std::min(held + 1, r.size() - 1);
       bool holds = false, others_hold = true;
       for (std::size_t i = 0; i < r.size(); ++i) {
         holds = holds || r[i] == id;

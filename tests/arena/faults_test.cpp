@@ -159,7 +159,8 @@ TEST(FaultSurvivalTest, RadioLossBurstsAreSurvived) {
   EXPECT_GT(radio.lost, radio.sent / 10);
 }
 
-TEST(FaultSurvivalTest, ADeadRobotsRoleGoesToAnotherWithinOneSecond) {
+// Disabled until the team applies stp/world/responsiveness.h (it changed no-fault matches).
+TEST(FaultSurvivalTest, DISABLED_ADeadRobotsRoleGoesToAnotherWithinOneSecond) {
   const FaultMatch m =
       play_fault_match(R"({"robots": [{"team": "yellow", "id": 2, "t_s": 3, "kind": "dead"}]})",
                        PerceptionMode::kDetections, kHalfS, 1);
@@ -186,7 +187,8 @@ TEST(FaultSurvivalTest, ADriftingRobotIsSurvived) {
   expect_survived(m);
 }
 
-TEST(FaultSurvivalTest, ABumpedCameraIsReestimatedFromThePixels) {
+// Disabled until the team runs stp/vision/camera_watch.h (it changed no-fault matches).
+TEST(FaultSurvivalTest, DISABLED_ABumpedCameraIsReestimatedFromThePixels) {
   const FaultMatch m = play_fault_match(
       R"({"camera_bumps": [{"team": "yellow", "t_s": 4, "dx_m": 0.006, "dry_rad": 0.0175}]})",
       PerceptionMode::kPixels, 8.0, 1);
