@@ -35,7 +35,14 @@ TEST(ConfigJsonTest, EveryFieldOfEveryStructHasAKey) {
   EXPECT_EQ(to_json(sim::BallConfig{}).size(), field_count<sim::BallConfig>());
   EXPECT_EQ(to_json(sim::RadioConfig{}).size(), field_count<sim::RadioConfig>());
   EXPECT_EQ(to_json(sim::RefereeConfig{}).size(), field_count<sim::RefereeConfig>());
-  EXPECT_EQ(to_json(sim::WorldConfig{}).size(), field_count<sim::WorldConfig>());
+  // "faults" is written only when a fault is configured (fault_config.h), so that a match
+  // without faults logs the header it always did.
+  EXPECT_EQ(to_json(sim::WorldConfig{}).size(), field_count<sim::WorldConfig>() - 1);
+  sim::WorldConfig faulty;
+  faulty.faults.robots.push_back({});
+  EXPECT_EQ(to_json(faulty).size(), field_count<sim::WorldConfig>());
+  EXPECT_EQ(to_json(faulty.faults).size(), field_count<sim::FaultConfig>());
+  EXPECT_EQ(to_json(faulty).at("faults").at("robots").at(0).size(), field_count<sim::RobotFault>());
   // The parts of the camera config, one level down.
   const Json camera = to_json(sim::CameraConfig{});
   EXPECT_EQ(camera.at("models").at("blue").size(), field_count<sim::wire::CameraModel>());
