@@ -78,21 +78,6 @@ void Team::calibrate(const sim::wire::CameraFrame& frame) {
   report_.calibration = CalibrationReport{r.status, r.message, r.model, r.rms_px, r.samples};
 }
 
-// A camera knocked during play is re-estimated (camera_watch.h), once the team has a
-// calibration to watch.
-void Team::watch_camera(const sim::wire::CameraFrame& frame) {
-  if (!report_.calibration) return;
-  const vision::CalibrationStatus status = report_.calibration->status;
-  if (status != vision::CalibrationStatus::kOk &&
-      status != vision::CalibrationStatus::kNoConvergence)
-    return;
-  const std::optional<vision::CalibrationResult> r =
-      camera_watch_.watch(frame, field_, vision_.geometry().model(), config_.calibration);
-  if (!r) return;
-  vision_.set_camera(r->model);
-  ++report_.recalibrations;
-}
-
 void Team::on_commands_sent(const std::vector<sim::wire::RadioPacket>& packets,
                             sim::wire::Time sent) {
   for (const sim::wire::RadioPacket& p : packets) tracker_.record_command(p, sent);
@@ -111,8 +96,6 @@ FrameResult Team::on_frame(const sim::wire::CameraFrame& frame, sim::wire::Time 
     calibrate(frame);
     return {};
   }
-  // The camera watch (watch_camera) is not run yet: on the default tournament it changed
-  // no-fault matches, and with no fault a match must stay as it was.
   FrameResult result;
   result.detections = vision_.process(frame);
   report_.vision = vision_.counts();
@@ -145,8 +128,6 @@ std::vector<sim::wire::RadioPacket> Team::on_detections(const sim::wire::Detecti
 std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
   if (!config_.acts) return {};
   const world::Belief& belief = perceive(now);
-  // The responsiveness judgement is not applied yet: on the default tournament healthy robots
-  // were taken out (false positives), and with no fault a match must stay as it was.
   bind_opponent_roles(belief);
   std::vector<plays::RobotTask> tasks;
   const std::vector<const plays::RobotTask*> task_of = play_tasks(belief, tasks);
@@ -158,12 +139,6 @@ std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
     if (robot.tactic) {
       const tactics::TacticContext ctx{belief, robot.id, roles_, streams_.tactic(robot.id)};
       packets.push_back(control(robot, belief, robot.tactic->run(ctx), robot.tactic_line, -1, r));
-    } else if (!responsiveness_.responsive(robot.id)) {
-      // Out of the play until it answers the probe (responsiveness.h).
-      control(robot, belief, {}, "stop", -1, r);
-      r.note = "unresponsive";
-      r.packet = responsiveness_.probe(robot.id);
-      packets.push_back(r.packet);
     } else if (task_of[i] != nullptr) {
       const plays::RobotTask& t = *task_of[i];
       packets.push_back(control(robot, belief, t.output, t.tactic_line, t.role, r));
@@ -173,7 +148,6 @@ std::vector<sim::wire::RadioPacket> Team::think(sim::wire::Time now) {
     }
     report_.robots.push_back(std::move(r));
   }
-  last_sent_ = packets;
   return packets;
 }
 
@@ -224,8 +198,7 @@ std::vector<const plays::RobotTask*> Team::play_tasks(const world::Belief& belie
   if (!engine_) return out;
   std::vector<int> free;
   for (const RobotControl& c : controls_)
-    if (!c.tactic && belief.robot(c.id) != nullptr && responsiveness_.responsive(c.id))
-      free.push_back(c.id);
+    if (!c.tactic && belief.robot(c.id) != nullptr) free.push_back(c.id);
   plays::EngineFrame frame = engine_->step(belief, predicates_, free, streams_);
   storage = std::move(frame.tasks);
   for (const plays::RobotTask& t : storage) {

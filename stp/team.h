@@ -33,11 +33,9 @@
 #include "stp/tracking/tracker.h"
 #include "stp/tracking/tracking_config.h"
 #include "stp/vision/calibration.h"
-#include "stp/vision/camera_watch.h"
 #include "stp/vision/vision.h"
 #include "stp/warm_start.h"
 #include "stp/world/predicates.h"
-#include "stp/world/responsiveness.h"
 #include "stp/world/team_frame.h"
 #include "stp/world/world_model.h"
 
@@ -130,7 +128,6 @@ struct TeamReport {
   vision::VisionCounts vision;                   // of the last frame
   std::int64_t frames = 0;                       // frames processed
   std::int64_t stale_frames = 0;                 // frames older than one already used
-  int recalibrations = 0;  // camera re-estimates during play (stp/vision/camera_watch.h)
 };
 
 // What one execution of Table 1 hands back: the radio packets to send now, and the detections the
@@ -193,7 +190,6 @@ class Team {
   };
 
   void calibrate(const sim::wire::CameraFrame& frame);
-  void watch_camera(const sim::wire::CameraFrame& frame);
   std::vector<sim::wire::RadioPacket> on_detections(const sim::wire::DetectionFrame& frame,
                                                     sim::wire::Time now);
   std::vector<sim::wire::RadioPacket> think(sim::wire::Time now);
@@ -213,13 +209,10 @@ class Team {
   plays::DecisionStreams streams_;     // play selection and each robot's tactic
   world::TeamFrame frame_;
   vision::Vision vision_;
-  vision::CameraWatch camera_watch_;
   tracking::Tracker tracker_;
   sim::wire::TickRate rate_;
   world::WorldModel world_;
   std::vector<RobotControl> controls_;
-  world::Responsiveness responsiveness_;
-  std::vector<sim::wire::RadioPacket> last_sent_;  // the packets of the last frame
   world::Predicates predicates_;
   std::optional<plays::PlayEngine> engine_;
   tactics::RoleBindings roles_;

@@ -121,7 +121,6 @@ PerceptionReport PerceivingTeam::report() const {
   if (const auto& calibration = team_.report().calibration) {
     r.calibration = check_calibration(*calibration, world_.camera.models[sim::wire::index(colour_)],
                                       world_.field, world_.robot.height_m);
-    r.calibration.recalibrations = team_.report().recalibrations;
   } else {
     r.calibration = CalibrationCheck{};
     r.calibration.status = "not_run";

@@ -70,7 +70,6 @@ Json calibration_json(const CalibrationCheck& c) {
   j["position_error_m"] = round_for_log(c.position_error_m);
   j["field_error_max_m"] = round_for_log(c.field_error_max_m);
   j["field_error_rms_m"] = round_for_log(c.field_error_rms_m);
-  if (c.recalibrations > 0) j["recalibrations"] = c.recalibrations;
   return j;
 }
 

@@ -76,7 +76,6 @@ struct CalibrationCheck {
   double position_error_m = 0.0;   // |estimated optical centre - true optical centre|
   double field_error_max_m = 0.0;  // plane_disagreement at robot-top height, over the field
   double field_error_rms_m = 0.0;
-  int recalibrations = 0;  // re-estimates during play after a camera bump (camera_watch.h)
 };
 
 struct PerceptionReport {

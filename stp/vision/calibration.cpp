@@ -890,33 +890,6 @@ CalibrationResult calibrate_camera(const sim::wire::CameraFrame& frame,
   return out;
 }
 
-CalibrationCheck check_calibration(const sim::wire::CameraFrame& frame,
-                                   const sim::wire::FieldGeometry& field, const CameraModel& model,
-                                   int site_stride, const CalibrationConfig& config) {
-  CalibrationCheck out;
-  if (check_inputs(frame, field, model)) return out;
-  const LumaImage img{frame.width_px, frame.height_px, frame.uyvy.data()};
-  const std::vector<FieldFeature> features = field_features(field);
-  const Posed cam(model);
-  const std::vector<Site> all = make_sites(features, cam, false);
-  std::vector<Site> sites;
-  for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(std::max(1, site_stride)))
-    sites.push_back(all[i]);
-  const Extraction ex = extract(img, features, sites, settings_for_round(1, config), config);
-  std::vector<double> distances;
-  for (const std::optional<Linearised>& l : linearise_all(ex.samples, cam))
-    if (l) distances.push_back(std::abs(l->r));
-  out.ok = true;
-  out.sites = static_cast<int>(sites.size());
-  out.samples = static_cast<int>(distances.size());
-  if (!distances.empty()) {
-    const auto mid = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
-    std::nth_element(distances.begin(), mid, distances.end());
-    out.median_px = *mid;
-  }
-  return out;
-}
-
 PlaneDisagreement plane_disagreement(const CameraModel& reference, const CameraModel& other,
                                      const sim::wire::FieldGeometry& field, double z_m,
                                      double step_m) {

@@ -137,22 +137,6 @@ CalibrationResult calibrate_camera(const sim::wire::CameraFrame& frame,
                                    const sim::wire::CameraModel& guess,
                                    const CalibrationConfig& config = {});
 
-// A model checked against a frame of play, with no fit: every `site_stride`-th edge site of every
-// feature is searched for within the middle window around the model's projection, and the
-// model's image distances to the edges found are measured. A camera that has moved since it was
-// calibrated shows as a jump of the median distance, or (moved beyond the window) as edges not
-// found. Robots and the ball hide or mimic a few edges; the median does not mind them.
-struct CalibrationCheck {
-  bool ok = false;         // the frame could be checked at all
-  int sites = 0;           // searched
-  int samples = 0;         // edges found
-  double median_px = 0.0;  // median absolute image distance of the edges found to the model's
-};
-CalibrationCheck check_calibration(const sim::wire::CameraFrame& frame,
-                                   const sim::wire::FieldGeometry& field,
-                                   const sim::wire::CameraModel& model, int site_stride = 4,
-                                   const CalibrationConfig& config = {});
-
 // How far apart two models put the same pixel on the plane at height z_m: each point of a grid
 // (spacing step_m) over the field inside the walls is projected with `reference` and
 // back-projected with `other`. This is the position error a calibration gives perception.

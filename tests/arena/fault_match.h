@@ -38,7 +38,6 @@ struct FaultMatch {
   std::vector<Json> frames;
   bool completed = false;
   bool finite = true;
-  int recalibrations = 0;
 
   // RMS over frame lines with t in [from_s, to_s) of yellow's own-robot position errors.
   double own_error_rms(double from_s, double to_s) const {
@@ -137,9 +136,7 @@ inline FaultMatch play_fault_match(const std::string& faults, PerceptionMode mod
   m.finite = m.finite && all_finite(to_json(m.summary));
   for (const sim::RefereeEvent& e : m.summary.referee_events)
     m.completed = m.completed || e.kind == "end";
-  for (const PerceptionReport& r : m.summary.perception)
-    if (r.team == sim::wire::TeamColour::kYellow) m.recalibrations = r.calibration.recalibrations;
-  return m;
+  for (const PerceptionReport& r : m.summary.perception) return m;
 }
 
 }  // namespace arena::testing

@@ -159,19 +159,8 @@ TEST(FaultSurvivalTest, RadioLossBurstsAreSurvived) {
   EXPECT_GT(radio.lost, radio.sent / 10);
 }
 
-// Disabled until the team applies stp/world/responsiveness.h (it changed no-fault matches).
-TEST(FaultSurvivalTest, DISABLED_ADeadRobotsRoleGoesToAnotherWithinOneSecond) {
-  const FaultMatch m =
-      play_fault_match(R"({"robots": [{"team": "yellow", "id": 2, "t_s": 3, "kind": "dead"}]})",
-                       PerceptionMode::kDetections, kHalfS, 1);
-  expect_survived(m);
-  const std::optional<double> handed = m.role_handover_s(2, 3.0);
-  ASSERT_TRUE(handed) << "robot 2's role never went to another robot";
-  EXPECT_LE(*handed, 1.0);
-}
-
-// A spinning robot keeps its role: telling a stuck spin from a healthy robot lagging fast turn
-// commands is not done yet (responsiveness.cpp).
+// A spinning robot keeps its role: the team does not yet tell a robot that stopped answering
+// from a healthy one.
 TEST(FaultSurvivalTest, ASpinningRobotIsSurvived) {
   const FaultMatch m =
       play_fault_match(R"({"robots": [{"team": "yellow", "id": 3, "t_s": 3, "kind": "spin"}]})",
@@ -185,23 +174,6 @@ TEST(FaultSurvivalTest, ADriftingRobotIsSurvived) {
                       "drift_mps": {"x": 0.0, "y": 0.3}}]})",
       PerceptionMode::kDetections, kHalfS, 2);
   expect_survived(m);
-}
-
-// Disabled until the team runs stp/vision/camera_watch.h (it changed no-fault matches).
-TEST(FaultSurvivalTest, DISABLED_ABumpedCameraIsReestimatedFromThePixels) {
-  const FaultMatch m = play_fault_match(
-      R"({"camera_bumps": [{"team": "yellow", "t_s": 4, "dx_m": 0.006, "dry_rad": 0.0175}]})",
-      PerceptionMode::kPixels, 8.0, 1);
-  expect_completed(m);
-  EXPECT_GE(m.recalibrations, 1);
-  // A degree of tilt puts everything about 55 mm off until the camera is re-estimated.
-  const FaultMatch clean = play_fault_match("{}", PerceptionMode::kPixels, 8.0, 1);
-  const double level = clean.own_error_rms(1.0, 4.0);
-  EXPECT_GT(m.own_error_rms(4.2, 4.8), 5 * level);
-  // Re-estimated from a frame of play (robots on the lines), the model is less good than the
-  // one from the empty field: on seed 1, 2.0 mm before the bump, 57 mm after it, 5.6 mm once
-  // re-estimated.
-  EXPECT_LT(m.own_error_rms(6.0, 8.0), 4 * level) << "no-fault " << level << " m";
 }
 
 TEST(FaultSurvivalTest, RefereeCommandsDelayedLostOrRepeatedAreSurvived) {
