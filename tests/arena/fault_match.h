@@ -136,7 +136,7 @@ inline FaultMatch play_fault_match(const std::string& faults, PerceptionMode mod
   m.finite = m.finite && all_finite(to_json(m.summary));
   for (const sim::RefereeEvent& e : m.summary.referee_events)
     m.completed = m.completed || e.kind == "end";
-  for (const PerceptionReport& r : m.summary.perception) return m;
+  return m;
 }
 
 }  // namespace arena::testing
