@@ -369,6 +369,14 @@ Result<Journal> parse_journal(std::string_view text, std::string_view file) {
   }
 }
 
+std::vector<Json> journal_entries(const std::filesystem::path& dir) {
+  std::vector<Json> out;
+  const Result<Journal> j = read_journal(journal_path(dir));
+  if (!j.ok()) return out;
+  for (const JournalEntry& e : j.value().entries) out.push_back(e.value);
+  return out;
+}
+
 Result<Journal> read_journal(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::string text;

@@ -80,6 +80,10 @@ Result<Journal> parse_journal(std::string_view text, std::string_view file);
 // The same for a file.
 Result<Journal> read_journal(const std::filesystem::path& path);
 
+// The lines of DIR's journal as JSON values, in file order; none when it cannot be read. For
+// the commands that report a journal they have just written.
+std::vector<Json> journal_entries(const std::filesystem::path& dir);
+
 // Appends to one journal; see the top of this file. Move-only; closing releases the lock.
 class JournalWriter {
  public:

@@ -55,14 +55,6 @@ Json spec_copy(const SweepSpec& s) {
   return copy;
 }
 
-std::vector<Json> journal_entries(const std::filesystem::path& dir) {
-  std::vector<Json> out;
-  const Result<Journal> j = read_journal(journal_path(dir));
-  if (!j.ok()) return out;
-  for (const JournalEntry& e : j.value().entries) out.push_back(e.value);
-  return out;
-}
-
 std::string command_line(const SweepOptions& o, const std::filesystem::path& out) {
   std::string c = "arena sweep " + shell_word(o.spec) + " --out " + shell_word(out.string());
   if (!o.shard.empty()) c += " --shard " + shell_word(o.shard);

@@ -114,14 +114,6 @@ Result<LoadedSpec> load_spec(const TournamentFlags& f) {
   return l;
 }
 
-std::vector<Json> journal_entries(const std::filesystem::path& dir) {
-  std::vector<Json> out;
-  const Result<Journal> j = read_journal(journal_path(dir));
-  if (!j.ok()) return out;
-  for (const JournalEntry& e : j.value().entries) out.push_back(e.value);
-  return out;
-}
-
 std::vector<JunitCase> match_cases(const std::string& classname, const std::vector<Json>& entries) {
   std::vector<JunitCase> cases;
   for (const Json& e : entries) {
