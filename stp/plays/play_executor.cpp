@@ -252,7 +252,7 @@ ExecutionFrame PlayExecutor::step(const world::Belief& belief, const world::Pred
       cost[r][k] = roles_[r].tactic->estimated_time_s(ctx);
     }
   }
-  assignment_ = config_.roles.placement_matching && !play_.fixed_roles && placing(belief.game)
+  assignment_ = !play_.fixed_roles && placing(belief.game)
                     ? assign_placement_roles(cost, robots, assignment_, config_.roles)
                     : assign_roles(cost, robots, assignment_, config_.roles, play_.fixed_roles);
   std::fill(bindings_.role_robot.begin(), bindings_.role_robot.end(), std::nullopt);

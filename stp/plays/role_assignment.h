@@ -4,7 +4,9 @@
 // Re-run every frame, with a bias toward the robot that holds the role now: another robot takes
 // the role only when it is clearly better, by more than `switch_bias_s` and by more than
 // `switch_fraction` of the holder's cost (Fig. 7). The bias stops two robots of nearly equal
-// cost from trading a role back and forth as noise moves their estimates.
+// cost from trading a role back and forth as noise moves their estimates. While a kickoff or
+// penalty is set up, the executor matches robots to roles for the earliest last arrival instead
+// (placement_assignment.h), with the same bias.
 #pragma once
 
 #include <optional>
@@ -16,9 +18,6 @@ namespace stp::plays {
 struct RoleAssignmentConfig {
   double switch_bias_s = 0.3;    // the newcomer must be this much faster...
   double switch_fraction = 0.2;  // ...and this fraction of the holder's time faster
-  // While a kickoff or penalty is set up, match robots to roles for the earliest last arrival
-  // (placement_assignment.h) instead of the priority order.
-  bool placement_matching = true;
   bool operator==(const RoleAssignmentConfig&) const = default;
 };
 

@@ -14,18 +14,10 @@ import sys
 import tempfile
 import unittest
 
+from tournament_fixture import journal, run_single, write_spec
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
 ARENA = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build" / "arena")
-TEAMS = ROOT / "playbooks" / "teams"
-
-
-def journal(folder):
-    lines = []
-    for line in (folder / "results.jsonl").read_text().splitlines():
-        entry = json.loads(line)
-        entry.pop("wall", None)
-        lines.append(json.dumps(entry, sort_keys=True))
-    return lines
 
 
 class ParallelTournamentTest(unittest.TestCase):
@@ -34,14 +26,8 @@ class ParallelTournamentTest(unittest.TestCase):
                              "GNU parallel is not installed: scripts/setup installs it")
         with tempfile.TemporaryDirectory() as d:
             tmp = pathlib.Path(d)
-            spec = tmp / "spec.json"
-            spec.write_text(json.dumps({
-                "name": "parallel", "teams": [str(TEAMS / "paper.json"), str(TEAMS / "wall.json")],
-                "pairings": "round_robin", "seeds": [3, 4, 5],
-                "match": {"half_s": 2, "perception": "detections",
-                          "referee": {"half_time_break_s": 0.5}}}))
-            single = subprocess.run([ARENA, "tournament", str(spec), "--jobs", "2", "--out",
-                                     str(tmp / "single")], capture_output=True, text=True)
+            spec = write_spec(tmp, "parallel")
+            single = run_single(ARENA, spec, tmp / "single")
             self.assertEqual(single.returncode, 0, single.stderr)
             env = dict(os.environ, STP_ARENA=ARENA)
             sharded = subprocess.run([str(ROOT / "scripts" / "parallel_tournament.sh"), str(spec),

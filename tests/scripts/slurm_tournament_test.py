@@ -22,9 +22,10 @@ import tempfile
 import time
 import unittest
 
+from tournament_fixture import journal, run_single, write_spec
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
 ARENA = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build" / "arena")
-TEAMS = ROOT / "playbooks" / "teams"
 SKIP = 77
 PROGRAMS = ["munged", "slurmctld", "slurmd", "sbatch", "sinfo", "scontrol"]
 FINAL = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEMORY",
@@ -33,15 +34,6 @@ FINAL = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEM
 
 class Skip(Exception):
     """The cluster cannot run on this machine; the message says why."""
-
-
-def journal(folder):
-    lines = []
-    for line in (folder / "results.jsonl").read_text().splitlines():
-        entry = json.loads(line)
-        entry.pop("wall", None)
-        lines.append(json.dumps(entry, sort_keys=True))
-    return lines
 
 
 def free_port():
@@ -151,14 +143,8 @@ class SlurmTournamentTest(unittest.TestCase):
     def test_a_job_array_of_three_shards_merges_into_the_single_run(self):
         with tempfile.TemporaryDirectory() as d:
             tmp = pathlib.Path(d)
-            spec = tmp / "spec.json"
-            spec.write_text(json.dumps({
-                "name": "slurm", "teams": [str(TEAMS / "paper.json"), str(TEAMS / "wall.json")],
-                "pairings": "round_robin", "seeds": [3, 4, 5],
-                "match": {"half_s": 2, "perception": "detections",
-                          "referee": {"half_time_break_s": 0.5}}}))
-            single = subprocess.run([ARENA, "tournament", str(spec), "--jobs", "2", "--out",
-                                     str(tmp / "single")], capture_output=True, text=True)
+            spec = write_spec(tmp, "slurm")
+            single = run_single(ARENA, spec, tmp / "single")
             self.assertEqual(single.returncode, 0, single.stderr)
             cluster = Cluster(tmp / "cluster-state")
             (tmp / "cluster-state").mkdir(mode=0o700)
